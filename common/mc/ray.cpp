@@ -1,0 +1,41 @@
+#include "mc/ray.h"
+
+namespace mc {
+
+bool isTraceable(const Ray& ray) {
+    if (!isFinite(ray.o) || !isFinite(ray.d)) return false;
+    if (ray.d.x == 0.0 && ray.d.y == 0.0 && ray.d.z == 0.0) return false;
+    return ray.tMax > 0.0; // false for NaN too
+}
+
+Vec3 offsetRayOrigin(const Vec3& p, const Vec3& pError, const Vec3& n, const Vec3& w) {
+    // The smallest push along n that clears the error box around p.
+    double distance = glm::dot(absVec(n), pError);
+    Vec3 offset = distance * n;
+    if (glm::dot(w, n) < 0.0) offset = -offset;
+    Vec3 po = p + offset;
+    // The addition itself rounds; round each coordinate away from p so it cannot fall back.
+    for (int i = 0; i < 3; ++i) {
+        if (offset[i] > 0.0) po[i] = nextUp(po[i]);
+        else if (offset[i] < 0.0) po[i] = nextDown(po[i]);
+    }
+    return po;
+}
+
+Ray spawnRay(const Vec3& p, const Vec3& pError, const Vec3& n, const Vec3& w) {
+    return Ray{offsetRayOrigin(p, pError, n, w), w, kInfinity};
+}
+
+Ray spawnRayTo(const Vec3& p, const Vec3& pError, const Vec3& n, const Vec3& q) {
+    Vec3 o = offsetRayOrigin(p, pError, n, q - p);
+    return Ray{o, q - o, 1.0 - kShadowEpsilon};
+}
+
+Ray spawnRayBetween(const Vec3& p0, const Vec3& pError0, const Vec3& n0, const Vec3& p1,
+                    const Vec3& pError1, const Vec3& n1) {
+    Vec3 o = offsetRayOrigin(p0, pError0, n0, p1 - p0);
+    Vec3 q = offsetRayOrigin(p1, pError1, n1, o - p1);
+    return Ray{o, q - o, 1.0 - kShadowEpsilon};
+}
+
+} // namespace mc

@@ -1,0 +1,137 @@
+#include "mc/scene.h"
+
+namespace mc {
+
+const char* shapeKindName(ShapeKind kind) {
+    switch (kind) {
+    case ShapeKind::Sphere: return "sphere";
+    case ShapeKind::Triangle: return "triangle";
+    case ShapeKind::Quad: return "quad";
+    case ShapeKind::Disc: return "disc";
+    }
+    return "?";
+}
+
+std::uint32_t Scene::addPrimitive(ShapeKind kind, std::uint32_t index, std::int32_t material) {
+    primitives.push_back(Primitive{kind, index, material, kNone});
+    return std::uint32_t(primitives.size() - 1);
+}
+
+std::uint32_t Scene::add(const Sphere& s, std::int32_t material) {
+    spheres.push_back(s);
+    return addPrimitive(ShapeKind::Sphere, std::uint32_t(spheres.size() - 1), material);
+}
+std::uint32_t Scene::add(const Triangle& t, std::int32_t material) {
+    triangles.push_back(t);
+    return addPrimitive(ShapeKind::Triangle, std::uint32_t(triangles.size() - 1), material);
+}
+std::uint32_t Scene::add(const Quad& q, std::int32_t material) {
+    quads.push_back(q);
+    return addPrimitive(ShapeKind::Quad, std::uint32_t(quads.size() - 1), material);
+}
+std::uint32_t Scene::add(const Disc& d, std::int32_t material) {
+    discs.push_back(d);
+    return addPrimitive(ShapeKind::Disc, std::uint32_t(discs.size() - 1), material);
+}
+
+std::uint32_t Scene::makeLight(std::uint32_t primitive, const Vec3& radiance) {
+    Primitive& prim = primitives.at(primitive);
+    lights.push_back(Light{prim.kind, prim.index, primitive, radiance});
+    prim.light = std::int32_t(lights.size() - 1);
+    return std::uint32_t(lights.size() - 1);
+}
+
+void Scene::build() {
+    std::vector<Bounds3> bounds(primitives.size());
+    for (std::uint32_t i = 0; i < primitives.size(); ++i) bounds[i] = primitiveBounds(i);
+    bvh_.build(bounds);
+}
+
+bool Scene::intersectPrimitive(std::uint32_t primitive, const Ray& ray, double tMax,
+                               ShapeHit& hit) const {
+    const Primitive& p = primitives[primitive];
+    switch (p.kind) {
+    case ShapeKind::Sphere: return spheres[p.index].intersect(ray, tMax, hit);
+    case ShapeKind::Triangle: return triangles[p.index].intersect(ray, tMax, hit);
+    case ShapeKind::Quad: return quads[p.index].intersect(ray, tMax, hit);
+    case ShapeKind::Disc: return discs[p.index].intersect(ray, tMax, hit);
+    }
+    return false;
+}
+
+SurfacePoint Scene::surfaceAt(std::uint32_t primitive, const Ray& ray, const ShapeHit& hit) const {
+    const Primitive& p = primitives[primitive];
+    switch (p.kind) {
+    case ShapeKind::Sphere: return spheres[p.index].surfaceAt(ray, hit);
+    case ShapeKind::Triangle: return triangles[p.index].surfaceAt(ray, hit);
+    case ShapeKind::Quad: return quads[p.index].surfaceAt(ray, hit);
+    case ShapeKind::Disc: return discs[p.index].surfaceAt(ray, hit);
+    }
+    return {};
+}
+
+Bounds3 Scene::primitiveBounds(std::uint32_t primitive) const {
+    const Primitive& p = primitives[primitive];
+    switch (p.kind) {
+    case ShapeKind::Sphere: return spheres[p.index].bounds();
+    case ShapeKind::Triangle: return triangles[p.index].bounds();
+    case ShapeKind::Quad: return quads[p.index].bounds();
+    case ShapeKind::Disc: return discs[p.index].bounds();
+    }
+    return {};
+}
+
+double Scene::primitiveArea(std::uint32_t primitive) const {
+    const Primitive& p = primitives[primitive];
+    switch (p.kind) {
+    case ShapeKind::Sphere: return spheres[p.index].area();
+    case ShapeKind::Triangle: return triangles[p.index].area();
+    case ShapeKind::Quad: return quads[p.index].area();
+    case ShapeKind::Disc: return discs[p.index].area();
+    }
+    return 0.0;
+}
+
+const Material& Scene::materialOf(std::uint32_t primitive) const {
+    static const Material kBlack{"black", Vec3(0.0), Vec3(0.0), 1.0};
+    std::int32_t m = primitives[primitive].material;
+    return m == kNone ? kBlack : materials[std::size_t(m)];
+}
+
+Vec3 Scene::emitted(std::uint32_t primitive, const SurfacePoint& at, const Vec3& towardViewer) const {
+    const Light* light = lightOf(primitive);
+    if (!light || glm::dot(at.n, towardViewer) <= 0.0) return Vec3(0.0);
+    return light->radiance;
+}
+
+bool Scene::intersect(const Ray& ray, Hit& hit) const {
+    if (!isTraceable(ray)) return false;
+    ShapeHit best;
+    std::uint32_t bestPrimitive = 0;
+    auto test = [&](std::uint32_t prim, double tMax) {
+        ShapeHit h;
+        if (intersectPrimitive(prim, ray, tMax, h)) {
+            best = h;
+            return h.t;
+        }
+        return tMax;
+    };
+    double t = bvh_.closestHit(ray, ray.tMax, test, bestPrimitive);
+    if (!(t < ray.tMax)) return false;
+    hit.t = t;
+    hit.uv = best.uv;
+    hit.primitive = bestPrimitive;
+    hit.surface = surfaceAt(bestPrimitive, ray, best);
+    return true;
+}
+
+bool Scene::occluded(const Ray& ray) const {
+    if (!isTraceable(ray)) return false;
+    auto blocks = [&](std::uint32_t prim) {
+        ShapeHit h;
+        return intersectPrimitive(prim, ray, ray.tMax, h);
+    };
+    return bvh_.anyHit(ray, blocks);
+}
+
+} // namespace mc

@@ -1,0 +1,100 @@
+// A scene: shapes, materials, lights and the camera, with closest-hit and any-hit ray queries.
+#pragma once
+
+#include "mc/bvh.h"
+#include "mc/camera.h"
+#include "mc/disc.h"
+#include "mc/light.h"
+#include "mc/material.h"
+#include "mc/quad.h"
+#include "mc/sphere.h"
+#include "mc/triangle.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mc {
+
+inline constexpr std::int32_t kNone = -1;
+
+/// One traceable object: an entry of one of the scene's shape arrays, with its material and,
+/// when it emits, its light.
+struct Primitive {
+    ShapeKind kind = ShapeKind::Sphere;
+    std::uint32_t index = 0;        ///< into Scene::spheres / triangles / quads / discs
+    std::int32_t material = kNone;  ///< into Scene::materials; kNone: black (lights)
+    std::int32_t light = kNone;     ///< into Scene::lights; kNone: does not emit
+};
+
+/// The closest hit of a ray.
+struct Hit {
+    double t = kInfinity;
+    SurfacePoint surface;   ///< point, error bound, unit geometric normal
+    Vec2 uv;                ///< the shape's surface parameters (see each shape's header)
+    std::uint32_t primitive = 0;
+};
+
+/// Options of a render, from the scene file's "render" block.
+struct RenderSettings {
+    int samplesPerPixel = 16; ///< ≥ 1
+    std::uint64_t seed = 1;   ///< same seed, same image, bit for bit
+    int threads = 0;          ///< 0: one per hardware thread
+    double exposure = 0.0;    ///< PNG output is scaled by 2^exposure
+};
+
+class Scene {
+public:
+    std::string name;
+    Camera camera;
+    RenderSettings render;
+    std::vector<Material> materials;
+    std::vector<Sphere> spheres;
+    std::vector<Triangle> triangles;
+    std::vector<Quad> quads;
+    std::vector<Disc> discs;
+    std::vector<Primitive> primitives;
+    std::vector<Light> lights;
+
+    /// Add a shape with a material (index into materials, or kNone). Returns its primitive index.
+    std::uint32_t add(const Sphere& s, std::int32_t material);
+    std::uint32_t add(const Triangle& t, std::int32_t material);
+    std::uint32_t add(const Quad& q, std::int32_t material);
+    std::uint32_t add(const Disc& d, std::int32_t material);
+    /// Make primitive `primitive` a light of the given radiance. Returns the light's index.
+    std::uint32_t makeLight(std::uint32_t primitive, const Vec3& radiance);
+
+    /// Build the acceleration structure. Call after the last add() and before any query.
+    void build();
+
+    /// The closest hit of `ray` in (0, ray.tMax). False for no hit or an untraceable ray.
+    bool intersect(const Ray& ray, Hit& hit) const;
+    /// Whether anything lies on `ray` in (0, ray.tMax); stops at the first blocker found.
+    bool occluded(const Ray& ray) const;
+
+    /// The ray test of one primitive (no acceleration structure): t in (0, tMax).
+    bool intersectPrimitive(std::uint32_t primitive, const Ray& ray, double tMax, ShapeHit& hit) const;
+    /// The surface point of a hit found by intersectPrimitive().
+    SurfacePoint surfaceAt(std::uint32_t primitive, const Ray& ray, const ShapeHit& hit) const;
+    Bounds3 primitiveBounds(std::uint32_t primitive) const;
+    double primitiveArea(std::uint32_t primitive) const;
+
+    /// The material of a hit primitive; a black material for kNone.
+    const Material& materialOf(std::uint32_t primitive) const;
+    /// The light of a primitive, or nullptr.
+    const Light* lightOf(std::uint32_t primitive) const {
+        std::int32_t l = primitives[primitive].light;
+        return l == kNone ? nullptr : &lights[std::size_t(l)];
+    }
+    /// Emitted radiance leaving a light's surface toward direction `towardViewer` (world, from the
+    /// surface outwards): the light's radiance on its front side, 0 on its back side.
+    Vec3 emitted(std::uint32_t primitive, const SurfacePoint& at, const Vec3& towardViewer) const;
+
+    const Bvh& bvh() const { return bvh_; }
+
+private:
+    std::uint32_t addPrimitive(ShapeKind kind, std::uint32_t index, std::int32_t material);
+    Bvh bvh_;
+};
+
+} // namespace mc

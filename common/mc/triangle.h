@@ -1,0 +1,29 @@
+// Triangle (p0, p1, p2). Its front side is the one from which the vertices run counter-clockwise:
+// n = normalize((p1 - p0) × (p2 - p0)).
+#pragma once
+
+#include "mc/bounds.h"
+#include "mc/surface.h"
+
+namespace mc {
+
+struct Triangle {
+    Vec3 p0, p1, p2; // non-degenerate (area > 0)
+
+    /// Nearest t in (0, tMax) where ray meets the triangle, either side. uv = barycentrics
+    /// (b1, b2) of the hit: point = (1 - b1 - b2)·p0 + b1·p1 + b2·p2. Watertight: a ray
+    /// through a shared edge hits one of the two triangles (Woop, Benthin, Wald 2013).
+    bool intersect(const Ray& ray, double tMax, ShapeHit& hit) const;
+    /// The point of a hit, from its barycentrics (with that sum's error bound).
+    SurfacePoint surfaceAt(const Ray& ray, const ShapeHit& hit) const;
+
+    Vec3 normal() const { return glm::normalize(glm::cross(p1 - p0, p2 - p0)); }
+    Bounds3 bounds() const {
+        Bounds3 b(p0, p1);
+        b.extend(p2);
+        return b;
+    }
+    double area() const { return 0.5 * glm::length(glm::cross(p1 - p0, p2 - p0)); }
+};
+
+} // namespace mc
