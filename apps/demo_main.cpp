@@ -1,0 +1,134 @@
+// mclab-demo: renders the scenes of scenes/ and writes OUT/index.html showing them.
+//
+//   mclab-demo [--out DIR] [--scenes DIR] [--spp N] [--threads N]
+
+#include "html_page.h"
+#include "preview_shading.h"
+
+#include "mc/render.h"
+#include "mc/scene_file.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Options {
+    std::string outDir = "out";
+    std::string scenesDir = MCLAB_SOURCE_DIR "/scenes";
+    int spp = 0; // 0: the scene file's own
+    int threads = 0;
+};
+
+[[noreturn]] void usage(const std::string& problem) {
+    std::fprintf(stderr, "mclab-demo: %s\nusage: mclab-demo [--out DIR] [--scenes DIR] [--spp N] [--threads N]\n",
+                 problem.c_str());
+    std::exit(2);
+}
+
+int positiveInt(const std::string& flag, const char* text) {
+    char* end = nullptr;
+    long v = std::strtol(text, &end, 10);
+    if (*text == '\0' || *end != '\0' || v < 1 || v > 1000000)
+        usage(flag + " needs a whole number from 1 to 1000000, got '" + text + "'");
+    return int(v);
+}
+
+Options parseArgs(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        auto value = [&]() -> const char* {
+            if (i + 1 >= argc) usage(a + " needs a value");
+            return argv[++i];
+        };
+        if (a == "--out") o.outDir = value();
+        else if (a == "--scenes") o.scenesDir = value();
+        else if (a == "--spp") o.spp = positiveInt(a, value());
+        else if (a == "--threads") o.threads = positiveInt(a, value());
+        else usage("unknown option '" + a + "'");
+    }
+    return o;
+}
+
+std::vector<fs::path> sceneFiles(const std::string& dir) {
+    std::vector<fs::path> files;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+        if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path());
+    if (ec) {
+        std::fprintf(stderr, "mclab-demo: %s: cannot list scenes: %s\n", dir.c_str(), ec.message().c_str());
+        std::exit(1);
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const Options options = parseArgs(argc, argv);
+    std::error_code ec;
+    fs::create_directories(options.outDir, ec);
+    if (ec) {
+        std::fprintf(stderr, "mclab-demo: %s: cannot create the output folder: %s\n",
+                     options.outDir.c_str(), ec.message().c_str());
+        return 1;
+    }
+
+    mc::HtmlSection previews{"The shared ray tracer",
+                             "Each scene of scenes/ rendered with the preview shading: every light "
+                             "approximated by a point at its centre, so shadows are hard. The labs "
+                             "replace it with Monte Carlo estimates of the light over its area.",
+                             {}};
+    int failures = 0;
+    for (const fs::path& file : sceneFiles(options.scenesDir)) {
+        mc::Scene scene;
+        try {
+            scene = mc::loadScene(file.string());
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "%s\n", e.what());
+            ++failures;
+            continue;
+        }
+        mc::RenderOptions ro = mc::RenderOptions::from(scene.render);
+        if (options.spp) ro.samplesPerPixel = options.spp;
+        if (options.threads) ro.threads = options.threads;
+
+        const std::string stem = file.stem().string();
+        std::fprintf(stderr, "rendering %s (%dx%d, %d spp)\n", file.filename().c_str(),
+                     scene.camera.width(), scene.camera.height(), ro.samplesPerPixel);
+        mc::RenderResult r = mc::render(scene, mc::previewShade, ro);
+        if (r.nonFiniteSamples)
+            std::fprintf(stderr, "warning: %llu NaN/Inf samples, the first at pixel (%d, %d); counted as black\n",
+                         (unsigned long long)r.nonFiniteSamples, r.firstNonFinite.x, r.firstNonFinite.y);
+
+        std::string error;
+        const std::string png = stem + ".png";
+        if (!mc::writePng((fs::path(options.outDir) / png).string(), r.mean, scene.render.exposure, &error) ||
+            !mc::writePfm((fs::path(options.outDir) / (stem + ".pfm")).string(), r.mean, &error)) {
+            std::fprintf(stderr, "mclab-demo: %s\n", error.c_str());
+            ++failures;
+            continue;
+        }
+        std::fprintf(stderr, "  %s\n", r.stats.summary().c_str());
+        previews.figures.push_back({png, scene.name.empty() ? stem : scene.name,
+                                    file.filename().string() + ", " + std::to_string(ro.samplesPerPixel) +
+                                        " spp. " + r.stats.summary()});
+    }
+
+    const std::string page = (fs::path(options.outDir) / "index.html").string();
+    std::string error;
+    if (!mc::writeHtmlPage(page, "mclab: Monte Carlo rendering labs", {previews}, &error)) {
+        std::fprintf(stderr, "mclab-demo: %s\n", error.c_str());
+        return 1;
+    }
+    std::printf("%s\n", page.c_str());
+    return failures ? 1 : 0;
+}
