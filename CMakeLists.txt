@@ -33,6 +33,7 @@ endif()
 
 add_subdirectory(common)
 add_subdirectory(apps)
+add_subdirectory(labs)
 
 if(MCLAB_BUILD_TESTS)
   enable_testing()

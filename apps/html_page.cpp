@@ -1,9 +1,7 @@
 #include "html_page.h"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
+#include "mc/text_file.h"
+
 #include <sstream>
 
 namespace mc {
@@ -58,21 +56,7 @@ bool writeHtmlPage(const std::string& path, const std::string& title,
     }
     html << "</body>\n</html>\n";
 
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << html.str();
-        if (!out) {
-            if (error) *error = path + ": cannot write: " + std::strerror(errno);
-            return false;
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        if (error) *error = path + ": cannot write: " + std::strerror(errno);
-        std::remove(tmp.c_str());
-        return false;
-    }
-    return true;
+    return writeTextFileAtomically(path, html.str(), error);
 }
 
 } // namespace mc

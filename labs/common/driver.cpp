@@ -1,0 +1,83 @@
+#include "driver.h"
+
+#include "mc/text_file.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+
+namespace lab {
+
+DriverOptions parseDriverOptions(int argc, char** argv, const std::string& program,
+                                 const std::string& defaultOut) {
+    DriverOptions o;
+    o.outDir = defaultOut;
+    auto usage = [&](const std::string& problem) {
+        std::fprintf(stderr, "%s: %s\nusage: %s [--out DIR] [--seed S] [--quick]\n", program.c_str(),
+                     problem.c_str(), program.c_str());
+        std::exit(2);
+    };
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        if (a == "--quick") {
+            o.quick = true;
+        } else if (a == "--out" || a == "--seed") {
+            if (i + 1 >= argc) usage(a + " needs a value");
+            std::string v = argv[++i];
+            if (a == "--out") {
+                o.outDir = v;
+            } else {
+                char* end = nullptr;
+                o.seed = std::strtoull(v.c_str(), &end, 10);
+                if (v.empty() || *end != '\0') usage("--seed needs a whole number, got '" + v + "'");
+            }
+        } else if (a == "-h" || a == "--help") {
+            usage("options");
+        } else {
+            usage("unknown option '" + a + "'");
+        }
+    }
+    return o;
+}
+
+int runDriver(const DriverOptions& options, const std::string& studentFile,
+              const std::function<void(const DriverOptions&)>& body) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.outDir, ec);
+    if (ec) {
+        std::fprintf(stderr, "%s: cannot create the output folder: %s\n", options.outDir.c_str(),
+                     ec.message().c_str());
+        return 1;
+    }
+    try {
+        body(options);
+    } catch (const mc::NotImplemented& e) {
+        std::fprintf(stderr, "%s: write it in %s (its contract is in the header beside it).\n",
+                     e.what(), studentFile.c_str());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
+
+void writeOutputFile(const std::string& dir, const std::string& name, const std::string& contents) {
+    std::string error;
+    if (!mc::writeTextFileAtomically(dir + "/" + name, contents, &error)) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        std::exit(1);
+    }
+    std::printf("wrote %s/%s\n", dir.c_str(), name.c_str());
+}
+
+void writeSection(const std::string& dir, const mc::DemoSection& section) {
+    std::string error;
+    if (!mc::writeDemoSection(dir, section, &error)) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        std::exit(1);
+    }
+}
+
+} // namespace lab

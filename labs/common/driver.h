@@ -1,0 +1,32 @@
+// Small helpers shared by the lab driver programs: options, output folder, error handling.
+#pragma once
+
+#include "mc/demo_section.h"
+#include "mc/not_implemented.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace lab {
+
+struct DriverOptions {
+    std::string outDir;     ///< where tables and figures go
+    std::uint64_t seed = 1; ///< the table's runs use this seed; plots use seeds from it
+    bool quick = false;     ///< fewer repetitions (for tests)
+};
+
+/// Parse "--out DIR --seed S --quick". Prints usage and exits 2 on a bad flag.
+DriverOptions parseDriverOptions(int argc, char** argv, const std::string& program,
+                                 const std::string& defaultOut);
+
+/// Run a driver's body: create the output folder; turn mc::NotImplemented into a message naming
+/// the function and the file to edit (exit 1); report other exceptions (exit 1).
+int runDriver(const DriverOptions& options, const std::string& studentFile,
+              const std::function<void(const DriverOptions&)>& body);
+
+/// Write dir/name and say so on stdout; exits 1 with the reason on failure.
+void writeOutputFile(const std::string& dir, const std::string& name, const std::string& contents);
+void writeSection(const std::string& dir, const mc::DemoSection& section);
+
+} // namespace lab
