@@ -14,7 +14,7 @@ TEST_CASE("PCG32 reproduces the reference implementation's published sequence", 
     for (std::uint32_t e : expected) CHECK(rng.nextUInt32() == e);
 }
 
-TEST_CASE("uniform() lies in [0, 1) and has the right mean", "[rng]") {
+TEST_CASE("uniform() lies in the unit interval, 1 excluded, and has the right mean", "[rng]") {
     Rng rng(7, 3);
     const int n = 1000000;
     double sum = 0.0;

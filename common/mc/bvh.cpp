@@ -1,10 +1,188 @@
 #include "mc/bvh.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
 namespace mc {
 
-void Bvh::build(const std::vector<Bounds3>& bounds) {
+namespace {
+
+constexpr int kBins = 16;
+/// SAH costs relative to one item test. A node visit (one box test plus the stack work) costs
+/// about as much as a triangle test in this tracer.
+constexpr double kTraversalCost = 1.0;
+constexpr double kItemCost = 1.0;
+
+struct BuildItem {
+    Bounds3 box;
+    Vec3 centroid;
+    std::uint32_t index;
+};
+
+/// The nearest float ≤ x (x finite or ±inf).
+float floatDown(double x) {
+    auto f = static_cast<float>(x);
+    return double(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+/// The nearest float ≥ x.
+float floatUp(double x) {
+    auto f = static_cast<float>(x);
+    return double(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+struct Split {
+    int axis = -1; ///< -1: no split found
+    int bin = 0;   ///< items with bin index < bin go to the first child
+    double cost = kInfinity;
+};
+
+class Builder {
+public:
+    Builder(std::vector<BuildItem>& items, std::vector<BvhNode>& nodes)
+        : items_(items), nodes_(nodes) {}
+
+    int maxDepth() const { return maxDepth_; }
+
+    /// Builds the subtree over items_[begin, end) at the given depth (root: 1); returns its node.
+    std::uint32_t build(std::uint32_t begin, std::uint32_t end, int depth) {
+        maxDepth_ = std::max(maxDepth_, depth);
+        Bounds3 box, centroids;
+        for (std::uint32_t i = begin; i < end; ++i) {
+            box.extend(items_[i].box);
+            centroids.extend(items_[i].centroid);
+        }
+        auto nodeIndex = std::uint32_t(nodes_.size());
+        nodes_.push_back(makeNode(box));
+        const std::uint32_t n = end - begin;
+        if (n == 1) return makeLeaf(nodeIndex, begin, n);
+
+        // Near the depth bound, median splits only: they finish within 32 more levels.
+        const bool sahAllowed = depth < Bvh::kMaxDepth - 32;
+        Split split = sahAllowed ? findSahSplit(begin, end, box, centroids) : Split{};
+        const double leafCost = kItemCost * double(n) * box.surfaceArea();
+        if (n <= Bvh::kMaxLeafItems && (split.axis < 0 || leafCost <= split.cost))
+            return makeLeaf(nodeIndex, begin, n);
+
+        std::uint32_t mid;
+        int axis;
+        if (split.axis >= 0) {
+            axis = split.axis;
+            BinMap map(centroids, axis);
+            BuildItem* m =
+                std::partition(&items_[begin], &items_[0] + end, [&](const BuildItem& it) {
+                    return map.bin(it.centroid[axis]) < split.bin;
+                });
+            mid = std::uint32_t(m - &items_[0]);
+        } else {
+            // All centroids equal (or too deep for SAH): halve by count along the widest axis.
+            axis = centroids.longestAxis();
+            mid = begin + n / 2;
+            std::nth_element(&items_[begin], &items_[mid], &items_[0] + end,
+                             [axis](const BuildItem& a, const BuildItem& b) {
+                                 return a.centroid[axis] < b.centroid[axis];
+                             });
+        }
+        build(begin, mid, depth + 1);
+        std::uint32_t second = build(mid, end, depth + 1);
+        BvhNode& node = nodes_[nodeIndex]; // after the recursion: nodes_ may have moved
+        node.offset = second;
+        node.count = 0;
+        node.axis = std::uint8_t(axis);
+        return nodeIndex;
+    }
+
+private:
+    /// Maps a centroid coordinate to one of kBins equal bins spanning the centroid bounds.
+    struct BinMap {
+        double lo, scale;
+        BinMap(const Bounds3& centroids, int axis)
+            : lo(centroids.lo[axis]),
+              scale(double(kBins) / (centroids.hi[axis] - centroids.lo[axis])) {}
+        int bin(double c) const { return std::min(kBins - 1, int((c - lo) * scale)); }
+    };
+
+    Split findSahSplit(std::uint32_t begin, std::uint32_t end, const Bounds3& box,
+                       const Bounds3& centroids) const {
+        Split best;
+        for (int axis = 0; axis < 3; ++axis) {
+            // A flat centroid range cannot be split along this axis (and would divide by 0).
+            if (!(centroids.hi[axis] > centroids.lo[axis])) continue;
+            BinMap map(centroids, axis);
+            std::array<Bounds3, kBins> binBox;
+            std::array<std::uint32_t, kBins> binCount{};
+            for (std::uint32_t i = begin; i < end; ++i) {
+                int b = map.bin(items_[i].centroid[axis]);
+                binBox[b].extend(items_[i].box);
+                ++binCount[b];
+            }
+            // rightCost[b]: area · count of bins b..kBins-1, swept from the right.
+            std::array<double, kBins> rightCost{};
+            Bounds3 acc;
+            std::uint32_t count = 0;
+            for (int b = kBins - 1; b > 0; --b) {
+                acc.extend(binBox[b]);
+                count += binCount[b];
+                rightCost[b] = acc.surfaceArea() * double(count);
+            }
+            acc = Bounds3();
+            count = 0;
+            for (int b = 1; b < kBins; ++b) {
+                acc.extend(binBox[b - 1]);
+                count += binCount[b - 1];
+                // Both sides are non-empty: bin 0 holds the lowest centroid, the last bin the
+                // highest.
+                if (count == 0 || count == end - begin) continue;
+                double cost = kTraversalCost * box.surfaceArea() +
+                              kItemCost * (acc.surfaceArea() * double(count) + rightCost[b]);
+                if (cost < best.cost) best = Split{axis, b, cost};
+            }
+        }
+        return best;
+    }
+
+    static BvhNode makeNode(const Bounds3& box) {
+        BvhNode node{};
+        for (int a = 0; a < 3; ++a) {
+            node.lo[a] = floatDown(box.lo[a]);
+            node.hi[a] = floatUp(box.hi[a]);
+        }
+        return node;
+    }
+
+    std::uint32_t makeLeaf(std::uint32_t nodeIndex, std::uint32_t begin, std::uint32_t n) {
+        nodes_[nodeIndex].offset = begin;
+        nodes_[nodeIndex].count = std::uint16_t(n);
+        return nodeIndex;
+    }
+
+    std::vector<BuildItem>& items_;
+    std::vector<BvhNode>& nodes_;
+    int maxDepth_ = 0;
+};
+
+} // namespace
+
+void Bvh::build(const std::vector<Bounds3>& bounds, std::uint32_t directLoopMaxItems) {
+    nodes_.clear();
     items_.resize(bounds.size());
-    for (std::uint32_t i = 0; i < items_.size(); ++i) items_[i] = i;
+    depth_ = 0;
+    if (bounds.size() <= directLoopMaxItems) {
+        for (std::uint32_t i = 0; i < items_.size(); ++i)
+            items_[i] = i;
+        return;
+    }
+    std::vector<BuildItem> work(bounds.size());
+    for (std::uint32_t i = 0; i < work.size(); ++i)
+        work[i] = {bounds[i], bounds[i].centroid(), i};
+    nodes_.reserve(2 * work.size());
+    Builder builder(work, nodes_);
+    builder.build(0, std::uint32_t(work.size()), 1);
+    depth_ = builder.maxDepth();
+    nodes_.shrink_to_fit();
+    for (std::uint32_t i = 0; i < work.size(); ++i)
+        items_[i] = work[i].index;
 }
 
 } // namespace mc

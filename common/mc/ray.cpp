@@ -10,14 +10,17 @@ bool isTraceable(const Ray& ray) {
 
 Vec3 offsetRayOrigin(const Vec3& p, const Vec3& pError, const Vec3& n, const Vec3& w) {
     // The smallest push along n that clears the error box around p.
+    Vec3 side = glm::dot(w, n) < 0.0 ? -n : n;
     double distance = glm::dot(absVec(n), pError);
-    Vec3 offset = distance * n;
-    if (glm::dot(w, n) < 0.0) offset = -offset;
-    Vec3 po = p + offset;
-    // The addition itself rounds; round each coordinate away from p so it cannot fall back.
+    Vec3 po = p + distance * side;
+    // The addition itself rounds; step each coordinate one more ulp away from p so it cannot
+    // fall back. Decided by the side, not by the offset's sign, so that a point with a zero
+    // error bound (exactly on its surface) still leaves it.
     for (int i = 0; i < 3; ++i) {
-        if (offset[i] > 0.0) po[i] = nextUp(po[i]);
-        else if (offset[i] < 0.0) po[i] = nextDown(po[i]);
+        if (side[i] > 0.0)
+            po[i] = nextUp(po[i]);
+        else if (side[i] < 0.0)
+            po[i] = nextDown(po[i]);
     }
     return po;
 }

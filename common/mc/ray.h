@@ -25,9 +25,10 @@ inline constexpr double kShadowEpsilon = 1e-7;
 /// True when a ray can be traced: finite origin, finite non-zero direction, tMax > 0 (NaN fails).
 bool isTraceable(const Ray& ray);
 
-/// `p` moved off its surface along the geometric normal `n` (unit), to the side of direction `w`,
-/// by at least the error bound `pError`: a ray from the result toward `w` cannot re-hit the
-/// surface at p.
+/// `p` moved off its surface along the geometric normal `n` (unit), to the side of direction `w`
+/// (the +n side when w·n = 0), past the error box: by dot(|n|, pError) along ±n, then one more
+/// ulp per axis (so even a point with a zero bound leaves its surface). Every coordinate moves
+/// strictly the way ±n points. A ray from the result toward `w` cannot re-hit the surface at p.
 Vec3 offsetRayOrigin(const Vec3& p, const Vec3& pError, const Vec3& n, const Vec3& w);
 
 /// A ray leaving surface point p (error bound pError, geometric normal n) in direction w.

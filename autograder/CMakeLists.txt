@@ -1,0 +1,29 @@
+# The autograder: statistics, the sandbox runner, reports, each lab's tests, and mclab-grade.
+add_subdirectory(stats)
+add_subdirectory(runner)
+
+# How mclab-grade compiles a submission's probe: the same compiler, definitions and libraries as
+# the suite itself.
+set(PROBE_COMPILER "${CMAKE_CXX_COMPILER}")
+set(PROBE_SOURCE_DIR "${PROJECT_SOURCE_DIR}")
+set(PROBE_DEFINITIONS "GLM_FORCE_CTOR_INIT;GLM_FORCE_XYZW_ONLY")
+set(PROBE_INCLUDE_DIRS "$<TARGET_PROPERTY:glm::glm,INTERFACE_INCLUDE_DIRECTORIES>;$<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>;${STB_INCLUDE_DIR}")
+set(PROBE_LIBRARIES "$<TARGET_FILE:mcgrade_runner>;$<TARGET_FILE:mc>")
+configure_file(core/probe_toolchain.h.in ${CMAKE_CURRENT_BINARY_DIR}/probe_toolchain.h.in @ONLY)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/probe_toolchain.h
+     INPUT ${CMAKE_CURRENT_BINARY_DIR}/probe_toolchain.h.in)
+
+add_library(mcgrade_core STATIC
+  core/result.cpp core/lab_spec.cpp core/lab_test.cpp core/probe_build.cpp core/quadrature.cpp
+  core/estimator_checks.cpp core/registry.cpp
+  labs/01_integrate/judge.cpp labs/02_stratify/judge.cpp)
+target_include_directories(mcgrade_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(mcgrade_core PUBLIC mcgrade_stats mcgrade_runner mc nlohmann_json::nlohmann_json
+                      PRIVATE mclab_warnings)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.cpp)
+  add_subdirectory(report)
+  add_executable(mclab-grade grade_main.cpp)
+  target_link_libraries(mclab-grade PRIVATE mcgrade_core mcgrade_report mclab_warnings)
+endif()

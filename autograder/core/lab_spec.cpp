@@ -1,0 +1,105 @@
+#include "lab_spec.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace mc::grade {
+
+using nlohmann::json;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& where, const std::string& what) {
+    throw std::runtime_error(path + ": " + where + ": " + what);
+}
+
+void onlyKeys(const std::string& path, const std::string& where, const json& object,
+              const std::set<std::string>& allowed) {
+    for (auto it = object.begin(); it != object.end(); ++it) {
+        if (!allowed.count(it.key())) {
+            std::string list;
+            for (const std::string& k : allowed) list += (list.empty() ? "" : ", ") + k;
+            fail(path, where + "/" + it.key(), "unknown key; expected one of: " + list);
+        }
+    }
+}
+
+Visibility parseVisibility(const std::string& path, const std::string& where, const std::string& v) {
+    if (v == "visible") return Visibility::Visible;
+    if (v == "hidden") return Visibility::Hidden;
+    if (v == "after_due_date") return Visibility::AfterDueDate;
+    if (v == "after_published") return Visibility::AfterPublished;
+    fail(path, where, "visibility '" + v + "' is not one of visible, hidden, after_due_date, after_published");
+}
+
+} // namespace
+
+LabSpec loadLabSpec(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) fail(path, "/", "cannot open the lab's grading file");
+    json j;
+    try {
+        j = json::parse(in);
+    } catch (const json::parse_error& e) {
+        fail(path, "byte " + std::to_string(e.byte), std::string("not valid JSON: ") + e.what());
+    }
+    if (!j.is_object()) fail(path, "/", "expected a JSON object");
+    onlyKeys(path, "", j, {"lab", "title", "student_files", "limits", "tests"});
+
+    LabSpec spec;
+    try {
+        spec.lab = j.at("lab").get<std::string>();
+        spec.title = j.at("title").get<std::string>();
+        spec.studentFiles = j.at("student_files").get<std::vector<std::string>>();
+        spec.number = std::stoi(spec.lab.substr(0, 2));
+        if (j.contains("limits")) {
+            const json& limits = j["limits"];
+            onlyKeys(path, "/limits", limits, {"seconds", "memory_mib"});
+            spec.seconds = limits.value("seconds", spec.seconds);
+            spec.memoryMiB = limits.value("memory_mib", spec.memoryMiB);
+            if (!(spec.seconds > 0) || !(spec.memoryMiB >= 64))
+                fail(path, "/limits", "seconds must be > 0 and memory_mib ≥ 64");
+        }
+        const json& tests = j.at("tests");
+        if (!tests.is_array()) fail(path, "/tests", "expected an array of tests");
+        for (std::size_t i = 0; i < tests.size(); ++i) {
+            const std::string where = "/tests/" + std::to_string(i);
+            const json& t = tests[i];
+            onlyKeys(path, where, t, {"id", "name", "points", "visibility", "params"});
+            TestSpec test;
+            test.id = t.at("id").get<std::string>();
+            test.name = t.at("name").get<std::string>();
+            test.points = t.value("points", 1.0);
+            if (!(test.points >= 0) || !std::isfinite(test.points))
+                fail(path, where + "/points", "points must be a number ≥ 0");
+            test.visibility = parseVisibility(path, where + "/visibility", t.value("visibility", "visible"));
+            test.params = t.value("params", json::object());
+            if (!test.params.is_object()) fail(path, where + "/params", "expected an object");
+            spec.tests.push_back(test);
+        }
+    } catch (const json::exception& e) {
+        fail(path, "/", std::string("missing or mistyped key: ") + e.what());
+    } catch (const std::invalid_argument&) {
+        fail(path, "/lab", "the lab name must start with its two-digit number, e.g. 01_integrate");
+    }
+    return spec;
+}
+
+double paramNumber(const TestSpec& test, const char* key) {
+    if (!test.params.contains(key) || !test.params[key].is_number())
+        throw std::runtime_error("test '" + test.id + "': params." + key +
+                                 " is missing or not a number in the lab's lab.json");
+    return test.params[key].get<double>();
+}
+
+int paramInt(const TestSpec& test, const char* key) {
+    double v = paramNumber(test, key);
+    if (v != std::floor(v) || v < 1 || v > 2e9)
+        throw std::runtime_error("test '" + test.id + "': params." + key + " must be a whole number ≥ 1");
+    return int(v);
+}
+
+} // namespace mc::grade

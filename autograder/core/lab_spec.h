@@ -1,0 +1,41 @@
+// A lab's grading data: which file the student edits, and each test's points, visibility and
+// parameters (sample counts, thresholds). Read from autograder/labs/<lab>/lab.json, which an
+// instructor edits without recompiling anything.
+#pragma once
+
+#include "result.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace mc::grade {
+
+struct TestSpec {
+    std::string id;          ///< matches a test implemented in the lab's judge
+    std::string name;        ///< shown in reports
+    double points = 1.0;
+    Visibility visibility = Visibility::Visible;
+    nlohmann::json params;   ///< the test's own parameters, an object
+};
+
+struct LabSpec {
+    std::string lab;                       ///< folder name, e.g. "01_integrate"
+    int number = 0;                        ///< 1 for "01_integrate"
+    std::string title;
+    std::vector<std::string> studentFiles; ///< the files the student edits, e.g. "integrate.cpp"
+    double seconds = 30.0;                 ///< wall-clock limit of one probe run
+    double memoryMiB = 1024.0;             ///< address-space limit of one probe run
+    std::vector<TestSpec> tests;
+};
+
+/// Read and check `path`. Throws std::runtime_error with "<path>: <json path>: <problem>; <fix>"
+/// for a missing file, bad JSON, a missing or unknown key, or a bad value.
+LabSpec loadLabSpec(const std::string& path);
+
+/// The value params[key] of a test, or a clear error naming the lab file and the test.
+double paramNumber(const TestSpec& test, const char* key);
+int paramInt(const TestSpec& test, const char* key);
+
+} // namespace mc::grade

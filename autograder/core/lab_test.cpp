@@ -1,0 +1,76 @@
+#include "lab_test.h"
+
+#include "mc/rng.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace mc::grade {
+
+TestContext::TestContext(const LabSpec& lab, const TestSpec& test, std::string probe,
+                         std::uint64_t seed, double perCheckAlpha,
+                         std::function<std::string()> referenceProbe)
+    : lab_(lab), test_(test), probe_(std::move(probe)), seed_(seed), alpha_(perCheckAlpha),
+      referenceProbe_(std::move(referenceProbe)) {}
+
+CheckCount fixedChecks(int k) {
+    return [k](const TestSpec&) { return k; };
+}
+
+CheckCount checksPerEntry(const char* arrayParam) {
+    std::string key = arrayParam;
+    return [key](const TestSpec& t) {
+        auto it = t.params.find(key);
+        return it != t.params.end() && it->is_array() ? int(it->size()) : 0;
+    };
+}
+
+const ChannelData& TestContext::run(const std::vector<std::string>& args) { return runWith(probe_, args); }
+
+const ChannelData& TestContext::runWith(const std::string& probe, const std::vector<std::string>& args) {
+    std::vector<std::string> argv{probe};
+    argv.insert(argv.end(), args.begin(), args.end());
+    ChildLimits limits;
+    limits.wallSeconds = lab_.seconds;
+    limits.memoryBytes = std::size_t(lab_.memoryMiB * 1024.0 * 1024.0);
+    last_ = runChild(argv, limits);
+    seconds_ += last_.seconds;
+    if (!last_.output.empty() && output_.size() < 8192) {
+        output_ += last_.output.substr(0, 8192 - output_.size());
+        if (last_.outputTruncated) output_ += "\n[... " + std::to_string(last_.outputBytes) + " bytes in all]\n";
+    }
+    using O = ChildResult::Outcome;
+    switch (last_.outcome) {
+    case O::Completed: return last_.data;
+    case O::NotImplemented:
+        throw ProbeFailure(Status::NotImplemented,
+                           "not implemented: " + (last_.data.error ? last_.data.error->message : std::string("?")));
+    default: throw ProbeFailure(Status::Error, "your code " + last_.explanation());
+    }
+}
+
+const std::vector<double>& TestContext::values(const std::string& name, std::size_t count) const {
+    auto it = last_.data.values.find(name);
+    if (it == last_.data.values.end())
+        throw ProbeFailure(Status::Error, "the probe handed over no '" + name + "' values (garbage output)");
+    if (count && it->second.size() != count)
+        throw ProbeFailure(Status::Error, "expected " + std::to_string(count) + " '" + name + "' values, got " +
+                                              std::to_string(it->second.size()));
+    return it->second;
+}
+
+std::uint64_t testSeed(std::uint64_t runSeed, const std::string& lab, const std::string& testId) {
+    std::uint64_t h = 1469598103934665603ULL; // FNV-1a over the names
+    for (char c : lab + "/" + testId) h = (h ^ std::uint8_t(c)) * 1099511628211ULL;
+    return mixBits(runSeed ^ mixBits(h));
+}
+
+std::string num(double v) {
+    char buf[48];
+    double a = std::fabs(v);
+    if (v == 0.0 || (a >= 1e-3 && a < 1e5)) std::snprintf(buf, sizeof buf, "%.4g", v);
+    else std::snprintf(buf, sizeof buf, "%.3e", v);
+    return buf;
+}
+
+} // namespace mc::grade

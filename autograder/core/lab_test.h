@@ -1,0 +1,102 @@
+// How a lab's tests are written: each is a function that runs the lab's probe (student code, in a
+// child process), judges the data it hands back, and fills in a TestResult.
+#pragma once
+
+#include "lab_spec.h"
+#include "result.h"
+
+#include "runner/child_process.h"
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mc::grade {
+
+/// Thrown by TestContext::run when the student's code did not hand over a result: it was not
+/// implemented, crashed, hung, ran out of memory, exited early, or sent garbage. The test then
+/// scores 0 with this explanation; the other tests still run.
+struct ProbeFailure : std::runtime_error {
+    ProbeFailure(Status s, const std::string& why) : std::runtime_error(why), status(s) {}
+    Status status;
+};
+
+class TestContext {
+public:
+    TestContext(const LabSpec& lab, const TestSpec& test, std::string probe, std::uint64_t seed,
+                double perCheckAlpha, std::function<std::string()> referenceProbe);
+
+    const TestSpec& spec() const { return test_; }
+    /// This test's seed: a function of the run's seed and the test's id alone.
+    std::uint64_t seed() const { return seed_; }
+    /// The significance level of each statistical check (Šidák share of the run's family α).
+    double alpha() const { return alpha_; }
+    int param(const char* key) const { return paramInt(test_, key); }
+    double paramNumber(const char* key) const { return grade::paramNumber(test_, key); }
+
+    /// Run the probe with these arguments and return what it handed over. Throws ProbeFailure.
+    const ChannelData& run(const std::vector<std::string>& args);
+    /// run() that also swaps in another probe binary (e.g. the reference solution's).
+    const ChannelData& runWith(const std::string& probe, const std::vector<std::string>& args);
+
+    /// The probe built from the reference solution (solutions/), built on first use; "" when
+    /// this tree has no solutions (a student release).
+    std::string referenceProbe() const { return referenceProbe_ ? referenceProbe_() : ""; }
+
+    /// The array `name` of the last run, with exactly `count` entries (0: any count). Throws
+    /// ProbeFailure ("garbage") when it is missing or the wrong length; NaN and Inf are allowed
+    /// through, for the test to judge.
+    const std::vector<double>& values(const std::string& name, std::size_t count = 0) const;
+
+    /// What the student's code printed over all runs of this test (truncated).
+    const std::string& studentOutput() const { return output_; }
+    double seconds() const { return seconds_; }
+
+private:
+    const LabSpec& lab_;
+    const TestSpec& test_;
+    std::string probe_;
+    std::uint64_t seed_;
+    double alpha_;
+    std::function<std::string()> referenceProbe_;
+    ChildResult last_;
+    std::string output_;
+    double seconds_ = 0.0;
+};
+
+/// What a test body decides. A test passes when every check passes; no partial credit.
+struct Verdicts {
+    bool passed = true;
+    /// Record one check: its line goes to the details, prefixed with PASS or FAIL.
+    void check(bool pass, const std::string& line, std::vector<std::string>& details) {
+        passed = passed && pass;
+        details.push_back(std::string(pass ? "ok    " : "FAIL  ") + line);
+    }
+};
+
+using TestBody = std::function<void(TestContext&, TestResult&)>;
+
+/// How many p-value comparisons a test makes with its parameters (each at TestContext::alpha()):
+/// the grader sums them over the run for the Šidák correction.
+using CheckCount = std::function<int(const TestSpec&)>;
+CheckCount fixedChecks(int k);
+CheckCount checksPerEntry(const char* arrayParam); ///< one per entry of params[arrayParam]
+
+struct TestDefinition {
+    std::string id;
+    CheckCount statisticalChecks;
+    TestBody body; ///< fills summary, details, diagnosis and status (Passed/Failed)
+};
+
+/// The tests implemented for `lab` ("01_integrate", ...). Empty for an unknown lab.
+const std::vector<TestDefinition>& labTests(const std::string& lab);
+
+/// A seed for one test from the run's seed and the test's id.
+std::uint64_t testSeed(std::uint64_t runSeed, const std::string& lab, const std::string& testId);
+
+/// Format a number for a report line: 4 significant digits, or scientific when far from 1.
+std::string num(double v);
+
+} // namespace mc::grade

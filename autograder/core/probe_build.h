@@ -1,0 +1,33 @@
+// Building a lab's probe: the student's edited files, compiled against the suite's own headers
+// and linked with the lab's probe main (autograder/labs/<lab>/probe.cpp), `mc` and the channel.
+//
+// The probe is the only program that runs student code; the grader runs it as a child process.
+#pragma once
+
+#include "lab_spec.h"
+
+#include <string>
+
+namespace mc::grade {
+
+struct ProbeBuild {
+    bool ok = false;
+    std::string binary;  ///< the probe's path when ok
+    std::string log;     ///< the compiler's output (its first errors when !ok)
+    std::string missing; ///< a student file that was not found, if that is why it failed
+    double seconds = 0.0;
+};
+
+/// Where a submission keeps `file` of `lab`: DIR/<lab>/<file> (laid out like labs/), else
+/// DIR/<file> (a flat upload). Empty when neither exists.
+std::string findStudentFile(const std::string& submissionDir, const std::string& lab, const std::string& file);
+
+/// Compile the probe of `spec` from the student files found in `submissionDir` into `workDir`.
+/// The suite's headers always win: each student file is copied alone into workDir first, so an
+/// edited header beside it cannot change the contract.
+ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir, const std::string& workDir);
+
+/// The root of the mclab source tree the grader was built from (or $MCLAB_ROOT).
+std::string suiteRoot();
+
+} // namespace mc::grade

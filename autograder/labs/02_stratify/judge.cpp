@@ -1,0 +1,268 @@
+// Lab 2's tests: jittered stratified integration, and the 2D jittered point set.
+//
+// The exact mean and variance of the jittered estimator are computed here by quadrature, stratum
+// by stratum, so the tests hold for any correct way of drawing the jitter.
+
+#include "labs/judges.h"
+
+#include "core/estimator_checks.h"
+#include "core/quadrature.h"
+
+#include "mc/integrand.h"
+
+#include <cmath>
+#include <map>
+
+namespace mc::grade {
+
+namespace {
+
+const double kI = kLectureIntegral;
+
+double f(double x) { return lectureIntegrand(x); }
+
+// Var of the jittered estimate with n strata: (1/n²) Σᵢ Var f((i+U)/n).
+double jitteredVariance(int n) {
+    double total = 0.0;
+    for (int i = 0; i < n; ++i) {
+        double a = double(i) / n, b = double(i + 1) / n;
+        double m1 = n * integrate1D(f, a, b, 4);
+        double m2 = n * integrate1D([](double x) { return f(x) * f(x); }, a, b, 4);
+        total += m2 - m1 * m1;
+    }
+    return total / (double(n) * n);
+}
+
+// Var of (1/n) Σ f((i+U)/n) with ONE U shared by all strata (a randomly shifted grid).
+double sharedJitterVariance(int n) {
+    auto g = [n](double u) {
+        double s = 0.0;
+        for (int i = 0; i < n; ++i) s += f((i + u) / n);
+        return s / n;
+    };
+    double m1 = integrate1D(g, 0.0, 1.0, 16);
+    double m2 = integrate1D([&](double u) { return g(u) * g(u); }, 0.0, 1.0, 16);
+    return m2 - m1 * m1;
+}
+
+std::vector<std::string> args(const char* command, std::map<std::string, long long> kv) {
+    std::vector<std::string> a{command};
+    for (const auto& [k, v] : kv) a.push_back(k + "=" + std::to_string(v));
+    return a;
+}
+
+struct MeanMistake {
+    const char* description;
+    std::function<double(int n)> mean;
+};
+
+const std::vector<MeanMistake>& meanMistakes() {
+    static const std::vector<MeanMistake> mistakes = {
+        {"divides the sum by n - 1 instead of n", [](int n) { return kI * n / (n - 1.0); }},
+        {"divides the sum by n + 1 instead of n", [](int n) { return kI * n / (n + 1.0); }},
+        {"strata offset by half a cell: x = (i + 0.5 + u) / n runs past 1",
+         [](int n) { return integrate1D(f, 0.5 / n, 1.0 + 0.5 / n, 64); }},
+        {"a stratum skipped: the loop misses the last stratum (i < n - 1) but divides by n",
+         [](int n) { return integrate1D(f, 0.0, 1.0 - 1.0 / n, 64); }},
+        {"a stratum skipped: the loop starts at i = 1 but divides by n",
+         [](int n) { return integrate1D(f, 1.0 / n, 1.0, 64); }},
+    };
+    return mistakes;
+}
+
+void unbiased(TestContext& ctx, TestResult& r) {
+    const std::vector<int> ns = ctx.spec().params.at("n").get<std::vector<int>>();
+    const std::vector<int> reps = ctx.spec().params.at("reps").get<std::vector<int>>();
+    Verdicts v;
+    std::vector<Summary> observed;
+    for (std::size_t k = 0; k < ns.size(); ++k) {
+        ctx.run(args("stratified", {{"n", ns[k]}, {"reps", reps[k]}, {"seed", (long long)(ctx.seed() % (1ULL << 62)) + long(k)}}));
+        const std::vector<double>& e = ctx.values("estimates", std::size_t(reps[k]));
+        requireFinite(e, "integrateStratified(" + std::to_string(ns[k]) + ") estimates");
+        Summary s = summarize(e);
+        // A deterministic rule has zero spread; judge its error against the jittered spread.
+        Verdict t = judge(tTest(s, kI, Tail::TwoSided, jitteredVariance(ns[k]) * 1e-6), ctx.alpha());
+        v.check(t.pass, "n = " + std::to_string(ns[k]) + ", " + std::to_string(reps[k]) + " runs: " +
+                            describeMean(s, kI) + ", " + t.text, r.details);
+        observed.push_back(s);
+    }
+    r.status = v.passed ? Status::Passed : Status::Failed;
+    r.summary = v.passed ? "the mean of many jittered estimates is I = 1.77610 at every n"
+                         : "the jittered estimate is biased";
+    if (v.passed) return;
+    for (const MeanMistake& m : meanMistakes()) {
+        bool fits = true;
+        for (std::size_t k = 0; k < ns.size() && fits; ++k) {
+            double predicted = m.mean(ns[k]);
+            double tol = 6.0 * std::max(observed[k].standardError, 1e-9);
+            fits = std::isfinite(predicted) && std::fabs(observed[k].mean - predicted) < tol;
+        }
+        if (fits) {
+            r.diagnosis = m.description;
+            return;
+        }
+    }
+}
+
+void jittered(TestContext& ctx, TestResult& r) {
+    const std::vector<int> ns = ctx.spec().params.at("n").get<std::vector<int>>();
+    const int reps = ctx.param("reps");
+    Verdicts v;
+    for (std::size_t k = 0; k < ns.size(); ++k) {
+        const int n = ns[k];
+        ctx.run(args("stratified", {{"n", n}, {"reps", reps}, {"seed", (long long)(ctx.seed() % (1ULL << 62)) + long(k)}}));
+        const std::vector<double>& e = ctx.values("estimates", std::size_t(reps));
+        requireFinite(e, "estimates");
+        Summary s = summarize(e);
+        const double expected = jitteredVariance(n);
+        if (s.variance == 0.0) {
+            v.check(false, "n = " + std::to_string(n) + ": all " + std::to_string(reps) +
+                               " estimates are equal: no jitter", r.details);
+            r.diagnosis = "the midpoint rule x = (i + 0.5) / n (or another fixed grid) in place of a random jitter";
+            continue;
+        }
+        Verdict t = judge(varianceLargeSampleTest(s, expected), ctx.alpha());
+        v.check(t.pass, "n = " + std::to_string(n) + ": variance " + num(s.variance) + " vs jittered " +
+                            num(expected) + " (ratio " + num(s.variance / expected) + "), " + t.text,
+                r.details);
+        if (!t.pass && r.diagnosis.empty()) {
+            double shared = sharedJitterVariance(n);
+            if (std::fabs(s.variance / shared - 1.0) < 0.25)
+                r.diagnosis = "one random number reused for every stratum: x = (i + u) / n with the same u "
+                              "(variance " + num(shared) + " predicted)";
+        }
+    }
+    r.status = v.passed ? Status::Passed : Status::Failed;
+    r.summary = v.passed ? "the spread of the estimates is that of one independent jitter per stratum"
+                         : "the spread of the estimates is not that of jittered sampling";
+}
+
+void convergence(TestContext& ctx, TestResult& r) {
+    const std::vector<int> ns = ctx.spec().params.at("n").get<std::vector<int>>();
+    const int reps = ctx.param("reps");
+    const double maxSlope = ctx.paramNumber("max_slope"), factor = ctx.paramNumber("rmse_factor");
+    const int nCheck = ctx.param("rmse_at_n");
+    std::vector<std::vector<double>> estimates;
+    for (std::size_t k = 0; k < ns.size(); ++k) {
+        ctx.run(args("stratified", {{"n", ns[k]}, {"reps", reps}, {"seed", (long long)(ctx.seed() % (1ULL << 62)) + long(k)}}));
+        estimates.push_back(ctx.values("estimates", std::size_t(reps)));
+        requireFinite(estimates.back(), "estimates");
+    }
+    RmseSlope slope = fitRmseSlope(ns, estimates, kI);
+    Verdicts v;
+    v.check(slope.fit.valid && slope.fit.slope <= maxSlope,
+            "log-log slope of RMSE against n: " + num(slope.fit.slope) + " ± " + num(slope.fit.slopeSE) +
+                " (needs <= " + num(maxSlope) + "; jittered sampling gives -1.5)",
+            r.details);
+    const double theory = std::sqrt(kLectureDerivativeEnergy / 12.0) * std::pow(double(nCheck), -1.5);
+    for (std::size_t k = 0; k < ns.size(); ++k) {
+        if (ns[k] != nCheck) continue;
+        double ratio = slope.rmse[k] / theory;
+        v.check(ratio <= factor && ratio >= 1.0 / factor,
+                "RMSE at n = " + std::to_string(nCheck) + ": " + num(slope.rmse[k]) + " vs 1.1612 n^-1.5 = " +
+                    num(theory) + " (ratio " + num(ratio) + ", needs within " + num(factor) + "x)",
+                r.details);
+    }
+    r.status = v.passed ? Status::Passed : Status::Failed;
+    r.summary = "RMSE falls as n^" + num(slope.fit.slope) + " (jittered: n^-1.5)";
+    if (!v.passed && std::fabs(slope.fit.slope + 1.0) < 0.15)
+        r.diagnosis = "error falling as 1/n: one random offset shared by all strata, or a shifted grid";
+    else if (!v.passed && std::fabs(slope.fit.slope + 0.5) < 0.15)
+        r.diagnosis = "error falling as n^-1/2: plain Monte Carlo, the strata are not used";
+}
+
+// Which cell each point lies in, for an nx × ny grid; counts per cell.
+std::vector<int> cellCounts(const std::vector<double>& pts, std::size_t count, int nx, int ny) {
+    std::vector<int> counts(std::size_t(nx) * std::size_t(ny), 0);
+    for (std::size_t i = 0; i < count; ++i) {
+        double x = pts[2 * i], y = pts[2 * i + 1];
+        int cx = int(std::floor(x * nx)), cy = int(std::floor(y * ny));
+        if (cx >= 0 && cx < nx && cy >= 0 && cy < ny) ++counts[std::size_t(cy) * nx + cx];
+    }
+    return counts;
+}
+
+void cells(TestContext& ctx, TestResult& r) {
+    const std::vector<std::vector<int>> grids = ctx.spec().params.at("grids").get<std::vector<std::vector<int>>>();
+    Verdicts v;
+    for (const std::vector<int>& g : grids) {
+        const int nx = g.at(0), ny = g.at(1);
+        const std::string name = std::to_string(nx) + " x " + std::to_string(ny);
+        ctx.run(args("jittered2d", {{"nx", nx}, {"ny", ny}, {"reps", 1}, {"seed", (long long)(ctx.seed() % (1ULL << 62))}}));
+        const std::size_t size = std::size_t(ctx.values("sizes", 1)[0]);
+        const std::vector<double>& pts = ctx.values("points");
+        requireFinite(pts, "points");
+        const std::size_t expected = std::size_t(nx) * std::size_t(ny);
+        if (size != expected) {
+            v.check(false, name + ": " + std::to_string(size) + " points, expected nx*ny = " + std::to_string(expected), r.details);
+            continue;
+        }
+        std::size_t outside = 0;
+        for (double c : pts) outside += !(c >= 0.0 && c < 1.0);
+        std::vector<int> counts = cellCounts(pts, size, nx, ny);
+        int empty = 0, crowded = 0;
+        for (int c : counts) empty += c == 0, crowded += c > 1;
+        bool ok = outside == 0 && empty == 0;
+        v.check(ok, name + ": " + std::to_string(size) + " points, " + std::to_string(outside) +
+                        " coordinates outside [0,1), " + std::to_string(empty) + " empty cells, " +
+                        std::to_string(crowded) + " cells with more than one point", r.details);
+        if (!ok && nx != ny && r.diagnosis.empty()) {
+            std::vector<int> swapped = cellCounts(pts, size, ny, nx);
+            bool fitsSwapped = std::all_of(swapped.begin(), swapped.end(), [](int c) { return c == 1; });
+            if (fitsSwapped)
+                r.diagnosis = "rows and columns swapped: the points fill an ny x nx grid (x divided by ny, y by nx)";
+        }
+    }
+    r.status = v.passed ? Status::Passed : Status::Failed;
+    r.summary = v.passed ? "exactly one point in every cell, for every grid" : "not one point per cell";
+}
+
+void withinCells(TestContext& ctx, TestResult& r) {
+    const int nx = ctx.param("nx"), ny = ctx.param("ny"), reps = ctx.param("reps"), bins = ctx.param("bins");
+    ctx.run(args("jittered2d", {{"nx", nx}, {"ny", ny}, {"reps", reps}, {"seed", (long long)(ctx.seed() % (1ULL << 62))}}));
+    const std::vector<double>& sizes = ctx.values("sizes", std::size_t(reps));
+    const std::vector<double>& pts = ctx.values("points");
+    requireFinite(pts, "points");
+    const std::size_t perSet = std::size_t(nx) * std::size_t(ny);
+    for (double s : sizes)
+        if (std::size_t(s) != perSet)
+            throw ProbeFailure(Status::Failed, "a set had " + num(s) + " points, expected nx*ny = " + std::to_string(perSet));
+    // Histogram of the position within its cell, (x·nx mod 1, y·ny mod 1), over all points.
+    std::vector<double> observed(std::size_t(bins) * std::size_t(bins), 0.0);
+    const std::size_t points = pts.size() / 2;
+    for (std::size_t i = 0; i < points; ++i) {
+        double fx = pts[2 * i] * nx - std::floor(pts[2 * i] * nx);
+        double fy = pts[2 * i + 1] * ny - std::floor(pts[2 * i + 1] * ny);
+        int bx = std::min(bins - 1, int(fx * bins)), by = std::min(bins - 1, int(fy * bins));
+        observed[std::size_t(by) * bins + bx] += 1.0;
+    }
+    std::vector<double> expected(observed.size(), double(points) / observed.size());
+    ChiSquareResult chi = chiSquareGoodnessOfFit(observed, expected);
+    Verdict t = judge(chi, ctx.alpha());
+    Verdicts v;
+    v.check(t.pass, "positions within their cells, " + std::to_string(points) + " points in " +
+                        std::to_string(bins) + " x " + std::to_string(bins) + " bins: " + t.text, r.details);
+    r.status = v.passed ? Status::Passed : Status::Failed;
+    r.summary = v.passed ? "points are uniform within their cells" : "points are not uniform within their cells";
+    if (!v.passed) {
+        double diagonal = 0.0;
+        for (int b = 0; b < bins; ++b) diagonal += observed[std::size_t(b) * bins + b];
+        double maxBin = *std::max_element(observed.begin(), observed.end());
+        if (maxBin > 0.9 * points) r.diagnosis = "every point at the same place in its cell (the cell centre?): no jitter";
+        else if (diagonal > 0.9 * points) r.diagnosis = "the same random number used for x and y: points on the cell's diagonal";
+    }
+}
+
+} // namespace
+
+std::vector<TestDefinition> lab02Tests() {
+    return {
+        {"stratified_unbiased", checksPerEntry("n"), unbiased},
+        {"stratified_jittered", checksPerEntry("n"), jittered},
+        {"stratified_convergence", fixedChecks(0), convergence},
+        {"jittered2d_cells", fixedChecks(0), cells},
+        {"jittered2d_uniform", fixedChecks(1), withinCells},
+    };
+}
+
+} // namespace mc::grade

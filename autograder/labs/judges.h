@@ -1,0 +1,13 @@
+// The tests of each lab, registered by lab name in core/lab_test.cpp's labTests().
+#pragma once
+
+#include "core/lab_test.h"
+
+#include <vector>
+
+namespace mc::grade {
+
+std::vector<TestDefinition> lab01Tests();
+std::vector<TestDefinition> lab02Tests();
+
+} // namespace mc::grade

@@ -1,0 +1,87 @@
+// Runs an untrusted program (a probe linked with student code) in a child process.
+//
+// The child only hands data back over the channel (channel.h); the parent judges. Whatever the
+// child does (segfault, endless loop, 50 GB allocation, megabytes of printing, exit(0), throw),
+// runChild returns a ChildResult with one Outcome and a one-sentence explanation, within the
+// wall-time limit plus about a second, and leaves no child, zombie or process of the child's
+// process group behind. Linux only.
+//
+// Thread safety: runChild may be called from several threads at once. The caller's process must
+// not set SIGCHLD to SIG_IGN nor reap children with waitpid(-1, ...), which would take the exit
+// status away from runChild.
+#pragma once
+
+#include "channel.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace mc::grade {
+
+struct ChildLimits {
+    /// Wall-clock limit in seconds, from fork to exit; finite and > 0. The child's whole process
+    /// group is killed with SIGKILL when it passes. RLIMIT_CPU is set as a backstop to
+    /// wallSeconds × (number of cores) + 1 s, so it never fires before the wall limit.
+    double wallSeconds = 10;
+    /// Address-space limit (RLIMIT_AS) in bytes; 0 means none. Not applied in an AddressSanitizer
+    /// build (see memoryLimitEnforced()).
+    std::size_t memoryBytes = std::size_t{1} << 30;
+    /// Bytes of stdout+stderr kept for the report: the first half and the last half of the
+    /// output. The rest is read and counted, never stored.
+    std::size_t keepOutputBytes = 16 * 1024;
+    /// Bytes the child may send on the data channel; past that it is killed (OutputTooLarge).
+    std::size_t maxDataBytes = std::size_t{512} << 20;
+};
+
+struct ChildResult {
+    enum class Outcome {
+        Completed,      ///< exit status 0 and a complete channel without an error record
+        NotImplemented, ///< the probe reported mc::NotImplemented (data.error->message names it)
+        Threw,          ///< the probe reported an exception other than bad_alloc
+        ExitedWithoutResult, ///< exit status 0 but the channel is incomplete or malformed
+        NonZeroExit,         ///< exited with a status other than 0 and reported no error
+        Crashed,             ///< ended by a signal (see signal, signalName)
+        TimedOut,            ///< killed at the wall-time limit (or by the RLIMIT_CPU backstop)
+        OutOfMemory,         ///< the probe reported a std::bad_alloc
+        OutputTooLarge,      ///< sent more than maxDataBytes on the data channel, killed
+        StartFailed,         ///< fork, pipe or exec failed (see startError)
+    };
+
+    Outcome outcome = Outcome::StartFailed;
+    int exitCode = -1;      ///< the exit status if the child exited, else -1
+    int signal = 0;         ///< the signal that ended the child, else 0 (SIGKILL if timed out)
+    std::string signalName; ///< e.g. "SIGSEGV (segmentation fault)"; empty if no signal
+    double seconds = 0;     ///< wall time from fork until the child ended (or was killed)
+    std::string output;     ///< kept stdout+stderr, interleaved as written (see keepOutputBytes)
+    std::size_t outputBytes = 0;  ///< all bytes the child wrote to stdout+stderr
+    bool outputTruncated = false; ///< outputBytes > keepOutputBytes: a middle part is omitted
+    ChannelData data;             ///< what the child handed over, parsed even if incomplete
+    std::string startError;       ///< for StartFailed: which step failed and why
+    ChildLimits limits;           ///< the limits it ran under, for the explanation
+
+    /// One sentence for the report, e.g. "crashed with SIGSEGV (segmentation fault) after
+    /// 0.02 s: an invalid memory access, such as an array index out of range or a null pointer".
+    std::string explanation() const;
+};
+
+/// A short lower-case name for an outcome: "completed", "timed out", ...
+const char* toString(ChildResult::Outcome outcome);
+
+/// "SIGSEGV (segmentation fault)"; "signal 42" for one without a name.
+std::string describeSignal(int signal);
+
+/// False in an AddressSanitizer build, where RLIMIT_AS is not applied: ASan reserves terabytes
+/// of address space for its shadow memory and cannot start under a limit of a few GiB.
+bool memoryLimitEnforced();
+
+/// Runs argv[0] (a path; PATH is not searched, no shell is involved) with arguments argv[1..].
+/// The child gets: its own process group, the limits above, RLIMIT_CORE = 0, stdin holding
+/// exactly stdinText (then EOF; empty text = /dev/null), stdout and stderr into one pipe, the data
+/// channel on fd 3, and no other open descriptor. It inherits the environment and the working
+/// directory. Throws std::invalid_argument for an empty argv
+/// or a wallSeconds that is not finite and > 0; every other failure is a ChildResult.
+ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& limits,
+                     const std::string& stdinText = "");
+
+} // namespace mc::grade

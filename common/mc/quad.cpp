@@ -1,0 +1,59 @@
+#include "mc/quad.h"
+
+namespace mc {
+
+namespace {
+
+/// Per-axis bound on |edge1 × edge2| that also covers the rounding of the computed cross
+/// product: |n_x| ≤ |e1_y e2_z| + |e1_z e2_y|, and so on.
+Vec3 crossMagnitudeBound(const Vec3& a, const Vec3& b) {
+    return {std::fabs(a.y * b.z) + std::fabs(a.z * b.y),
+            std::fabs(a.z * b.x) + std::fabs(a.x * b.z),
+            std::fabs(a.x * b.y) + std::fabs(a.y * b.x)};
+}
+
+} // namespace
+
+bool Quad::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
+    if (!isTraceable(Ray{ray.o, ray.d, tMax})) return false;
+
+    Vec3 n = glm::cross(edge1, edge2); // not normalised: the test is scale-free
+    Vec3 nBound = crossMagnitudeBound(edge1, edge2);
+
+    // A ray parallel to the plane within rounding has no meaningful hit, and an uncertain sign
+    // of d·n could turn a ray leaving the surface into one that re-enters it.
+    double denom = glm::dot(ray.d, n);
+    double denomError = gamma(6) * glm::dot(absVec(ray.d), nBound);
+    if (!(std::fabs(denom) > denomError)) return false;
+
+    // Conservative t > 0, as for triangles: a t within its error of 0 is the surface the ray
+    // leaves. The bound covers the rounding of corner − o, of n and of the dot product.
+    Vec3 toCorner = corner - ray.o;
+    double num = glm::dot(toCorner, n);
+    double numError = gamma(7) * glm::dot(absVec(toCorner), nBound);
+    double t = num / denom;
+    if (!(t > numError / std::fabs(denom) && t < tMax)) return false;
+
+    // Edge coordinates from the dual basis: w = s·edge1 + t·edge2 ⇒ s = w·(edge2 × n)/|n|², ...
+    Vec3 w = t * ray.d - toCorner; // hit point relative to the corner
+    double invN2 = 1.0 / glm::dot(n, n);
+    double s = glm::dot(w, glm::cross(edge2, n)) * invN2;
+    double u = glm::dot(w, glm::cross(n, edge1)) * invN2;
+    if (!(s >= 0.0 && s <= 1.0 && u >= 0.0 && u <= 1.0)) return false;
+
+    hit.t = t;
+    hit.uv = Vec2(s, u);
+    return true;
+}
+
+SurfacePoint Quad::surfaceAt(const Ray& /*ray*/, const ShapeHit& hit) const {
+    Vec3 a = hit.uv.x * edge1, b = hit.uv.y * edge2;
+    SurfacePoint sp;
+    sp.p = corner + a + b; // from the surface parameters, not o + t·d: a smaller error
+    // Two products and two sums, each rounding once.
+    sp.pError = gamma(4) * (absVec(corner) + absVec(a) + absVec(b));
+    sp.n = normal();
+    return sp;
+}
+
+} // namespace mc

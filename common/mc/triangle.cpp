@@ -1,0 +1,99 @@
+#include "mc/triangle.h"
+
+namespace mc {
+
+namespace {
+
+/// a·b − c·d with Kahan's FMA trick: relative error ≤ 2 ulp, so its sign is always exact
+/// (Jeannerod, Louvet, Muller 2013). An exact sign keeps the edge functions watertight.
+double differenceOfProducts(double a, double b, double c, double d) {
+    double cd = c * d;
+    double err = std::fma(-c, d, cd); // exact: cd - c·d
+    double dop = std::fma(a, b, -cd);
+    return dop + err;
+}
+
+Vec3 permute(const Vec3& v, int x, int y, int z) {
+    return {v[x], v[y], v[z]};
+}
+
+} // namespace
+
+// Woop, Benthin, Wald 2013, as in pbrt-v4's Triangle::Intersect: move the ray to the origin,
+// permute and shear so it runs along +z, then test the 2D edge functions at (0, 0). Every
+// vertex is transformed by the same arithmetic whichever triangle it belongs to, and the edge
+// functions have exact signs, so a ray through a shared edge or vertex cannot slip between.
+bool Triangle::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
+    if (!isTraceable(Ray{ray.o, ray.d, tMax})) return false;
+    Vec3 areaVector = glm::cross(p1 - p0, p2 - p0);
+    if (glm::dot(areaVector, areaVector) == 0.0) return false; // degenerate
+
+    Vec3 a = p0 - ray.o, b = p1 - ray.o, c = p2 - ray.o;
+    Vec3 dAbs = absVec(ray.d);
+    int kz = (dAbs.x > dAbs.y) ? (dAbs.x > dAbs.z ? 0 : 2) : (dAbs.y > dAbs.z ? 1 : 2);
+    int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+    Vec3 d = permute(ray.d, kx, ky, kz);
+    a = permute(a, kx, ky, kz);
+    b = permute(b, kx, ky, kz);
+    c = permute(c, kx, ky, kz);
+
+    double sx = -d.x / d.z, sy = -d.y / d.z, sz = 1.0 / d.z;
+    a.x += sx * a.z;
+    a.y += sy * a.z;
+    b.x += sx * b.z;
+    b.y += sy * b.z;
+    c.x += sx * c.z;
+    c.y += sy * c.z;
+
+    // e0 is opposite p0 (edge p1 p2) and so on: the unnormalised barycentrics.
+    double e0 = differenceOfProducts(b.x, c.y, b.y, c.x);
+    double e1 = differenceOfProducts(c.x, a.y, c.y, a.x);
+    double e2 = differenceOfProducts(a.x, b.y, a.y, b.x);
+    if ((e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0)) return false;
+    double det = e0 + e1 + e2;
+    if (det == 0.0) return false; // ray in the triangle's plane
+
+    double maxZRaw = maxComponent(absVec(Vec3(a.z, b.z, c.z))); // before scaling to t units
+    a.z *= sz;
+    b.z *= sz;
+    c.z *= sz;
+    double tScaled = e0 * a.z + e1 * b.z + e2 * c.z;
+    double invDet = 1.0 / det;
+    double t = tScaled * invDet;
+    if (!(t < tMax)) return false;
+
+    // Conservative t > 0 (pbrt-v4, "Ensure that computed triangle t is conservatively greater
+    // than zero"): a hit within t's error bound of the origin is the surface the ray left.
+    // Unlike pbrt-v4, the sheared x, y bounds use the actual shear |sx|, |sy| and the unscaled z
+    // (world units, like x and y): still a bound, independent of |d|, and not so loose that it
+    // rejects grazing rays (pbrt-v4's bound fails rays within ~1e-13 of the plane).
+    double maxZ = maxComponent(absVec(Vec3(a.z, b.z, c.z)));
+    double maxX = maxComponent(absVec(Vec3(a.x, b.x, c.x)));
+    double maxY = maxComponent(absVec(Vec3(a.y, b.y, c.y)));
+    double deltaZ = gamma(3) * maxZ;
+    // x = X + sx·Z rounds in X (translation), sx, the product and the sum; |X| ≤ |x| + |sx·Z|.
+    double deltaX = gamma(5) * (maxX + 2.0 * std::fabs(sx) * maxZRaw);
+    double deltaY = gamma(5) * (maxY + 2.0 * std::fabs(sy) * maxZRaw);
+    double deltaE = 2.0 * (gamma(2) * maxX * maxY + deltaY * maxX + deltaX * maxY);
+    double maxE = maxComponent(absVec(Vec3(e0, e1, e2)));
+    double deltaT =
+        3.0 * (gamma(3) * maxE * maxZ + deltaE * maxZ + deltaZ * maxE) * std::fabs(invDet);
+    if (!(t > deltaT)) return false;
+
+    hit.t = t;
+    hit.uv = Vec2(e1 * invDet, e2 * invDet);
+    return true;
+}
+
+SurfacePoint Triangle::surfaceAt(const Ray& /*ray*/, const ShapeHit& hit) const {
+    double b1 = hit.uv.x, b2 = hit.uv.y, b0 = 1.0 - b1 - b2;
+    SurfacePoint sp;
+    sp.p = b0 * p0 + b1 * p1 + b2 * p2;
+    // The products and sums round (gamma(3)); b0 + b1 + b2 is 1 only within 2 ulp, which moves
+    // the point by up to 2 ulp of |p|: gamma(7) covers both (pbrt-v4).
+    sp.pError = gamma(7) * (absVec(b0 * p0) + absVec(b1 * p1) + absVec(b2 * p2));
+    sp.n = normal();
+    return sp;
+}
+
+} // namespace mc

@@ -1,0 +1,405 @@
+// The BVH against brute force: every query must give exactly what a loop over all primitives
+// gives, on random, degenerate and tiny scenes, for rays from inside and outside the scene.
+#include "mc/bvh.h"
+#include "mc/rng.h"
+#include "mc/scene.h"
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <set>
+
+using namespace mc;
+
+namespace {
+
+Vec3 uniformIn(Rng& rng, const Vec3& lo, const Vec3& hi) {
+    return lo + Vec3(rng.uniform(), rng.uniform(), rng.uniform()) * (hi - lo);
+}
+
+Vec3 randomDirection(Rng& rng) {
+    for (;;) {
+        Vec3 v = uniformIn(rng, Vec3(-1.0), Vec3(1.0));
+        double len2 = glm::dot(v, v);
+        if (len2 > 1e-4 && len2 <= 1.0) return v / std::sqrt(len2);
+    }
+}
+
+enum class Layout { Volume, Plane };
+
+/// n random primitives of all four kinds in [-10, 10]^3 (or on the plane z = 0), sized so that
+/// they overlap a little whatever n is.
+Scene randomScene(std::uint32_t n, std::uint64_t seed, Layout layout = Layout::Volume) {
+    Rng rng(seed);
+    Scene scene;
+    const double size = 20.0 / std::cbrt(double(std::max<std::uint32_t>(n, 1)));
+    const Vec3 lo(-10.0), hi(10.0);
+    auto point = [&] {
+        Vec3 p = uniformIn(rng, lo, hi);
+        if (layout == Layout::Plane) p.z = 0.0;
+        return p;
+    };
+    auto edge = [&] {
+        Vec3 e = randomDirection(rng) * size * (0.1 + rng.uniform());
+        if (layout == Layout::Plane) e.z = 0.0;
+        return e;
+    };
+    for (std::uint32_t i = 0; i < n; ++i) {
+        // Spheres are not flat, so a plane scene gets triangles, quads and discs only.
+        std::uint32_t kind = layout == Layout::Plane ? 1 + rng.uniformInt(3) : rng.uniformInt(4);
+        Vec3 p = point();
+        double r = size * (0.05 + 0.5 * rng.uniform());
+        if (kind == 0) {
+            scene.add(Sphere{p, r}, kNone);
+        } else if (kind == 1) {
+            Vec3 e1 = edge(), e2 = edge();
+            if (glm::length(glm::cross(e1, e2)) < 1e-6 * size * size) e2 = Vec3(-e1.y, e1.x, 0.0);
+            scene.add(Triangle{p, p + e1, p + e2}, kNone);
+        } else if (kind == 2) {
+            Vec3 e1 = edge(), e2 = edge();
+            if (glm::length(glm::cross(e1, e2)) < 1e-6 * size * size) e2 = Vec3(-e1.y, e1.x, 0.0);
+            scene.add(Quad{p, e1, e2}, kNone);
+        } else {
+            Vec3 normal = layout == Layout::Plane ? Vec3(0, 0, rng.uniform() < 0.5 ? 1 : -1)
+                                                  : randomDirection(rng);
+            scene.add(Disc{p, normal, r}, kNone);
+        }
+    }
+    scene.build();
+    return scene;
+}
+
+/// The scene's box, or the unit box for an empty scene.
+Bounds3 sceneBounds(const Scene& scene) {
+    Bounds3 b;
+    for (std::uint32_t i = 0; i < scene.primitives.size(); ++i)
+        b.extend(scene.primitiveBounds(i));
+    return b.isEmpty() ? Bounds3(Vec3(-1.0), Vec3(1.0)) : b;
+}
+
+/// A random ray: from inside the scene's box in a random direction, from outside aimed at a
+/// point inside, axis-parallel (1/d infinite, including -0.0 components), or grazing the plane
+/// z = 0; with an infinite or a random finite tMax.
+Ray randomRay(Rng& rng, const Bounds3& box) {
+    Vec3 c = box.centroid();
+    double radius = 0.5 * glm::length(box.diagonal()) + 1e-3;
+    Ray ray;
+    switch (rng.uniformInt(5)) {
+    case 0:
+    case 1: // from inside
+        ray.o = uniformIn(rng, box.lo, box.hi);
+        ray.d = randomDirection(rng);
+        break;
+    case 2: // from outside, towards the scene
+        ray.o = c + 3.0 * radius * randomDirection(rng);
+        ray.d = glm::normalize(uniformIn(rng, box.lo, box.hi) - ray.o);
+        break;
+    case 3: { // axis-parallel, from inside
+        ray.o = uniformIn(rng, box.lo, box.hi);
+        int axis = int(rng.uniformInt(3));
+        ray.d = Vec3(-0.0, 0.0, -0.0);
+        ray.d[axis] = rng.uniform() < 0.5 ? 1.0 : -1.0;
+        break;
+    }
+    default: // in the plane z = 0 (grazing a plane scene), from inside or outside
+        ray.o = uniformIn(rng, box.lo - Vec3(radius), box.hi + Vec3(radius));
+        ray.o.z = 0.0;
+        ray.d = randomDirection(rng);
+        ray.d.z = 0.0;
+        if (glm::length(ray.d) < 1e-3) ray.d = Vec3(1.0, 0.0, 0.0);
+        break;
+    }
+    ray.tMax = rng.uniform() < 0.5 ? kInfinity : rng.uniform() * 2.0 * radius;
+    return ray;
+}
+
+struct BruteForce {
+    bool found = false;
+    double t = kInfinity;
+    std::uint32_t primitive = 0;
+    int primitivesAtT = 0; ///< how many primitives are hit at exactly t (ties: identical shapes)
+};
+
+BruteForce bruteForce(const Scene& scene, const Ray& ray) {
+    BruteForce best;
+    for (std::uint32_t i = 0; i < scene.primitives.size(); ++i) {
+        ShapeHit h;
+        if (!scene.intersectPrimitive(i, ray, ray.tMax, h)) continue;
+        if (h.t < best.t)
+            best = BruteForce{true, h.t, i, 1};
+        else if (h.t == best.t)
+            ++best.primitivesAtT;
+    }
+    return best;
+}
+
+/// Checks Scene::intersect / occluded, and a BVH forced to build a tree even for a few items,
+/// against brute force for `rays` random rays.
+void checkAgainstBruteForce(const Scene& scene, int rays, std::uint64_t seed) {
+    Bvh tree;
+    std::vector<Bounds3> bounds(scene.primitives.size());
+    for (std::uint32_t i = 0; i < bounds.size(); ++i)
+        bounds[i] = scene.primitiveBounds(i);
+    tree.build(bounds, 0);
+
+    Rng rng(seed);
+    const Bounds3 box = sceneBounds(scene);
+    int mismatches = 0;
+    for (int r = 0; r < rays; ++r) {
+        Ray ray = randomRay(rng, box);
+        BruteForce expected = bruteForce(scene, ray);
+
+        Hit hit;
+        bool found = scene.intersect(ray, hit);
+        bool blocked = scene.occluded(ray);
+
+        ShapeHit scratch;
+        std::uint32_t treeItem = 0;
+        double treeT = tree.closestHit(
+            ray, ray.tMax,
+            [&](std::uint32_t item, double tMax) {
+                return scene.intersectPrimitive(item, ray, tMax, scratch) ? scratch.t : tMax;
+            },
+            treeItem);
+        bool treeBlocked = tree.anyHit(ray, [&](std::uint32_t item) {
+            return scene.intersectPrimitive(item, ray, ray.tMax, scratch);
+        });
+
+        bool ok = found == expected.found && blocked == expected.found &&
+                  treeBlocked == expected.found && (treeT < ray.tMax) == expected.found;
+        if (ok && expected.found) {
+            ShapeHit own;
+            ok = hit.t == expected.t && treeT == expected.t &&
+                 scene.intersectPrimitive(hit.primitive, ray, ray.tMax, own) && own.t == expected.t;
+            // With a tie (identical shapes) any of the tied primitives is right.
+            if (expected.primitivesAtT == 1)
+                ok = ok && hit.primitive == expected.primitive && treeItem == expected.primitive;
+        }
+        if (!ok && ++mismatches <= 3) {
+            INFO("ray o = (" << ray.o.x << ", " << ray.o.y << ", " << ray.o.z << ") d = ("
+                             << ray.d.x << ", " << ray.d.y << ", " << ray.d.z
+                             << ") tMax = " << ray.tMax);
+            INFO("brute force: found " << expected.found << " t " << expected.t << " primitive "
+                                       << expected.primitive << " (" << expected.primitivesAtT
+                                       << " primitives at that t)");
+            INFO("scene: found " << found << " t " << hit.t << " primitive " << hit.primitive
+                                 << " occluded " << blocked);
+            INFO("forced tree: t " << treeT << " item " << treeItem << " blocked " << treeBlocked);
+            CHECK(ok);
+        }
+    }
+    CHECK(mismatches == 0);
+}
+
+/// Structural invariants of a built tree: every item once, boxes nested, leaves small, depth
+/// and node count as recorded.
+void checkStructure(const Bvh& bvh, const std::vector<Bounds3>& bounds) {
+    REQUIRE(bvh.itemCount() == bounds.size());
+    std::vector<int> seen(bounds.size(), 0);
+    for (std::uint32_t item : bvh.items()) {
+        REQUIRE(item < bounds.size());
+        ++seen[item];
+    }
+    CHECK(std::all_of(seen.begin(), seen.end(), [](int s) { return s == 1; }));
+    if (bvh.usesDirectLoop()) return;
+
+    const auto& nodes = bvh.nodes();
+    CHECK(nodes.size() <= 2 * bounds.size() - 1);
+    auto contains = [](const BvhNode& n, const Bounds3& b) {
+        for (int a = 0; a < 3; ++a)
+            if (!(double(n.lo[a]) <= b.lo[a] && b.hi[a] <= double(n.hi[a]))) return false;
+        return true;
+    };
+    // Depth-first walk from the root, checking each node against its parent.
+    struct Entry {
+        std::uint32_t node;
+        int depth;
+    };
+    std::vector<Entry> stack{{0, 1}};
+    std::uint32_t visited = 0, leafItems = 0;
+    int maxDepth = 0;
+    while (!stack.empty()) {
+        Entry e = stack.back();
+        stack.pop_back();
+        REQUIRE(e.node < nodes.size());
+        ++visited;
+        maxDepth = std::max(maxDepth, e.depth);
+        const BvhNode& n = nodes[e.node];
+        if (n.count > 0) {
+            CHECK(n.count <= Bvh::kMaxLeafItems);
+            REQUIRE(n.offset + n.count <= bvh.items().size());
+            for (std::uint32_t i = n.offset; i < n.offset + n.count; ++i)
+                CHECK(contains(n, bounds[bvh.items()[i]]));
+            leafItems += n.count;
+        } else {
+            REQUIRE(n.offset > e.node + 1);
+            for (std::uint32_t child : {e.node + 1, n.offset}) {
+                REQUIRE(child < nodes.size());
+                const BvhNode& c = nodes[child];
+                CHECK(contains(
+                    n, Bounds3(Vec3(c.lo[0], c.lo[1], c.lo[2]), Vec3(c.hi[0], c.hi[1], c.hi[2]))));
+                stack.push_back({child, e.depth + 1});
+            }
+        }
+    }
+    CHECK(visited == nodes.size());
+    CHECK(leafItems == bounds.size());
+    CHECK(maxDepth == bvh.depth());
+    CHECK(bvh.depth() <= Bvh::kMaxDepth);
+}
+
+std::vector<Bounds3> sceneBoxes(const Scene& scene) {
+    std::vector<Bounds3> bounds(scene.primitives.size());
+    for (std::uint32_t i = 0; i < bounds.size(); ++i)
+        bounds[i] = scene.primitiveBounds(i);
+    return bounds;
+}
+
+} // namespace
+
+TEST_CASE("BVH closest hit and any-hit equal brute force on random scenes", "[bvh]") {
+    for (std::uint32_t n : {1u, 2u, 3u, 10u, 1000u, 20000u}) {
+        DYNAMIC_SECTION(n << " primitives") {
+            Scene scene = randomScene(n, 1000 + n);
+            CHECK(scene.bvh().usesDirectLoop() == (n <= Bvh::kDirectLoopMaxItems));
+            checkStructure(scene.bvh(), sceneBoxes(scene));
+            checkAgainstBruteForce(scene, n >= 20000 ? 2000 : 4000, 7 + n);
+        }
+    }
+}
+
+TEST_CASE("BVH equals brute force on a scene lying in one plane", "[bvh]") {
+    Scene scene = randomScene(3000, 42, Layout::Plane);
+    checkStructure(scene.bvh(), sceneBoxes(scene));
+    checkAgainstBruteForce(scene, 4000, 43);
+}
+
+TEST_CASE("BVH equals brute force on many identical primitives", "[bvh]") {
+    Scene scene;
+    for (int i = 0; i < 500; ++i)
+        scene.add(Triangle{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, kNone);
+    for (int i = 0; i < 500; ++i)
+        scene.add(Sphere{Vec3(0.5, 0.5, 2.0), 0.5}, kNone);
+    for (int i = 0; i < 200; ++i)
+        scene.add(Disc{Vec3(2, 2, 0), Vec3(0, 0, 1), 0.25}, kNone);
+    scene.build();
+    checkStructure(scene.bvh(), sceneBoxes(scene));
+    // Identical centroids cannot be split by the SAH; median splits keep the tree shallow.
+    CHECK(scene.bvh().depth() <= 16);
+    checkAgainstBruteForce(scene, 4000, 44);
+}
+
+TEST_CASE("BVH of an empty scene: no hit, nothing blocks", "[bvh]") {
+    Scene scene;
+    scene.build();
+    CHECK(scene.bvh().itemCount() == 0);
+    CHECK(scene.bvh().nodeCount() == 0);
+    Hit hit;
+    Ray ray{Vec3(0.0), Vec3(0, 0, 1), kInfinity};
+    CHECK_FALSE(scene.intersect(ray, hit));
+    CHECK_FALSE(scene.occluded(ray));
+
+    Bvh forced;
+    forced.build({}, 0);
+    CHECK(forced.nodeCount() == 0);
+    std::uint32_t item = 99;
+    int calls = 0;
+    double t = forced.closestHit(
+        ray, 5.0, [&](std::uint32_t, double tMax) { return ++calls, tMax; }, item);
+    CHECK(t == 5.0);
+    CHECK(item == 99);
+    CHECK(calls == 0);
+    CHECK_FALSE(forced.anyHit(ray, [&](std::uint32_t) { return ++calls, true; }));
+    checkAgainstBruteForce(scene, 100, 45);
+}
+
+TEST_CASE("BVH never culls an item whose box the ray enters, for degenerate boxes", "[bvh]") {
+    // Zero-size boxes (points), flat boxes and identical boxes, at scales 1e-6 and 1e6. The
+    // callback sees the items the traversal visits; every item whose own box passes the exact
+    // slab test (Bounds3::hit) must be among them.
+    for (double scale : {1e-6, 1.0, 1e6}) {
+        Rng rng(std::uint64_t(scale * 1e6) + 3);
+        std::vector<Bounds3> bounds;
+        for (int i = 0; i < 300; ++i) {
+            Vec3 p = scale * uniformIn(rng, Vec3(-1.0), Vec3(1.0));
+            bounds.emplace_back(p, p); // a point
+            Vec3 q = scale * uniformIn(rng, Vec3(-1.0), Vec3(1.0));
+            bounds.emplace_back(Vec3(q.x, q.y, 0.0),
+                                Vec3(q.x + 0.1 * scale, q.y + 0.1 * scale, 0.0));
+            bounds.emplace_back(Vec3(-0.01 * scale), Vec3(0.01 * scale)); // identical
+        }
+        Bvh bvh;
+        bvh.build(bounds);
+        checkStructure(bvh, bounds);
+        Bounds3 box(Vec3(-scale), Vec3(scale));
+        for (int r = 0; r < 2000; ++r) {
+            Ray ray = randomRay(rng, box);
+            if (r % 3 == 0) { // aimed exactly at a point box
+                const Bounds3& target = bounds[3 * rng.uniformInt(300)];
+                ray.d = target.lo - ray.o;
+                ray.tMax = kInfinity;
+                if (ray.d == Vec3(0.0)) continue;
+            }
+            Vec3 invDir(1.0 / ray.d.x, 1.0 / ray.d.y, 1.0 / ray.d.z);
+            std::set<std::uint32_t> visited;
+            std::uint32_t item = 0;
+            bvh.closestHit(
+                ray, ray.tMax,
+                [&](std::uint32_t i, double tMax) { return visited.insert(i), tMax; }, item);
+            std::set<std::uint32_t> visitedAny;
+            bvh.anyHit(ray, [&](std::uint32_t i) { return visitedAny.insert(i), false; });
+            int culled = 0;
+            for (std::uint32_t i = 0; i < bounds.size(); ++i)
+                if (bounds[i].hit(ray, invDir, ray.tMax) &&
+                    (!visited.count(i) || !visitedAny.count(i)))
+                    ++culled;
+            INFO("scale " << scale << " ray " << r);
+            REQUIRE(culled == 0);
+        }
+    }
+}
+
+TEST_CASE("BVH any-hit stops at the first blocker", "[bvh]") {
+    std::vector<Bounds3> bounds;
+    for (int i = 0; i < 1000; ++i)
+        bounds.emplace_back(Vec3(i, 0, 0), Vec3(i + 1, 1, 1));
+    Bvh bvh;
+    bvh.build(bounds);
+    REQUIRE_FALSE(bvh.usesDirectLoop());
+    Ray ray{Vec3(-1, 0.5, 0.5), Vec3(1, 0, 0), kInfinity};
+    int calls = 0;
+    CHECK(bvh.anyHit(ray, [&](std::uint32_t) { return ++calls, true; }));
+    CHECK(calls == 1);
+    // Closest hit visits the nearer child first: with hits at the item's entry distance, the
+    // first item tested along +x is among the first leaf's, so few items are tested.
+    calls = 0;
+    std::uint32_t item = 0;
+    double t = bvh.closestHit(
+        ray, kInfinity,
+        [&](std::uint32_t i, double tMax) {
+            ++calls;
+            double entry = bounds[i].lo.x - ray.o.x;
+            return entry < tMax ? entry : tMax;
+        },
+        item);
+    CHECK(item == 0);
+    CHECK(t == 1.0);
+    CHECK(calls <= int(Bvh::kMaxLeafItems) * 2);
+}
+
+TEST_CASE("BVH records node count and depth", "[bvh]") {
+    std::vector<Bounds3> bounds;
+    for (int i = 0; i < 4096; ++i)
+        bounds.emplace_back(Vec3(i, 0, 0), Vec3(i + 0.5, 1, 1));
+    Bvh bvh;
+    bvh.build(bounds);
+    checkStructure(bvh, bounds);
+    CHECK(bvh.nodeCount() >= 2 * 4096 / Bvh::kMaxLeafItems - 1);
+    CHECK(bvh.depth() >= 10); // at least log2(4096 / 8) + 1
+    CHECK(bvh.depth() <= 24); // uniform boxes: close to balanced
+    Bvh single;
+    single.build({Bounds3(Vec3(0.0), Vec3(1.0))}, 0);
+    CHECK(single.nodeCount() == 1);
+    CHECK(single.depth() == 1);
+    checkStructure(single, {Bounds3(Vec3(0.0), Vec3(1.0))});
+}
