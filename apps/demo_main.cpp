@@ -1,4 +1,5 @@
-// mclab-demo: renders the scenes of scenes/ and writes OUT/index.html showing them.
+// mclab-demo: renders the scenes of scenes/ into OUT/scenes/ and writes OUT/index.html, showing
+// them after the sections the lab drivers left in OUT/<lab>/section.json (in lab order).
 //
 //   mclab-demo [--out DIR] [--scenes DIR] [--spp N] [--threads N]
 
@@ -82,10 +83,13 @@ int main(int argc, char** argv) {
         return 1;
     }
 
-    mc::HtmlSection previews{"The shared ray tracer",
+    const fs::path sceneOut = fs::path(options.outDir) / "scenes";
+    fs::create_directories(sceneOut, ec);
+    mc::DemoSection previews{"The shared ray tracer",
                              "Each scene of scenes/ rendered with the preview shading: every light "
                              "approximated by a point at its centre, so shadows are hard. The labs "
                              "replace it with Monte Carlo estimates of the light over its area.",
+                             {},
                              {}};
     int failures = 0;
     for (const fs::path& file : sceneFiles(options.scenesDir)) {
@@ -111,8 +115,8 @@ int main(int argc, char** argv) {
 
         std::string error;
         const std::string png = stem + ".png";
-        if (!mc::writePng((fs::path(options.outDir) / png).string(), r.mean, scene.render.exposure, &error) ||
-            !mc::writePfm((fs::path(options.outDir) / (stem + ".pfm")).string(), r.mean, &error)) {
+        if (!mc::writePng((sceneOut / png).string(), r.mean, scene.render.exposure, &error) ||
+            !mc::writePfm((sceneOut / (stem + ".pfm")).string(), r.mean, &error)) {
             std::fprintf(stderr, "mclab-demo: %s\n", error.c_str());
             ++failures;
             continue;
@@ -123,9 +127,27 @@ int main(int argc, char** argv) {
                                         " spp. " + r.stats.summary()});
     }
 
+    // The labs' sections, in lab order, then the tracer's previews.
+    std::vector<mc::PageSection> sections;
+    std::vector<fs::path> labDirs;
+    for (const auto& entry : fs::directory_iterator(options.outDir, ec))
+        if (entry.is_directory() && fs::exists(entry.path() / "section.json")) labDirs.push_back(entry.path());
+    std::sort(labDirs.begin(), labDirs.end());
+    for (const fs::path& dir : labDirs) {
+        mc::PageSection ps{dir.filename().string(), {}};
+        std::string error;
+        if (!mc::readDemoSection(dir.string(), ps.section, &error)) {
+            std::fprintf(stderr, "mclab-demo: %s\n", error.c_str());
+            ++failures;
+            continue;
+        }
+        sections.push_back(ps);
+    }
+    sections.push_back({"scenes", previews});
+
     const std::string page = (fs::path(options.outDir) / "index.html").string();
     std::string error;
-    if (!mc::writeHtmlPage(page, "mclab: Monte Carlo rendering labs", {previews}, &error)) {
+    if (!mc::writeHtmlPage(page, "mclab: Monte Carlo rendering labs", sections, &error)) {
         std::fprintf(stderr, "mclab-demo: %s\n", error.c_str());
         return 1;
     }

@@ -25,37 +25,47 @@ std::string escapeHtml(const std::string& text) {
 namespace {
 
 const char* kStyle = R"(
-body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 1100px; color: #222; }
+body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 1200px; padding: 0 1em; color: #222; }
 h1 { font-weight: 600; }
-section { margin-bottom: 3em; }
-.figures { display: flex; flex-wrap: wrap; gap: 1.5em; }
+nav a { margin-right: 1em; }
+section { margin-bottom: 3em; border-top: 1px solid #ddd; padding-top: 1em; }
+.figures { display: flex; flex-wrap: wrap; gap: 1.5em; align-items: flex-start; }
 figure { margin: 0; }
-figure img { display: block; max-width: 100%; image-rendering: pixelated; border: 1px solid #ccc; }
-figcaption { font-size: 0.85em; color: #555; max-width: 520px; margin-top: 0.4em; }
+figure img { display: block; max-width: 100%; border: 1px solid #ccc; }
+figcaption { font-size: 0.85em; color: #555; max-width: 640px; margin-top: 0.4em; }
 figcaption b { color: #222; }
+pre { background: #f6f6f6; padding: 0.8em; overflow-x: auto; font-size: 0.9em; }
 )";
+
+std::string anchor(std::size_t i) { return "s" + std::to_string(i + 1); }
 
 } // namespace
 
 bool writeHtmlPage(const std::string& path, const std::string& title,
-                   const std::vector<HtmlSection>& sections, std::string* error) {
+                   const std::vector<PageSection>& sections, std::string* error) {
     std::ostringstream html;
     html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
          << "<title>" << escapeHtml(title) << "</title>\n<style>" << kStyle << "</style>\n"
-         << "</head>\n<body>\n<h1>" << escapeHtml(title) << "</h1>\n";
-    for (const HtmlSection& section : sections) {
-        html << "<section>\n<h2>" << escapeHtml(section.heading) << "</h2>\n";
-        if (!section.intro.empty()) html << "<p>" << escapeHtml(section.intro) << "</p>\n";
+         << "</head>\n<body>\n<h1>" << escapeHtml(title) << "</h1>\n<nav>";
+    for (std::size_t i = 0; i < sections.size(); ++i)
+        html << "<a href=\"#" << anchor(i) << "\">" << escapeHtml(sections[i].section.heading) << "</a>";
+    html << "</nav>\n";
+    for (std::size_t i = 0; i < sections.size(); ++i) {
+        const PageSection& ps = sections[i];
+        const std::string prefix = ps.folder.empty() ? "" : ps.folder + "/";
+        html << "<section id=\"" << anchor(i) << "\">\n<h2>" << escapeHtml(ps.section.heading) << "</h2>\n";
+        if (!ps.section.intro.empty()) html << "<p>" << escapeHtml(ps.section.intro) << "</p>\n";
+        for (const DemoTable& t : ps.section.tables)
+            html << "<h3>" << escapeHtml(t.title) << "</h3>\n<pre>" << escapeHtml(t.text) << "</pre>\n";
         html << "<div class=\"figures\">\n";
-        for (const HtmlFigure& f : section.figures) {
-            html << "<figure><img src=\"" << escapeHtml(f.image) << "\" alt=\"" << escapeHtml(f.title)
+        for (const DemoFigure& f : ps.section.figures) {
+            html << "<figure><img src=\"" << escapeHtml(prefix + f.file) << "\" alt=\"" << escapeHtml(f.title)
                  << "\"><figcaption><b>" << escapeHtml(f.title) << "</b><br>" << escapeHtml(f.caption)
                  << "</figcaption></figure>\n";
         }
         html << "</div>\n</section>\n";
     }
     html << "</body>\n</html>\n";
-
     return writeTextFileAtomically(path, html.str(), error);
 }
 

@@ -1,7 +1,9 @@
 # The autograder's sandbox runner: runs untrusted probe programs in a child process (parent side,
 # child_process.h) and carries their results back over a data channel (channel.h).
 add_library(mcgrade_runner STATIC channel.cpp child_process.cpp)
-target_include_directories(mcgrade_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Both "channel.h" and "runner/channel.h" work for users.
+target_include_directories(mcgrade_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                                 ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(mcgrade_runner PUBLIC mc PRIVATE mclab_warnings)
 
 if(MCLAB_BUILD_TESTS)

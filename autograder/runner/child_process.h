@@ -49,12 +49,12 @@ struct ChildResult {
     };
 
     Outcome outcome = Outcome::StartFailed;
-    int exitCode = -1;      ///< the exit status if the child exited, else -1
-    int signal = 0;         ///< the signal that ended the child, else 0 (SIGKILL if timed out)
-    std::string signalName; ///< e.g. "SIGSEGV (segmentation fault)"; empty if no signal
-    double seconds = 0;     ///< wall time from fork until the child ended (or was killed)
-    std::string output;     ///< kept stdout+stderr, interleaved as written (see keepOutputBytes)
-    std::size_t outputBytes = 0;  ///< all bytes the child wrote to stdout+stderr
+    int exitCode = -1;           ///< the exit status if the child exited, else -1
+    int signal = 0;              ///< the signal that ended the child, else 0 (SIGKILL if timed out)
+    std::string signalName;      ///< e.g. "SIGSEGV (segmentation fault)"; empty if no signal
+    double seconds = 0;          ///< wall time from fork until the child ended (or was killed)
+    std::string output;          ///< kept stdout+stderr as written: raw bytes, maybe not UTF-8
+    std::size_t outputBytes = 0; ///< all bytes the child wrote to stdout+stderr
     bool outputTruncated = false; ///< outputBytes > keepOutputBytes: a middle part is omitted
     ChannelData data;             ///< what the child handed over, parsed even if incomplete
     std::string startError;       ///< for StartFailed: which step failed and why
