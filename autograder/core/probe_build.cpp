@@ -112,7 +112,10 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir, con
     // The lab's own folder first, so "integrate.h" is the suite's, never a student's copy.
     cmd += " -I" + shellQuote(labDir.string()) + " -I" + shellQuote((root / "labs").string()) + " -I" +
            shellQuote((root / "common").string()) + " -I" + shellQuote((root / "autograder").string());
-    for (const std::string& inc : splitList(toolchain::kIncludeDirs)) cmd += " -isystem " + shellQuote(inc);
+    for (const std::string& inc : splitList(toolchain::kIncludeDirs))
+        // The compiler's own directories must keep their place: -isystem /usr/include would
+        // break libstdc++'s #include_next <math.h>.
+        if (inc != "/usr/include" && inc != "/usr/local/include") cmd += " -isystem " + shellQuote(inc);
     for (const std::string& s : sources) cmd += " " + shellQuote(s);
     for (const std::string& lib : splitList(toolchain::kLibraries)) cmd += " " + shellQuote(lib);
     build.binary = (fs::path(workDir) / "probe").string();
