@@ -15,7 +15,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/probe_toolchain.h
 
 add_library(mcgrade_core STATIC
   core/result.cpp core/lab_spec.cpp core/lab_test.cpp core/probe_build.cpp core/quadrature.cpp
-  core/estimator_checks.cpp core/registry.cpp
+  core/estimator_checks.cpp core/registry.cpp core/grading.cpp
   labs/01_integrate/judge.cpp labs/02_stratify/judge.cpp)
 target_include_directories(mcgrade_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -26,4 +26,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.cpp)
   add_subdirectory(report)
   add_executable(mclab-grade grade_main.cpp)
   target_link_libraries(mclab-grade PRIVATE mcgrade_core mcgrade_report mclab_warnings)
+endif()
+
+if(MCLAB_BUILD_TESTS)
+  add_subdirectory(mistakes)
 endif()

@@ -1,14 +1,17 @@
 // mclab-grade: grade a submission's labs and write the reports.
 //
 //   mclab-grade [--submission DIR] [--lab N ...] [--seed S] [--json FILE] [--junit FILE]
-//               [--html FILE] [--strict] [--keep-work] [--no-color]
+//               [--html FILE] [--time-limit SECONDS] [--strict] [--keep-work] [--no-color]
+//               [--repeat K]
+//
+// --time-limit overrides every lab's wall-clock limit per probe run (lab.json "limits").
+// --repeat K grades the same builds with K consecutive seeds and prints, per test, how often it
+// failed: run on the reference solutions, it measures the grader's false-failure rate.
 //
 // Exit status: 0 when it could grade (whatever the score), 1 with --strict when a test failed,
 // 2 for a usage error or broken grading data.
 
-#include "core/lab_spec.h"
-#include "core/lab_test.h"
-#include "core/probe_build.h"
+#include "core/grading.h"
 #include "report/gradescope_json.h"
 #include "report/html_report.h"
 #include "report/junit_xml.h"
@@ -17,13 +20,11 @@
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
+#include <map>
 #include <random>
-#include <set>
 
 namespace fs = std::filesystem;
 using namespace mc::grade;
@@ -31,30 +32,22 @@ using namespace mc::grade;
 namespace {
 
 struct Options {
-    std::string submission;
-    std::vector<std::string> labs; // folder names; empty: all
+    GradeOptions grade;
     bool seedGiven = false;
     std::uint64_t seed = 0;
     std::string json, junit, html;
     bool strict = false, keepWork = false, color = true;
+    long repeat = 0;
 };
 
 [[noreturn]] void usage(const std::string& problem) {
     std::fprintf(stderr,
                  "mclab grade: %s\n"
                  "usage: ./mclab grade [--submission DIR] [--lab N ...] [--seed S] [--json FILE]\n"
-                 "                     [--junit FILE] [--html FILE] [--strict] [--keep-work] [--no-color]\n",
+                 "                     [--junit FILE] [--html FILE] [--time-limit SECONDS] [--strict]\n"
+                 "                     [--keep-work] [--no-color] [--repeat K]\n",
                  problem.c_str());
     std::exit(2);
-}
-
-std::vector<std::string> allLabs(const fs::path& root) {
-    std::vector<std::string> labs;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(root / "autograder" / "labs", ec))
-        if (e.is_directory() && fs::exists(e.path() / "lab.json")) labs.push_back(e.path().filename().string());
-    std::sort(labs.begin(), labs.end());
-    return labs;
 }
 
 std::string resolveLab(const std::string& arg, const std::vector<std::string>& labs) {
@@ -62,16 +55,24 @@ std::string resolveLab(const std::string& arg, const std::vector<std::string>& l
         if (l == arg) return l;
         char* end = nullptr;
         long n = std::strtol(arg.c_str(), &end, 10);
-        if (*end == '\0' && n == std::stol(l.substr(0, 2))) return l;
+        if (!arg.empty() && *end == '\0' && n == std::stol(l.substr(0, 2))) return l;
     }
     std::string list;
     for (const std::string& l : labs) list += " " + l;
     usage("no lab '" + arg + "'; the labs are:" + list);
 }
 
+double positiveNumber(const std::string& flag, const std::string& v, double max) {
+    char* end = nullptr;
+    double x = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0' || !(x > 0.0 && x <= max))
+        usage(flag + " needs a number > 0 and <= " + std::to_string(long(max)) + ", got '" + v + "'");
+    return x;
+}
+
 Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
     Options o;
-    o.submission = (fs::path(suiteRoot()) / "labs").string();
+    o.grade.submission = (fs::path(suiteRoot()) / "labs").string();
     o.color = isatty(STDOUT_FILENO);
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
@@ -79,10 +80,11 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
             if (i + 1 >= argc || std::string(argv[i + 1]).rfind("--", 0) == 0) usage(a + " needs a value");
             return argv[++i];
         };
-        if (a == "--submission") o.submission = value();
+        if (a == "--submission") o.grade.submission = value();
         else if (a == "--lab") {
-            o.labs.push_back(resolveLab(value(), labs));
-            while (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0) o.labs.push_back(resolveLab(argv[++i], labs));
+            o.grade.labs.push_back(resolveLab(value(), labs));
+            while (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0)
+                o.grade.labs.push_back(resolveLab(argv[++i], labs));
         } else if (a == "--seed") {
             std::string v = value();
             char* end = nullptr;
@@ -92,22 +94,18 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
         } else if (a == "--json") o.json = value();
         else if (a == "--junit") o.junit = value();
         else if (a == "--html") o.html = value();
+        else if (a == "--time-limit") o.grade.timeLimit = positiveNumber(a, value(), 1e6);
+        else if (a == "--repeat") o.repeat = long(positiveNumber(a, value(), 1e7));
         else if (a == "--strict") o.strict = true;
         else if (a == "--keep-work") o.keepWork = true;
         else if (a == "--no-color") o.color = false;
         else usage("unknown option '" + a + "'");
     }
-    if (o.labs.empty()) o.labs = labs;
+    if (o.grade.labs.empty()) o.grade.labs = labs;
     std::error_code ec;
-    if (!fs::is_directory(o.submission, ec)) usage("the submission folder '" + o.submission + "' does not exist");
+    if (!fs::is_directory(o.grade.submission, ec))
+        usage("the submission folder '" + o.grade.submission + "' does not exist");
     return o;
-}
-
-std::string isoNow() {
-    std::time_t t = std::time(nullptr);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-    return buf;
 }
 
 void writeReports(const Options& o, const GradeReport& report) {
@@ -117,118 +115,76 @@ void writeReports(const Options& o, const GradeReport& report) {
     if (!o.html.empty() && !writeHtmlReport(o.html, report, &error)) std::fprintf(stderr, "%s\n", error.c_str());
 }
 
+// --repeat: K gradings with consecutive seeds; how often did each test fail?
+void repeatRuns(Grader& grader, const Options& o) {
+    std::map<std::string, long> failures;
+    std::vector<std::string> order;
+    long runsWithAFailure = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (long k = 0; k < o.repeat; ++k) {
+        GradeReport r = grader.run(o.seed + std::uint64_t(k));
+        bool any = false;
+        for (const TestResult& t : r.tests) {
+            const std::string key = t.lab + "/" + t.id;
+            if (!failures.count(key)) order.push_back(key);
+            failures[key] += t.status != Status::Passed;
+            if (t.status != Status::Passed) {
+                any = true;
+                std::printf("seed %llu: %s failed: %s\n", (unsigned long long)r.seed, key.c_str(), t.summary.c_str());
+            }
+        }
+        runsWithAFailure += any;
+        if ((k + 1) % 50 == 0) std::fprintf(stderr, "%ld of %ld runs graded\n", k + 1, o.repeat);
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("\n%-48s %10s\n", "test", "failures");
+    for (const std::string& key : order) std::printf("%-48s %6ld/%ld\n", key.c_str(), failures[key], o.repeat);
+    // Exact one-sided 95% upper bound on the per-run failure probability (Clopper-Pearson).
+    double upper = runsWithAFailure == 0 ? 1.0 - std::pow(0.05, 1.0 / double(o.repeat)) : -1.0;
+    std::printf("\nruns with any failure: %ld of %ld (seeds %llu to %llu), %.1f s per run\n", runsWithAFailure,
+                o.repeat, (unsigned long long)o.seed, (unsigned long long)(o.seed + std::uint64_t(o.repeat) - 1),
+                seconds / double(o.repeat));
+    std::printf("stated family-wise false-failure probability: %g (%d checks at alpha = %.3g)\n",
+                grader.totalChecks() ? 1e-4 : 0.0, grader.totalChecks(), grader.perCheckAlpha());
+    if (upper >= 0) std::printf("95%% upper bound on the observed rate: %.2g\n", upper);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
-    const fs::path root = suiteRoot();
-    const std::vector<std::string> labs = allLabs(root);
-    if (labs.empty()) usage("no labs found under " + (root / "autograder" / "labs").string());
+    const std::vector<std::string> labs = availableLabs(suiteRoot());
+    if (labs.empty()) usage("no labs found under " + suiteRoot() + "/autograder/labs");
     Options options = parse(argc, argv, labs);
     if (!options.seedGiven) options.seed = (std::uint64_t(std::random_device{}()) << 32) ^ std::random_device{}();
+    const fs::path work = fs::temp_directory_path() / ("mclab-grade-" + std::to_string(getpid()));
+    options.grade.workDir = work.string();
 
-    // Load every lab's grading data and check it against the tests the grader implements.
-    std::vector<LabSpec> specs;
-    GradeReport report;
-    report.seed = options.seed;
-    report.submission = fs::absolute(options.submission).lexically_normal().string();
-    report.startedAt = isoNow();
+    int status = 0;
     try {
-        for (const std::string& lab : options.labs) {
-            LabSpec spec = loadLabSpec((root / "autograder" / "labs" / lab / "lab.json").string());
-            const auto& implemented = labTests(lab);
-            std::set<std::string> known;
-            for (const TestDefinition& d : implemented) known.insert(d.id);
-            for (const TestSpec& t : spec.tests) {
-                if (!known.count(t.id)) throw std::runtime_error(lab + "/lab.json: test '" + t.id + "' is not implemented by the grader");
-                for (const TestDefinition& d : implemented)
-                    if (d.id == t.id) report.totalChecks += d.statisticalChecks(t);
-            }
-            specs.push_back(spec);
+        Grader grader(options.grade);
+        if (options.repeat > 0) {
+            repeatRuns(grader, options);
+        } else {
+            GradeReport report = grader.run(options.seed, [&](const GradeReport& partial) {
+                // Partial results after every test: a grader killed mid-run still leaves a whole file.
+                std::string error;
+                if (!options.json.empty()) writeGradescopeJson(options.json, partial, &error);
+            });
+            report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::fputs(terminalReport(report, options.color).c_str(), stdout);
+            writeReports(options, report);
+            bool anyFailed = false;
+            for (const TestResult& t : report.tests) anyFailed = anyFailed || t.status != Status::Passed;
+            status = options.strict && anyFailed ? 1 : 0;
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "mclab grade: %s\n", e.what());
-        return 2;
+        status = 2;
     }
-    report.perCheckAlpha = sidakPerTestAlpha(report.familyAlpha, std::size_t(std::max(1, report.totalChecks)));
-
-    const fs::path work = fs::temp_directory_path() / ("mclab-grade-" + std::to_string(getpid()));
-    bool anyFailed = false;
-    for (const LabSpec& spec : specs) {
-        LabSummary summary{spec.lab, spec.title, false, "", 0.0, 0.0};
-        std::fprintf(stderr, "building %s from %s ...\n", spec.lab.c_str(), options.submission.c_str());
-        ProbeBuild build = buildProbe(spec, options.submission, (work / spec.lab).string());
-        summary.built = build.ok;
-        if (!build.ok) summary.buildLog = build.log;
-
-        // The reference probe, for tests that compare against it: built on first use.
-        std::string referenceBinary;
-        bool referenceTried = false;
-        auto reference = [&]() -> std::string {
-            if (!referenceTried) {
-                referenceTried = true;
-                const fs::path solutions = root / "solutions";
-                if (fs::exists(solutions / spec.lab)) {
-                    ProbeBuild ref = buildProbe(spec, solutions.string(), (work / (spec.lab + "-reference")).string());
-                    if (ref.ok) referenceBinary = ref.binary;
-                    else std::fprintf(stderr, "warning: the reference solution of %s did not build:\n%s\n",
-                                      spec.lab.c_str(), ref.log.c_str());
-                }
-            }
-            return referenceBinary;
-        };
-
-        const auto& implemented = labTests(spec.lab);
-        for (const TestSpec& t : spec.tests) {
-            const TestDefinition& def = *std::find_if(implemented.begin(), implemented.end(),
-                                                      [&](const TestDefinition& d) { return d.id == t.id; });
-            TestResult r;
-            r.lab = spec.lab;
-            r.id = t.id;
-            r.name = t.name;
-            r.maxScore = t.points;
-            r.visibility = t.visibility;
-            r.statisticalChecks = def.statisticalChecks(t);
-            if (!build.ok) {
-                r.status = Status::Error;
-                r.summary = build.missing.empty() ? "the submission does not compile (see the build log)"
-                                                  : "no " + build.missing + " in the submission";
-            } else {
-                TestContext ctx(spec, t, build.binary, testSeed(options.seed, spec.lab, t.id), report.perCheckAlpha, reference);
-                try {
-                    def.body(ctx, r);
-                } catch (const ProbeFailure& f) {
-                    r.status = f.status;
-                    r.summary = f.what();
-                } catch (const std::exception& e) {
-                    r.status = Status::Error;
-                    r.summary = std::string("grader error: ") + e.what();
-                }
-                r.seconds = ctx.seconds();
-                r.studentOutput = ctx.studentOutput();
-            }
-            r.score = r.status == Status::Passed ? r.maxScore : 0.0;
-            anyFailed = anyFailed || r.status != Status::Passed;
-            summary.score += r.score;
-            summary.maxScore += r.maxScore;
-            report.tests.push_back(r);
-            // Partial results after every test: a grader killed mid-run still leaves a whole file.
-            report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            if (!options.json.empty()) {
-                std::string error;
-                GradeReport partial = report;
-                partial.labs.push_back(summary);
-                writeGradescopeJson(options.json, partial, &error);
-            }
-        }
-        report.labs.push_back(summary);
-    }
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fputs(terminalReport(report, options.color).c_str(), stdout);
-    writeReports(options, report);
     if (!options.keepWork) {
         std::error_code ec;
         fs::remove_all(work, ec);
     }
-    return options.strict && anyFailed ? 1 : 0;
+    return status;
 }

@@ -1,0 +1,132 @@
+#include "grading.h"
+
+#include "lab_test.h"
+#include "stats/stats.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <set>
+
+namespace mc::grade {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string isoNow() {
+    std::time_t t = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+    return buf;
+}
+
+const TestDefinition& definition(const std::string& lab, const std::string& id) {
+    const auto& tests = labTests(lab);
+    auto it = std::find_if(tests.begin(), tests.end(), [&](const TestDefinition& d) { return d.id == id; });
+    if (it == tests.end()) throw std::runtime_error(lab + "/lab.json: test '" + id + "' is not implemented by the grader");
+    return *it;
+}
+
+} // namespace
+
+std::vector<std::string> availableLabs(const std::string& root) {
+    std::vector<std::string> labs;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(fs::path(root) / "autograder" / "labs", ec))
+        if (e.is_directory() && fs::exists(e.path() / "lab.json")) labs.push_back(e.path().filename().string());
+    std::sort(labs.begin(), labs.end());
+    return labs;
+}
+
+Grader::Grader(const GradeOptions& options) : options_(options) {
+    const fs::path root = suiteRoot();
+    for (const std::string& name : options.labs) {
+        Lab lab;
+        lab.spec = loadLabSpec((root / "autograder" / "labs" / name / "lab.json").string());
+        if (options.timeLimit > 0.0) lab.spec.seconds = options.timeLimit;
+        for (const TestSpec& t : lab.spec.tests) totalChecks_ += definition(name, t.id).statisticalChecks(t);
+        labs_.push_back(std::move(lab));
+    }
+    perCheckAlpha_ = sidakPerTestAlpha(options.familyAlpha, std::size_t(std::max(1, totalChecks_)));
+    for (Lab& lab : labs_) {
+        std::fprintf(stderr, "building %s from %s ...\n", lab.spec.lab.c_str(), options.submission.c_str());
+        lab.build = buildProbe(lab.spec, options.submission, (fs::path(options.workDir) / lab.spec.lab).string());
+    }
+}
+
+std::string Grader::referenceProbe(Lab& lab) {
+    if (!lab.referenceTried) {
+        lab.referenceTried = true;
+        const fs::path solutions = fs::path(suiteRoot()) / "solutions";
+        if (fs::exists(solutions / lab.spec.lab)) {
+            ProbeBuild ref = buildProbe(lab.spec, solutions.string(),
+                                        (fs::path(options_.workDir) / (lab.spec.lab + "-reference")).string());
+            if (ref.ok) lab.referenceBinary = ref.binary;
+            else std::fprintf(stderr, "warning: the reference solution of %s did not build:\n%s\n",
+                              lab.spec.lab.c_str(), ref.log.c_str());
+        }
+    }
+    return lab.referenceBinary;
+}
+
+GradeReport Grader::run(std::uint64_t seed, const std::function<void(const GradeReport&)>& afterEachTest) {
+    const auto start = std::chrono::steady_clock::now();
+    GradeReport report;
+    report.seed = seed;
+    report.familyAlpha = options_.familyAlpha;
+    report.totalChecks = totalChecks_;
+    report.perCheckAlpha = perCheckAlpha_;
+    report.submission = fs::absolute(options_.submission).lexically_normal().string();
+    report.startedAt = isoNow();
+    for (Lab& lab : labs_) {
+        const LabSpec& spec = lab.spec;
+        LabSummary summary{spec.lab, spec.title, lab.build.ok, lab.build.ok ? "" : lab.build.log, 0.0, 0.0};
+        for (const TestSpec& t : spec.tests) {
+            const TestDefinition& def = definition(spec.lab, t.id);
+            TestResult r;
+            r.lab = spec.lab;
+            r.id = t.id;
+            r.name = t.name;
+            r.maxScore = t.points;
+            r.visibility = t.visibility;
+            r.statisticalChecks = def.statisticalChecks(t);
+            if (!lab.build.ok) {
+                r.status = Status::Error;
+                r.summary = lab.build.missing.empty() ? "the submission does not compile (see the build log)"
+                                                      : "no " + lab.build.missing + " in the submission";
+            } else {
+                TestContext ctx(spec, t, lab.build.binary, testSeed(seed, spec.lab, t.id), perCheckAlpha_,
+                                [this, &lab] { return referenceProbe(lab); });
+                try {
+                    def.body(ctx, r);
+                } catch (const ProbeFailure& f) {
+                    r.status = f.status;
+                    r.summary = f.what();
+                } catch (const std::exception& e) {
+                    r.status = Status::Error;
+                    r.summary = std::string("grader error: ") + e.what();
+                }
+                r.seconds = ctx.seconds();
+                r.studentOutput = ctx.studentOutput();
+            }
+            r.score = r.status == Status::Passed ? r.maxScore : 0.0;
+            summary.score += r.score;
+            summary.maxScore += r.maxScore;
+            report.tests.push_back(r);
+            report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            if (afterEachTest) {
+                GradeReport partial = report;
+                partial.labs.push_back(summary);
+                afterEachTest(partial);
+            }
+        }
+        report.labs.push_back(summary);
+    }
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+}
+
+} // namespace mc::grade

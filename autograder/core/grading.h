@@ -1,0 +1,56 @@
+// One grading of one submission: build each lab's probe once, then run its tests for a seed.
+//
+// mclab-grade grades once per call; the false-failure benchmark grades the same builds over many
+// seeds, which is why building and running are separate steps.
+#pragma once
+
+#include "lab_spec.h"
+#include "probe_build.h"
+#include "result.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mc::grade {
+
+struct GradeOptions {
+    std::string submission;        ///< the student's folder (laid out like labs/, or flat)
+    std::vector<std::string> labs; ///< lab folder names to grade, in order
+    double timeLimit = 0.0;        ///< seconds per probe run; 0: each lab's own limit
+    double familyAlpha = 1e-4;     ///< family-wise false-failure probability of one run
+    std::string workDir;           ///< where probes are built (removed by the caller)
+};
+
+class Grader {
+public:
+    /// Load and check every lab's grading data (throws std::runtime_error naming the file and the
+    /// problem), count the run's statistical checks, and build each lab's probe.
+    explicit Grader(const GradeOptions& options);
+
+    /// Grade every test with `seed`. `afterEachTest` sees the report so far (for partial results).
+    GradeReport run(std::uint64_t seed, const std::function<void(const GradeReport&)>& afterEachTest = {});
+
+    int totalChecks() const { return totalChecks_; }
+    double perCheckAlpha() const { return perCheckAlpha_; }
+
+private:
+    struct Lab {
+        LabSpec spec;
+        ProbeBuild build;
+        bool referenceTried = false;
+        std::string referenceBinary; ///< built from solutions/ on first use; "" if none
+    };
+    std::string referenceProbe(Lab& lab);
+
+    GradeOptions options_;
+    std::vector<Lab> labs_;
+    int totalChecks_ = 0;
+    double perCheckAlpha_ = 0.0;
+};
+
+/// Every lab with grading data under ROOT/autograder/labs, sorted.
+std::vector<std::string> availableLabs(const std::string& root);
+
+} // namespace mc::grade
