@@ -1,0 +1,31 @@
+// Lab 1: write the two functions below. Their contracts are in integrate.h.
+#include "integrate.h"
+
+#include <cmath>
+#include <iostream>
+
+namespace lab1 {
+
+double integrate(int n, mc::Rng& rng) {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        double x = rng.uniform();
+        std::cout << "sample " << i << ": x = " << x << ", f(x) = " << mc::lectureIntegrand(x) << std::endl;
+        sum += mc::lectureIntegrand(x);
+    }
+    return sum / n;
+}
+
+Estimate integrateWithError(int n, mc::Rng& rng) {
+    double sum = 0.0, sumSq = 0.0;
+    for (int i = 0; i < n; ++i) {
+        double f = mc::lectureIntegrand(rng.uniform());
+        sum += f;
+        sumSq += f * f;
+    }
+    double mean = sum / n;
+    double variance = (sumSq - n * mean * mean) / (n - 1);
+    return {mean, std::sqrt(variance / n)};
+}
+
+} // namespace lab1
