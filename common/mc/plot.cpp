@@ -83,7 +83,16 @@ std::string toSvg(const LogLogPlot& plot, int width, int height) {
         << escapeXml(plot.xLabel) << "</text>\n"
         << "<text transform=\"translate(16," << top + ph / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
         << escapeXml(plot.yLabel) << "</text>\n";
-    // Series, then the legend.
+    // Series, then the legend in the lower left, where decreasing error curves leave room.
+    std::ostringstream legend;
+    legend.precision(5);
+    const double rowHeight = 16, legendX = left + 10;
+    const double legendY = top + ph - 10 - rowHeight * double(plot.series.size());
+    std::size_t longest = 0;
+    for (const PlotSeries& s : plot.series) longest = std::max(longest, s.label.size());
+    legend << "<rect x=\"" << legendX - 4 << "\" y=\"" << legendY - 4 << "\" width=\"" << 40 + 6.5 * double(longest)
+           << "\" height=\"" << rowHeight * double(plot.series.size()) + 6
+           << "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#ccc\"/>\n";
     int legendRow = 0;
     for (const PlotSeries& s : plot.series) {
         std::ostringstream points;
@@ -102,12 +111,12 @@ std::string toSvg(const LogLogPlot& plot, int width, int height) {
         svg << "<polyline fill=\"none\" stroke=\"" << s.color << "\" stroke-width=\"1.8\""
             << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"" << points.str() << "\"/>\n"
             << dots;
-        double ly = top + 16 + 16 * legendRow++;
-        svg << "<line x1=\"" << left + pw - 170 << "\" y1=\"" << ly - 4 << "\" x2=\"" << left + pw - 146
-            << "\" y2=\"" << ly - 4 << "\" stroke=\"" << s.color << "\" stroke-width=\"2\""
-            << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>\n<text x=\"" << left + pw - 140
-            << "\" y=\"" << ly << "\">" << escapeXml(s.label) << "</text>\n";
+        double ly = legendY + rowHeight * legendRow++ + 8;
+        legend << "<line x1=\"" << legendX << "\" y1=\"" << ly - 4 << "\" x2=\"" << legendX + 24 << "\" y2=\"" << ly - 4
+               << "\" stroke=\"" << s.color << "\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"6,4\"" : "")
+               << "/>\n<text x=\"" << legendX + 30 << "\" y=\"" << ly << "\">" << escapeXml(s.label) << "</text>\n";
     }
+    svg << legend.str();
     svg << "</svg>\n";
     return svg.str();
 }
