@@ -19,3 +19,20 @@ endfunction()
 
 mclab_lab(01 integrate integrate.cpp)
 mclab_lab(02 stratify stratify.cpp)
+
+# Smoke tests: the solution's driver writes its table, plot and demo section; the untouched
+# skeleton's driver stops with a message naming the function to write, not a crash.
+if(MCLAB_BUILD_TESTS)
+  foreach(lab 01_integrate 02_stratify)
+    if(TARGET lab${lab}_solution)
+      add_test(NAME lab${lab}/driver_writes_outputs
+               COMMAND ${CMAKE_COMMAND} -E env
+                       sh -c "rm -rf out_${lab} && $<TARGET_FILE:lab${lab}_solution> --quick --out out_${lab} && test -s out_${lab}/table.txt && test -s out_${lab}/convergence.svg && test -s out_${lab}/section.json"
+               WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endif()
+    add_test(NAME lab${lab}/skeleton_says_not_implemented
+             COMMAND $<TARGET_FILE:lab${lab}> --quick --out ${CMAKE_CURRENT_BINARY_DIR}/skeleton_${lab})
+    set_tests_properties(lab${lab}/skeleton_says_not_implemented PROPERTIES
+                         PASS_REGULAR_EXPRESSION "is not implemented yet: write it in labs/${lab}/")
+  endforeach()
+endif()
