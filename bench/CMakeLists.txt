@@ -11,3 +11,15 @@ if(embree_FOUND)
 else()
   message(STATUS "mclab-bench-rays: Embree 3 not found, the Embree comparison is skipped")
 endif()
+
+# mclab-bench-integrate compares estimators for labs 1-2 built on the reference solutions, so a
+# student release (no solutions/) does not build it.
+set(MCLAB_INTEGRATE_SOLUTION ${PROJECT_SOURCE_DIR}/solutions/01_integrate/integrate.cpp)
+set(MCLAB_STRATIFY_SOLUTION ${PROJECT_SOURCE_DIR}/solutions/02_stratify/stratify.cpp)
+if(EXISTS ${MCLAB_INTEGRATE_SOLUTION} AND EXISTS ${MCLAB_STRATIFY_SOLUTION})
+  add_executable(mclab-bench-integrate bench_integrate.cpp ${MCLAB_INTEGRATE_SOLUTION}
+                                       ${MCLAB_STRATIFY_SOLUTION})
+  target_include_directories(mclab-bench-integrate PRIVATE ${PROJECT_SOURCE_DIR}/labs/01_integrate
+                                                           ${PROJECT_SOURCE_DIR}/labs/02_stratify)
+  target_link_libraries(mclab-bench-integrate PRIVATE mc mclab_warnings)
+endif()
