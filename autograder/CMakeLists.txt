@@ -30,4 +30,10 @@ endif()
 
 if(MCLAB_BUILD_TESTS)
   add_subdirectory(mistakes)
+  # The reference solutions get full marks with a few random seeds (each run fails a correct
+  # solution with probability at most 1e-4; a failure prints its seed to reproduce it).
+  if(EXISTS ${PROJECT_SOURCE_DIR}/solutions AND TARGET mclab-grade)
+    add_test(NAME grade/solutions_full_marks
+             COMMAND mclab-grade --submission ${PROJECT_SOURCE_DIR}/solutions --repeat 3 --strict)
+  endif()
 endif()

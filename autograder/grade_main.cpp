@@ -115,8 +115,9 @@ void writeReports(const Options& o, const GradeReport& report) {
     if (!o.html.empty() && !writeHtmlReport(o.html, report, &error)) std::fprintf(stderr, "%s\n", error.c_str());
 }
 
-// --repeat: K gradings with consecutive seeds; how often did each test fail?
-void repeatRuns(Grader& grader, const Options& o) {
+// --repeat: K gradings with consecutive seeds; how often did each test fail? Returns the number
+// of runs in which some test failed.
+long repeatRuns(Grader& grader, const Options& o) {
     std::map<std::string, long> failures;
     std::vector<std::string> order;
     long runsWithAFailure = 0;
@@ -147,6 +148,7 @@ void repeatRuns(Grader& grader, const Options& o) {
     std::printf("stated family-wise false-failure probability: %g (%d checks at alpha = %.3g)\n",
                 grader.totalChecks() ? 1e-4 : 0.0, grader.totalChecks(), grader.perCheckAlpha());
     if (upper >= 0) std::printf("95%% upper bound on the observed rate: %.2g\n", upper);
+    return runsWithAFailure;
 }
 
 } // namespace
@@ -164,7 +166,8 @@ int main(int argc, char** argv) {
     try {
         Grader grader(options.grade);
         if (options.repeat > 0) {
-            repeatRuns(grader, options);
+            long failedRuns = repeatRuns(grader, options);
+            status = options.strict && failedRuns > 0 ? 1 : 0;
         } else {
             GradeReport report = grader.run(options.seed, [&](const GradeReport& partial) {
                 // Partial results after every test: a grader killed mid-run still leaves a whole file.
