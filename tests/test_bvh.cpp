@@ -359,6 +359,72 @@ TEST_CASE("BVH never culls an item whose box the ray enters, for degenerate boxe
     }
 }
 
+TEST_CASE("BVH never culls a box the ray enters: extreme directions, far origins, slab planes",
+          "[bvh]") {
+    // The traversal tests boxes in float. Directions whose components span 1e-30..1e30 (the
+    // float test rescales them), exact zeros and -0.0, origins up to 1e30 away, origins exactly
+    // on box planes (the 0·inf case) and segments ending within 1e-9 of a box: every item
+    // whose box passes the double slab test (Bounds3::hit) must be visited.
+    Rng rng(77);
+    std::vector<Bounds3> bounds;
+    for (int i = 0; i < 400; ++i) {
+        Vec3 p = uniformIn(rng, Vec3(-1.0), Vec3(1.0));
+        Vec3 size = 0.05 * Vec3(rng.uniform(), rng.uniform(), rng.uniform());
+        if (i % 4 == 0) size[i % 3] = 0.0; // flat boxes
+        bounds.emplace_back(p, p + size);
+    }
+    Bvh bvh;
+    bvh.build(bounds, 0);
+    const double magnitudes[] = {0.0, -0.0, 1e-30, 1e-12, 1.0, 1e12, 1e30};
+    for (int r = 0; r < 6000; ++r) {
+        Ray ray;
+        ray.o = uniformIn(rng, Vec3(-1.5), Vec3(1.5));
+        ray.d = randomDirection(rng);
+        switch (r % 5) {
+        case 0: // one component rescaled, the others kept
+            ray.d[r % 3] *= magnitudes[rng.uniformInt(7)];
+            break;
+        case 1: // the origin on a plane of some box, the ray parallel to that plane
+        {
+            const Bounds3& b = bounds[rng.uniformInt(std::uint32_t(bounds.size()))];
+            int a = int(rng.uniformInt(3));
+            ray.o[a] = rng.uniform() < 0.5 ? b.lo[a] : b.hi[a];
+            ray.d[a] = rng.uniform() < 0.5 ? 0.0 : -0.0;
+            break;
+        }
+        case 2: // far away, aimed at the scene
+            ray.o = randomDirection(rng) * (rng.uniform() < 0.5 ? 1e6 : 1e30);
+            ray.d = uniformIn(rng, Vec3(-1.0), Vec3(1.0)) - ray.o;
+            break;
+        case 3: // a segment ending just short of (or just past) a box's near corner
+        {
+            const Bounds3& b = bounds[rng.uniformInt(std::uint32_t(bounds.size()))];
+            ray.d = b.lo - ray.o;
+            ray.tMax = 1.0 + (rng.uniform() - 0.5) * 2e-9;
+            break;
+        }
+        default: // scaled as a whole
+            ray.d *= magnitudes[2 + rng.uniformInt(5)];
+            break;
+        }
+        if (!isTraceable(ray)) continue;
+        Vec3 invDir(1.0 / ray.d.x, 1.0 / ray.d.y, 1.0 / ray.d.z);
+        std::set<std::uint32_t> visited, visitedAny;
+        std::uint32_t item = 0;
+        bvh.closestHit(
+            ray, ray.tMax, [&](std::uint32_t i, double tMax) { return visited.insert(i), tMax; },
+            item);
+        bvh.anyHit(ray, [&](std::uint32_t i) { return visitedAny.insert(i), false; });
+        int culled = 0;
+        for (std::uint32_t i = 0; i < bounds.size(); ++i)
+            if (bounds[i].hit(ray, invDir, ray.tMax) && (!visited.count(i) || !visitedAny.count(i)))
+                ++culled;
+        INFO("ray " << r << " o = (" << ray.o.x << ", " << ray.o.y << ", " << ray.o.z << ") d = ("
+                    << ray.d.x << ", " << ray.d.y << ", " << ray.d.z << ") tMax " << ray.tMax);
+        REQUIRE(culled == 0);
+    }
+}
+
 TEST_CASE("BVH any-hit stops at the first blocker", "[bvh]") {
     std::vector<Bounds3> bounds;
     for (int i = 0; i < 1000; ++i)

@@ -166,6 +166,7 @@ private:
 
 void Bvh::build(const std::vector<Bounds3>& bounds, std::uint32_t directLoopMaxItems) {
     nodes_.clear();
+    wide_.clear();
     items_.resize(bounds.size());
     depth_ = 0;
     if (bounds.size() <= directLoopMaxItems) {
@@ -183,6 +184,73 @@ void Bvh::build(const std::vector<Bounds3>& bounds, std::uint32_t directLoopMaxI
     nodes_.shrink_to_fit();
     for (std::uint32_t i = 0; i < work.size(); ++i)
         items_[i] = work[i].index;
+    buildWide();
+}
+
+namespace {
+
+double floatBoxArea(const BvhNode& n) {
+    double dx = double(n.hi[0]) - n.lo[0], dy = double(n.hi[1]) - n.lo[1],
+           dz = double(n.hi[2]) - n.lo[2];
+    return dx * dy + dy * dz + dz * dx;
+}
+
+void setLane(Bvh4Node& wide, int k, const BvhNode& box, std::uint32_t child, std::uint32_t count) {
+    for (int a = 0; a < 3; ++a) {
+        wide.box[a][0][k] = box.lo[a];
+        wide.box[a][1][k] = box.hi[a];
+    }
+    wide.child[k] = child;
+    wide.count[k] = count;
+}
+
+Bvh4Node emptyWideNode() {
+    Bvh4Node n{};
+    for (int a = 0; a < 3; ++a)
+        for (int k = 0; k < 4; ++k) {
+            n.box[a][0][k] = std::numeric_limits<float>::infinity();
+            n.box[a][1][k] = -std::numeric_limits<float>::infinity();
+        }
+    return n;
+}
+
+} // namespace
+
+std::uint32_t Bvh::collapse(std::uint32_t binaryNode) {
+    // Up to four descendants: open the largest interior one until there are four or only
+    // leaves are left, so the big boxes (the ones most rays enter) are tested together.
+    std::uint32_t kids[4] = {binaryNode + 1, nodes_[binaryNode].offset, 0, 0};
+    int kidCount = 2;
+    while (kidCount < 4) {
+        int open = -1;
+        for (int k = 0; k < kidCount; ++k)
+            if (nodes_[kids[k]].count == 0 &&
+                (open < 0 || floatBoxArea(nodes_[kids[k]]) > floatBoxArea(nodes_[kids[open]])))
+                open = k;
+        if (open < 0) break;
+        const std::uint32_t opened = kids[open];
+        kids[open] = opened + 1;
+        kids[kidCount++] = nodes_[opened].offset;
+    }
+    const auto index = std::uint32_t(wide_.size());
+    wide_.push_back(emptyWideNode());
+    for (int k = 0; k < kidCount; ++k) {
+        const BvhNode& kid = nodes_[kids[k]];
+        // collapse() grows wide_: index it afresh after the recursion.
+        std::uint32_t child = kid.count == 0 ? collapse(kids[k]) : kid.offset;
+        setLane(wide_[index], k, kid, child, kid.count);
+    }
+    return index;
+}
+
+void Bvh::buildWide() {
+    wide_.clear();
+    wide_.reserve(nodes_.size() / 2 + 1);
+    rootNode_ = emptyWideNode();
+    const BvhNode& root = nodes_[0];
+    std::uint32_t child = root.count == 0 ? collapse(0) : root.offset;
+    setLane(rootNode_, 0, nodes_[0], child, nodes_[0].count);
+    wide_.shrink_to_fit();
 }
 
 } // namespace mc

@@ -1,5 +1,8 @@
 // Bounding volume hierarchy over a list of items (the scene's primitives): a binary tree built
 // with the binned surface area heuristic, flattened into 32-byte nodes in depth-first order.
+// Queries walk a 4-wide copy of the tree (each node: up to four children's boxes, collapsed from
+// two levels of the binary tree), so one 4-lane slab test decides four boxes and a ray takes
+// about half as many dependent steps from root to leaf.
 //
 // The BVH knows only the items' boxes; the caller supplies the per-item ray test as a callback,
 // so the traversal is inlined around it and no virtual call is made per item.
@@ -7,7 +10,13 @@
 
 #include "mc/bounds.h"
 
+#ifdef __SSE2__
+#include <xmmintrin.h>
+#endif
+
 #include <cstdint>
+#include <cstring>
+#include <limits>
 #include <vector>
 
 namespace mc {
@@ -26,15 +35,26 @@ struct BvhNode {
 };
 static_assert(sizeof(BvhNode) == 32, "BvhNode should be 32 bytes");
 
+/// What queries walk: up to four children of one node, boxes in structure-of-arrays form
+/// (box[axis][0: lo, 1: hi][child]), so a ray tests all four with one 4-lane slab test per axis.
+/// An unused lane has an empty box (lo = +inf, hi = -inf), which every ray misses.
+struct alignas(64) Bvh4Node {
+    alignas(16) float box[3][2][4];
+    /// Child k: a node's index into the 4-wide nodes when count[k] == 0, else a leaf's first
+    /// position in Bvh::items() and its item count.
+    std::uint32_t child[4];
+    std::uint32_t count[4];
+};
+static_assert(sizeof(Bvh4Node) == 128, "Bvh4Node should be two cache lines");
+
 class Bvh {
 public:
     /// Scenes of at most this many items are not given a tree: every query loops over all items
     /// without a single box test, so such a scene pays no traversal overhead. The threshold is
     /// measured, not guessed (mclab-bench-rays, "direct loop vs tree"; docs/performance.md):
-    /// an item test costs several box tests (every shape re-checks the ray, a sphere hit
-    /// computes its (φ, θ)), so the tree is already ~10% faster for 2 items and 1.5x for 3.
-    /// Only a single item, where a box test could save nothing, loops.
-    static constexpr std::uint32_t kDirectLoopMaxItems = 1;
+    /// a query's fixed cost (the float box test's per-ray set-up, the root test) makes the
+    /// loop ~35% faster for 2 items; from 3 items on the tree is as fast or faster.
+    static constexpr std::uint32_t kDirectLoopMaxItems = 2;
     /// Items a leaf may hold at most when the SAH prefers a leaf to a split.
     static constexpr std::uint32_t kMaxLeafItems = 8;
     /// Depth bound: the traversal stack is a fixed array of this size. The build falls back to
@@ -77,31 +97,132 @@ private:
     /// Relative widening of tMax in box tests: far above the rounding of any item's t (a few
     /// ulps), far below any distance that matters for the number of boxes visited.
     static constexpr double kTMaxSlack = 1.0 + 0x1p-30;
+    /// Relative widening of a box's exit distance in the float slab test: each distance is
+    /// off by at most 3 float roundings (1/d to float, the difference, the product) ≈ 2e-7, so
+    /// a box whose true entry is at most its exit always passes; 2^-18 leaves a 20x margin.
+    static constexpr float kFloatExitSlack = 1.0f + 0x1p-18f;
 
-    /// Per-ray constants of the slab test, computed once per query.
+    /// The nearest float ≥ x (x finite or ±inf), and ≤ x; inline, as they run once per query.
+    static float floatUp(double x);
+    static float floatDown(double x) { return -floatUp(-x); }
+
+    /// Per-ray constants of the slab test, computed once per query. The test runs in float on
+    /// the float boxes, with every rounding pushed the conservative way: the origin is rounded
+    /// per axis towards the box for the entry plane and away for the exit plane, and the exit
+    /// distance is widened by kFloatExitSlack. Distances are in units of d / max|d_i|, so they
+    /// stay in float's normal range for any |d|. What is left uncovered is a ray passing
+    /// within ~1e-38 (float's subnormal range) of a box's corner, far below any scene's scale.
+    ///
+    /// Float resolves distances only to ~1e-7 of the distance and of the origin's coordinates:
+    /// coarser than a shadow segment's gap to the surface it aims at (kShadowEpsilon) and than
+    /// a spawned ray's offset from the surface it leaves. So a leaf that the float test passes
+    /// with entry and exit (or limit) within that error of each other is re-tested in double
+    /// (refineLeaves) before its items are: the segment's target and the ray's own flat
+    /// primitive are then culled as a double test culls them.
     struct RayBoxTest {
-        Vec3 o, invDir;
-        int dirIsNeg[3];
+        alignas(16) float oNear[3][4], oFar[3][4], invDir[3][4];
+        int nearSide[3]; ///< 0: the entry plane is the box's lo (d_a ≥ +0), 1: its hi
+        /// How far the rounding of the origin to float can move an entry or exit distance
+        /// (axes nearly parallel to the ray left out: they would make every box undecided).
+        float originError = 0.0f;
+        Vec3 o, invDirD;     ///< for the double re-test
+        double tScale = 0.0; ///< max|d_i|: a t along the ray is tScale·t in the float test's units
 
         explicit RayBoxTest(const Ray& ray)
-            : o(ray.o), invDir(1.0 / ray.d.x, 1.0 / ray.d.y, 1.0 / ray.d.z),
-              // From 1/d, not d: a -0.0 component gives -inf and must count as negative.
-              dirIsNeg{invDir.x < 0.0, invDir.y < 0.0, invDir.z < 0.0} {}
+            : o(ray.o), invDirD(1.0 / ray.d.x, 1.0 / ray.d.y, 1.0 / ray.d.z) {
+            // Plain comparisons, not std::fmax: a library call per ray shows in the timings.
+            const Vec3 dAbs = absVec(ray.d);
+            tScale = dAbs.x > dAbs.y ? dAbs.x : dAbs.y;
+            tScale = dAbs.z > tScale ? dAbs.z : tScale;
+            for (int a = 0; a < 3; ++a) {
+                // From 1/d, not d: a -0.0 component gives -inf and must count as negative.
+                const bool negative = invDirD[a] < 0.0;
+                nearSide[a] = negative ? 1 : 0;
+                const auto inv = float(tScale * invDirD[a]); // may overflow to ±inf: harmless
+                const float near = negative ? floatDown(ray.o[a]) : floatUp(ray.o[a]);
+                const float far = negative ? floatUp(ray.o[a]) : floatDown(ray.o[a]);
+                const float invAbs = std::fabs(inv);
+                const float error = 0x1p-22f * std::fabs(float(ray.o[a])) * invAbs;
+                if (invAbs <= 1024.0f && error > originError) originError = error;
+                for (int k = 0; k < 4; ++k) {
+                    oNear[a][k] = near;
+                    oFar[a][k] = far;
+                    invDir[a][k] = inv;
+                }
+            }
+        }
 
-        /// Whether the ray enters the node's box within [0, tMax]. Same conservative test as
-        /// Bounds3::hit (far distances widened by 2·gamma(3)), with the slab ends picked by the
-        /// direction's sign instead of a swap. tMax itself is widened by kTMaxSlack: the items'
-        /// own tests round their t too, and an item whose computed t is just below tMax (a
-        /// coplanar neighbour of the current hit, a hit at the segment's end) must be visited,
-        /// or the BVH would give another answer than a loop over all items.
-        bool hits(const BvhNode& node, double tMax) const {
+        /// The float form of a ray-parameter limit: rounded up and widened by kTMaxSlack, as
+        /// the items' own tests round their t too, and an item whose computed t is just below
+        /// tMax (a coplanar neighbour of the current hit, a hit at the segment's end) must be
+        /// visited, or the BVH would give another answer than a loop over all items.
+        float limit(double tMax) const { return floatUp(tMax * tScale * kTMaxSlack); }
+
+        /// Which children of `node` the ray enters within [0, tLimit] (tLimit from limit()):
+        /// bit k for child k, whose approximate entry distance goes to tEntry[k]; bit k of
+        /// `nearLimit` when child k's entry and exit are too close for float to tell. NaN (0·inf:
+        /// on a slab plane, direction parallel to it) leaves the running entry and exit as they
+        /// are. The signs of the distances are exact, so a box behind the origin stays culled.
+        /// The SSE path and the scalar one compute the same values, so the traversal order,
+        /// hence the hit reported on an exact tie, is the same on every machine.
+        int hits(const Bvh4Node& node, float tLimit, float tEntry[4], int& nearLimit) const {
+#ifdef __SSE2__
+            __m128 t0 = _mm_setzero_ps(), t1 = _mm_set1_ps(tLimit);
+            for (int a = 0; a < 3; ++a) {
+                const __m128 inv = _mm_load_ps(invDir[a]);
+                const __m128 tNear = _mm_mul_ps(
+                    _mm_sub_ps(_mm_load_ps(node.box[a][nearSide[a]]), _mm_load_ps(oNear[a])), inv);
+                const __m128 tFar = _mm_mul_ps(
+                    _mm_sub_ps(_mm_load_ps(node.box[a][1 - nearSide[a]]), _mm_load_ps(oFar[a])),
+                    inv);
+                // maxps / minps return the second operand when either is NaN.
+                t0 = _mm_max_ps(tNear, t0);
+                t1 = _mm_min_ps(tFar, t1);
+            }
+            _mm_storeu_ps(tEntry, t0);
+            const __m128 entryWidened =
+                _mm_add_ps(_mm_mul_ps(t0, _mm_set1_ps(kFloatExitSlack * kFloatExitSlack)),
+                           _mm_set1_ps(originError));
+            nearLimit = _mm_movemask_ps(_mm_cmpge_ps(entryWidened, t1));
+            return _mm_movemask_ps(_mm_cmple_ps(t0, _mm_mul_ps(t1, _mm_set1_ps(kFloatExitSlack))));
+#else
+            float t0[4] = {0.0f, 0.0f, 0.0f, 0.0f}, t1[4] = {tLimit, tLimit, tLimit, tLimit};
+            for (int a = 0; a < 3; ++a) {
+                for (int k = 0; k < 4; ++k) {
+                    float tNear = (node.box[a][nearSide[a]][k] - oNear[a][k]) * invDir[a][k];
+                    float tFar = (node.box[a][1 - nearSide[a]][k] - oFar[a][k]) * invDir[a][k];
+                    t0[k] = tNear > t0[k] ? tNear : t0[k]; // as maxps: t0 when tNear is NaN
+                    t1[k] = tFar < t1[k] ? tFar : t1[k];
+                }
+            }
+            int mask = 0;
+            nearLimit = 0;
+            for (int k = 0; k < 4; ++k) {
+                tEntry[k] = t0[k];
+                if (t0[k] <= t1[k] * kFloatExitSlack) mask |= 1 << k;
+                if (t0[k] * (kFloatExitSlack * kFloatExitSlack) + originError >= t1[k])
+                    nearLimit |= 1 << k;
+            }
+            return mask;
+#endif
+        }
+
+        /// `mask` from hits() without the leaf children among `nearLimit` (entry and exit, by
+        /// the float test, too close to tell) that a double test as Bounds3::hit shows the
+        /// ray does not reach before tMax.
+        int refineLeaves(const Bvh4Node& node, int mask, int nearLimit, double tMax) const {
+            for (int m = mask & nearLimit; m != 0; m &= m - 1) {
+                const int k = __builtin_ctz(unsigned(m));
+                if (node.count[k] != 0 && !reachesInDouble(node, k, tMax)) mask &= ~(1 << k);
+            }
+            return mask;
+        }
+        bool reachesInDouble(const Bvh4Node& node, int k, double tMax) const {
             double t0 = 0.0, t1 = tMax * kTMaxSlack;
             for (int a = 0; a < 3; ++a) {
-                double lo = dirIsNeg[a] ? node.hi[a] : node.lo[a];
-                double hi = dirIsNeg[a] ? node.lo[a] : node.hi[a];
-                double tNear = (lo - o[a]) * invDir[a];
-                double tFar = (hi - o[a]) * invDir[a] * (1.0 + 2.0 * gamma(3));
-                // NaN (0 · inf on a slab boundary) leaves t0, t1 unchanged.
+                double tNear = (double(node.box[a][nearSide[a]][k]) - o[a]) * invDirD[a];
+                double tFar = (double(node.box[a][1 - nearSide[a]][k]) - o[a]) * invDirD[a] *
+                              (1.0 + 2.0 * gamma(3));
                 t0 = tNear > t0 ? tNear : t0;
                 t1 = tFar < t1 ? tFar : t1;
             }
@@ -109,10 +230,53 @@ private:
         }
     };
 
+    /// A node as the traversal sees it: a 4-wide node, or a leaf's items.
+    struct NodeRef {
+        std::uint32_t index; ///< 4-wide node index (count == 0) or first position in items_
+        std::uint32_t count;
+    };
+    struct StackEntry {
+        NodeRef node;
+        float tEntry;
+    };
+    /// Each step pushes at most 3 children; a 4-wide level spans at least one binary level.
+    static constexpr int kStackSize = 3 * kMaxDepth;
+
+    /// Tests the root's own box (the 4-wide nodes hold children's boxes only).
+    bool enterRoot(const RayBoxTest& box, float tLimit, double tMax, NodeRef& root) const;
+    void buildWide();
+    std::uint32_t collapse(std::uint32_t binaryNode);
+
     std::vector<BvhNode> nodes_;
+    std::vector<Bvh4Node> wide_; ///< the 4-wide tree; wide_[0]: the root's children
+    Bvh4Node rootNode_{};        ///< the root's own box in lane 0, for enterRoot
     std::vector<std::uint32_t> items_;
     int depth_ = 0;
 };
+
+inline float Bvh::floatUp(double x) {
+    // Branch-free (the rounding direction is random, so a branch would be mispredicted half
+    // the time): one ulp towards +inf when the conversion rounded down. f + 0 turns -0 into +0,
+    // whose next float up is the smallest subnormal; f < x rules out f = +inf.
+    const float f = static_cast<float>(x) + 0.0f;
+    std::int32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    const std::int32_t towardsUp = f < 0.0f ? -1 : 1;
+    bits += double(f) < x ? towardsUp : 0;
+    float up;
+    std::memcpy(&up, &bits, sizeof bits);
+    return up;
+}
+
+inline bool Bvh::enterRoot(const RayBoxTest& box, float tLimit, double tMax, NodeRef& root) const {
+    float tEntry[4];
+    int nearLimit;
+    int mask = box.hits(rootNode_, tLimit, tEntry, nearLimit);
+    if (mask & nearLimit) mask = box.refineLeaves(rootNode_, mask, nearLimit, tMax);
+    if (!(mask & 1)) return false;
+    root = {rootNode_.child[0], rootNode_.count[0]};
+    return true;
+}
 
 template <class Test>
 double Bvh::closestHit(const Ray& ray, double tMax, Test&& test, std::uint32_t& hitItem) const {
@@ -127,35 +291,58 @@ double Bvh::closestHit(const Ray& ray, double tMax, Test&& test, std::uint32_t& 
         return tMax;
     }
     const RayBoxTest box(ray);
-    std::uint32_t stack[kMaxDepth];
+    float tLimit = box.limit(tMax);
+    NodeRef node;
+    if (!enterRoot(box, tLimit, tMax, node)) return tMax;
+    // All children's boxes are tested at their parent: the nearest hit child is visited next,
+    // the others are pushed, farthest first, with their entry distances, and skipped when
+    // popped if a hit nearer than that entry has been found by then.
+    StackEntry stack[kStackSize];
     int top = 0;
-    std::uint32_t node = 0;
     for (;;) {
-        const BvhNode& n = nodes_[node];
-        if (box.hits(n, tMax)) {
-            if (n.count > 0) {
-                for (std::uint32_t i = n.offset, end = n.offset + n.count; i < end; ++i) {
-                    double t = test(items_[i], tMax);
-                    if (t < tMax) {
-                        tMax = t;
-                        hitItem = items_[i];
-                    }
+        if (node.count == 0) {
+            const Bvh4Node& n = wide_[node.index];
+            float tEntry[4];
+            int nearLimit;
+            int mask = box.hits(n, tLimit, tEntry, nearLimit);
+            if (mask & nearLimit) mask = box.refineLeaves(n, mask, nearLimit, tMax);
+            if (mask != 0) {
+                // The hit children, sorted by entry distance (insertion sort of at most 4).
+                int order[4], hitCount = 0;
+                for (; mask != 0; mask &= mask - 1) {
+                    const int k = __builtin_ctz(unsigned(mask));
+                    int j = hitCount++;
+                    for (; j > 0 && tEntry[order[j - 1]] > tEntry[k]; --j)
+                        order[j] = order[j - 1];
+                    order[j] = k;
                 }
-            } else if (box.dirIsNeg[n.axis]) {
-                // The second child lies further along the axis: nearer for a negative direction.
-                stack[top++] = node + 1;
-                node = n.offset;
-                continue;
-            } else {
-                stack[top++] = n.offset;
-                node = node + 1;
+                for (int j = hitCount - 1; j > 0; --j) {
+                    const int k = order[j];
+                    stack[top++] = {{n.child[k], n.count[k]}, tEntry[k]};
+                }
+                node = {n.child[order[0]], n.count[order[0]]};
                 continue;
             }
+        } else {
+            for (std::uint32_t i = node.index, end = node.index + node.count; i < end; ++i) {
+                double t = test(items_[i], tMax);
+                if (t < tMax) {
+                    tMax = t;
+                    hitItem = items_[i];
+                    tLimit = box.limit(tMax);
+                }
+            }
         }
-        if (top == 0) break;
-        node = stack[--top];
+        // Pop the next subtree that may still hold a nearer hit.
+        for (;;) {
+            if (top == 0) return tMax;
+            const StackEntry& e = stack[--top];
+            if (e.tEntry <= tLimit * kFloatExitSlack) {
+                node = e.node;
+                break;
+            }
+        }
     }
-    return tMax;
 }
 
 template <class Blocks>
@@ -166,27 +353,40 @@ bool Bvh::anyHit(const Ray& ray, Blocks&& blocks) const {
         return false;
     }
     const RayBoxTest box(ray);
-    std::uint32_t stack[kMaxDepth];
+    const float tLimit = box.limit(ray.tMax);
+    NodeRef node;
+    if (!enterRoot(box, tLimit, ray.tMax, node)) return false;
+    NodeRef stack[kStackSize];
     int top = 0;
-    std::uint32_t node = 0;
     for (;;) {
-        const BvhNode& n = nodes_[node];
-        if (box.hits(n, ray.tMax)) {
-            if (n.count > 0) {
-                for (std::uint32_t i = n.offset, end = n.offset + n.count; i < end; ++i)
-                    if (blocks(items_[i])) return true;
-            } else {
+        if (node.count == 0) {
+            const Bvh4Node& n = wide_[node.index];
+            float tEntry[4];
+            int nearLimit;
+            int mask = box.hits(n, tLimit, tEntry, nearLimit);
+            if (mask & nearLimit) mask = box.refineLeaves(n, mask, nearLimit, ray.tMax);
+            if (mask != 0) {
                 // Any order finds a blocker; near-first tends to find it sooner.
-                bool secondFirst = box.dirIsNeg[n.axis];
-                stack[top++] = secondFirst ? node + 1 : n.offset;
-                node = secondFirst ? n.offset : node + 1;
+                int order[4], hitCount = 0;
+                for (; mask != 0; mask &= mask - 1) {
+                    const int k = __builtin_ctz(unsigned(mask));
+                    int j = hitCount++;
+                    for (; j > 0 && tEntry[order[j - 1]] > tEntry[k]; --j)
+                        order[j] = order[j - 1];
+                    order[j] = k;
+                }
+                for (int j = hitCount - 1; j > 0; --j)
+                    stack[top++] = {n.child[order[j]], n.count[order[j]]};
+                node = {n.child[order[0]], n.count[order[0]]};
                 continue;
             }
+        } else {
+            for (std::uint32_t i = node.index, end = node.index + node.count; i < end; ++i)
+                if (blocks(items_[i])) return true;
         }
-        if (top == 0) break;
+        if (top == 0) return false;
         node = stack[--top];
     }
-    return false;
 }
 
 } // namespace mc

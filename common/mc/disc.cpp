@@ -5,7 +5,10 @@
 namespace mc {
 
 bool Disc::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
-    if (!isTraceable(Ray{ray.o, ray.d, tMax})) return false;
+    return isTraceable(Ray{ray.o, ray.d, tMax}) && intersectTraceable(ray, tMax, hit);
+}
+
+bool Disc::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const {
 
     // Parallel within rounding: no meaningful hit, and an uncertain sign of d·n could turn a
     // ray leaving the disc into one that re-enters it.

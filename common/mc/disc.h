@@ -7,6 +7,8 @@
 
 namespace mc {
 
+class Scene;
+
 struct Disc {
     Vec3 center;
     Vec3 normal{0, 0, 1}; // unit length
@@ -19,6 +21,12 @@ struct Disc {
 
     Bounds3 bounds() const;
     double area() const { return kPi * radius * radius; }
+
+private:
+    friend class Scene;
+    /// intersect() for a ray already known to be traceable: Scene checks once per ray, not once
+    /// per candidate shape.
+    bool intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const;
 };
 
 } // namespace mc

@@ -15,7 +15,10 @@ Vec3 crossMagnitudeBound(const Vec3& a, const Vec3& b) {
 } // namespace
 
 bool Quad::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
-    if (!isTraceable(Ray{ray.o, ray.d, tMax})) return false;
+    return isTraceable(Ray{ray.o, ray.d, tMax}) && intersectTraceable(ray, tMax, hit);
+}
+
+bool Quad::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const {
 
     Vec3 n = glm::cross(edge1, edge2); // not normalised: the test is scale-free
     Vec3 nBound = crossMagnitudeBound(edge1, edge2);

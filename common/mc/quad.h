@@ -7,6 +7,8 @@
 
 namespace mc {
 
+class Scene;
+
 struct Quad {
     Vec3 corner, edge1, edge2; // edge1 × edge2 ≠ 0
 
@@ -23,6 +25,12 @@ struct Quad {
         return b;
     }
     double area() const { return glm::length(glm::cross(edge1, edge2)); }
+
+private:
+    friend class Scene;
+    /// intersect() for a ray already known to be traceable: Scene checks once per ray, not once
+    /// per candidate shape.
+    bool intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const;
 };
 
 } // namespace mc

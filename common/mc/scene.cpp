@@ -106,18 +106,36 @@ Vec3 Scene::emitted(std::uint32_t primitive, const SurfacePoint& at, const Vec3&
 
 bool Scene::intersect(const Ray& ray, Hit& hit) const {
     if (!isTraceable(ray)) return false;
+    // Checked once here, so the shapes' unchecked tests are called; the sphere's uv is only
+    // computed for the nearest hit.
     ShapeHit best;
     std::uint32_t bestPrimitive = 0;
     auto test = [&](std::uint32_t prim, double tMax) {
+        const Primitive& p = primitives[prim];
         ShapeHit h;
-        if (intersectPrimitive(prim, ray, tMax, h)) {
-            best = h;
-            return h.t;
+        bool found = false;
+        switch (p.kind) {
+        case ShapeKind::Sphere:
+            found = spheres[p.index].intersectTraceable(ray, tMax, h);
+            break;
+        case ShapeKind::Triangle:
+            found = triangles[p.index].intersectTraceable(ray, tMax, h);
+            break;
+        case ShapeKind::Quad:
+            found = quads[p.index].intersectTraceable(ray, tMax, h);
+            break;
+        case ShapeKind::Disc:
+            found = discs[p.index].intersectTraceable(ray, tMax, h);
+            break;
         }
-        return tMax;
+        if (!found) return tMax;
+        best = h;
+        return h.t;
     };
     double t = bvh_.closestHit(ray, ray.tMax, test, bestPrimitive);
     if (!(t < ray.tMax)) return false;
+    const Primitive& p = primitives[bestPrimitive];
+    if (p.kind == ShapeKind::Sphere) best.uv = spheres[p.index].uvAt(ray, best);
     hit.t = t;
     hit.uv = best.uv;
     hit.primitive = bestPrimitive;
@@ -128,8 +146,19 @@ bool Scene::intersect(const Ray& ray, Hit& hit) const {
 bool Scene::occluded(const Ray& ray) const {
     if (!isTraceable(ray)) return false;
     auto blocks = [&](std::uint32_t prim) {
+        const Primitive& p = primitives[prim];
         ShapeHit h;
-        return intersectPrimitive(prim, ray, ray.tMax, h);
+        switch (p.kind) {
+        case ShapeKind::Sphere:
+            return spheres[p.index].intersectTraceable(ray, ray.tMax, h);
+        case ShapeKind::Triangle:
+            return triangles[p.index].intersectTraceable(ray, ray.tMax, h);
+        case ShapeKind::Quad:
+            return quads[p.index].intersectTraceable(ray, ray.tMax, h);
+        case ShapeKind::Disc:
+            return discs[p.index].intersectTraceable(ray, ray.tMax, h);
+        }
+        return false;
     };
     return bvh_.anyHit(ray, blocks);
 }

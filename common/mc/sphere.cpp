@@ -17,7 +17,16 @@ Vec2 sphericalUv(const Vec3& u) {
 } // namespace
 
 bool Sphere::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
-    if (!isTraceable(Ray{ray.o, ray.d, tMax})) return false;
+    if (!isTraceable(Ray{ray.o, ray.d, tMax}) || !intersectTraceable(ray, tMax, hit)) return false;
+    hit.uv = uvAt(ray, hit);
+    return true;
+}
+
+Vec2 Sphere::uvAt(const Ray& ray, const ShapeHit& hit) const {
+    return sphericalUv(surfaceAt(ray, hit).n);
+}
+
+bool Sphere::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const {
 
     // Work with the unit direction: the discriminant below is then a squared distance. Dividing
     // by the largest component first keeps |d| from overflowing or underflowing.
@@ -50,11 +59,7 @@ bool Sphere::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
     if (!(tUnit > tError)) return false;
     double t = tUnit / lenScaled / scale;
     if (!(t > 0.0 && t < tMax)) return false;
-
-    Vec3 local = f + tUnit * dn; // centre to hit, without the cancellation of p - center
-    double len = glm::length(local);
     hit.t = t;
-    hit.uv = sphericalUv(len > 0.0 ? local / len : -dn);
     return true;
 }
 

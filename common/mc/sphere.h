@@ -6,19 +6,31 @@
 
 namespace mc {
 
+class Scene;
+
 struct Sphere {
     Vec3 center;
     double radius = 1.0; // > 0
 
     /// Nearest t in (0, tMax) where ray meets the sphere; from inside, the exit point. The
     /// quadratic is solved in a cancellation-free form (stable for radius 1e-4 at distance 1e4
-    /// and for radius 1e4). uv = (φ/2π, θ/π) of the hit about +z. Untraceable rays never hit.
+    /// and for radius 1e4). uv = (φ/2π, θ/π) about +z of surfaceAt()'s normal at the hit.
+    /// Untraceable rays never hit.
     bool intersect(const Ray& ray, double tMax, ShapeHit& hit) const;
     /// The point of a hit found by intersect(), re-projected onto the sphere.
     SurfacePoint surfaceAt(const Ray& ray, const ShapeHit& hit) const;
 
     Bounds3 bounds() const { return {center - Vec3(radius), center + Vec3(radius)}; }
     double area() const { return 4.0 * kPi * radius * radius; }
+
+private:
+    friend class Scene;
+    /// intersect() for a ray already known to be traceable (Scene checks once per ray), and
+    /// without hit.uv, which it leaves untouched: Scene computes uvAt() for the nearest hit only,
+    /// as atan2 and acos cost more than the rest of the test.
+    bool intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const;
+    /// The uv of a hit found by intersect() or intersectTraceable(), as intersect() reports it.
+    Vec2 uvAt(const Ray& ray, const ShapeHit& hit) const;
 };
 
 } // namespace mc

@@ -4,13 +4,23 @@ namespace mc {
 
 namespace {
 
-/// a·b − c·d with Kahan's FMA trick: relative error ≤ 2 ulp, so its sign is always exact
-/// (Jeannerod, Louvet, Muller 2013). An exact sign keeps the edge functions watertight.
-double differenceOfProducts(double a, double b, double c, double d) {
+/// a·b − c·d for the edge functions. Watertightness needs no exact sign: a shared edge is
+/// evaluated from the same operands in both triangles, swapped, and round-to-nearest is
+/// symmetric, so the two values are exact negatives: both triangles see the ray on the same
+/// side of the edge, and it cannot slip between them. The plain form is therefore enough; it must
+/// not be contracted into an fma, which would break that symmetry, so where the target has fma (and
+/// the compiler may contract) the Kahan form is used instead, whose sign is exact (Jeannerod,
+/// Louvet, Muller 2013), which is watertight as well. Without -mfma std::fma is a slow libm call,
+/// hence not used there.
+inline double differenceOfProducts(double a, double b, double c, double d) {
+#ifdef __FMA__
     double cd = c * d;
     double err = std::fma(-c, d, cd); // exact: cd - c·d
     double dop = std::fma(a, b, -cd);
     return dop + err;
+#else
+    return a * b - c * d;
+#endif
 }
 
 Vec3 permute(const Vec3& v, int x, int y, int z) {
@@ -24,10 +34,10 @@ Vec3 permute(const Vec3& v, int x, int y, int z) {
 // vertex is transformed by the same arithmetic whichever triangle it belongs to, and the edge
 // functions have exact signs, so a ray through a shared edge or vertex cannot slip between.
 bool Triangle::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
-    if (!isTraceable(Ray{ray.o, ray.d, tMax})) return false;
-    Vec3 areaVector = glm::cross(p1 - p0, p2 - p0);
-    if (glm::dot(areaVector, areaVector) == 0.0) return false; // degenerate
+    return isTraceable(Ray{ray.o, ray.d, tMax}) && intersectTraceable(ray, tMax, hit);
+}
 
+bool Triangle::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const {
     Vec3 a = p0 - ray.o, b = p1 - ray.o, c = p2 - ray.o;
     Vec3 dAbs = absVec(ray.d);
     int kz = (dAbs.x > dAbs.y) ? (dAbs.x > dAbs.z ? 0 : 2) : (dAbs.y > dAbs.z ? 1 : 2);
@@ -52,6 +62,9 @@ bool Triangle::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
     if ((e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0)) return false;
     double det = e0 + e1 + e2;
     if (det == 0.0) return false; // ray in the triangle's plane
+    // A degenerate triangle has no inside; checked only here, for the few rays that get this far.
+    Vec3 areaVector = glm::cross(p1 - p0, p2 - p0);
+    if (glm::dot(areaVector, areaVector) == 0.0) return false;
 
     double maxZRaw = maxComponent(absVec(Vec3(a.z, b.z, c.z))); // before scaling to t units
     a.z *= sz;

@@ -7,6 +7,8 @@
 
 namespace mc {
 
+class Scene;
+
 struct Triangle {
     Vec3 p0, p1, p2; // non-degenerate (area > 0)
 
@@ -24,6 +26,12 @@ struct Triangle {
         return b;
     }
     double area() const { return 0.5 * glm::length(glm::cross(p1 - p0, p2 - p0)); }
+
+private:
+    friend class Scene;
+    /// intersect() for a ray already known to be traceable: Scene checks once per ray, not once
+    /// per candidate shape.
+    bool intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const;
 };
 
 } // namespace mc
