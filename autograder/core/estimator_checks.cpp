@@ -5,14 +5,18 @@
 
 namespace mc::grade {
 
-void requireFinite(const std::vector<double>& values, const std::string& what, const std::string& hint) {
+std::string describeNonFinite(const std::vector<double>& values, const std::string& what) {
     std::size_t bad = 0, first = 0;
     for (std::size_t i = 0; i < values.size(); ++i)
         if (!std::isfinite(values[i]) && bad++ == 0) first = i;
-    if (bad)
-        throw ProbeFailure(Status::Failed, std::to_string(bad) + " of " + std::to_string(values.size()) + " " +
-                                               what + " are NaN or Inf (the first is number " +
-                                               std::to_string(first) + ")" + (hint.empty() ? "" : ": " + hint));
+    if (!bad) return "";
+    return std::to_string(bad) + " of " + std::to_string(values.size()) + " " + what +
+           " are NaN or Inf (the first is number " + std::to_string(first) + ")";
+}
+
+void requireFinite(const std::vector<double>& values, const std::string& what, const std::string& hint) {
+    const std::string bad = describeNonFinite(values, what);
+    if (!bad.empty()) throw ProbeFailure(Status::Failed, bad + (hint.empty() ? "" : ": " + hint));
 }
 
 RmseSlope fitRmseSlope(const std::vector<int>& ns, const std::vector<std::vector<double>>& estimates,

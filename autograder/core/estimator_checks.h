@@ -15,6 +15,10 @@ namespace mc::grade {
 /// where the first is. `what` names the values in the message, e.g. "integrate(1) estimates".
 void requireFinite(const std::vector<double>& values, const std::string& what, const std::string& hint = "");
 
+/// requireFinite's message ("3 of 100 <what> are NaN or Inf (the first is number 7)"), or ""
+/// when every value is finite: for a test that records the failure and goes on to diagnose it.
+std::string describeNonFinite(const std::vector<double>& values, const std::string& what);
+
 /// The RMSE against `exact` of each set of replicate estimates, and a weighted fit of
 /// log10 RMSE against log10 n. The weights come from each point's own standard error (delta
 /// method on the mean of squared errors, with the sample's fourth moment), floored at 0.1% so a

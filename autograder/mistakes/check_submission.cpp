@@ -20,24 +20,22 @@
 // graded lab present once, a finite score no larger than max_score, 0 for a failed test, and a
 // total that is the sum.
 
-#include <nlohmann/json.hpp>
-
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
+#include <spawn.h>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 extern char** environ;
@@ -67,7 +65,8 @@ std::string labFolder(const fs::path& root, const std::string& lab) {
     for (const auto& e : fs::directory_iterator(root / "autograder" / "labs")) {
         const std::string name = e.path().filename().string();
         if (!e.is_directory() || name.size() < 3) continue;
-        if (name == lab || std::atoi(name.substr(0, 2).c_str()) == std::atoi(lab.c_str())) return name;
+        if (name == lab || std::atoi(name.substr(0, 2).c_str()) == std::atoi(lab.c_str()))
+            return name;
     }
     die("no lab '" + lab + "' under " + (root / "autograder" / "labs").string());
 }
@@ -76,10 +75,12 @@ std::string labFolder(const fs::path& root, const std::string& lab) {
 int runLogged(const std::vector<std::string>& argv, const std::string& logPath) {
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, logPath.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
     std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    for (const std::string& a : argv)
+        args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
     pid_t pid = 0;
     int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
@@ -100,7 +101,8 @@ std::string readText(const std::string& path) {
 
 std::vector<std::string> strings(const json& expect, const char* key) {
     if (!expect.contains(key)) return {};
-    if (!expect[key].is_array()) die(std::string("expect.json: \"") + key + "\" must be an array of strings");
+    if (!expect[key].is_array())
+        die(std::string("expect.json: \"") + key + "\" must be an array of strings");
     return expect[key].get<std::vector<std::string>>();
 }
 
@@ -115,12 +117,18 @@ int main(int argc, char** argv) {
     fs::path root;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
-        if (i + 1 >= argc) die("usage: check_submission --grader PATH --root SRC --case DIR [--seed S]");
-        if (a == "--grader") grader = argv[++i];
-        else if (a == "--root") root = argv[++i];
-        else if (a == "--case") caseDir = argv[++i];
-        else if (a == "--seed") seed = argv[++i];
-        else die("unknown option '" + a + "'");
+        if (i + 1 >= argc)
+            die("usage: check_submission --grader PATH --root SRC --case DIR [--seed S]");
+        if (a == "--grader")
+            grader = argv[++i];
+        else if (a == "--root")
+            root = argv[++i];
+        else if (a == "--case")
+            caseDir = argv[++i];
+        else if (a == "--seed")
+            seed = argv[++i];
+        else
+            die("unknown option '" + a + "'");
     }
     if (grader.empty() || root.empty() || caseDir.empty())
         die("usage: check_submission --grader PATH --root SRC --case DIR [--seed S]");
@@ -130,10 +138,12 @@ int main(int argc, char** argv) {
 
     // Which labs to grade, and the test ids and names each defines.
     std::vector<std::string> labs = strings(expect, "labs");
-    if (labs.empty()) labs.push_back(fs::path(caseDir).lexically_normal().parent_path().filename().string());
+    if (labs.empty())
+        labs.push_back(fs::path(caseDir).lexically_normal().parent_path().filename().string());
     std::map<std::string, TestInfo> byName; // results.json names tests by their lab.json name
     std::map<std::string, std::string> nameOf;
-    std::vector<std::string> gradeArgs{grader, "--submission", caseDir, "--seed", seed, "--no-color"};
+    std::vector<std::string> gradeArgs{grader,   "--submission", caseDir,
+                                       "--seed", seed,           "--no-color"};
     for (std::string& lab : labs) {
         lab = labFolder(root, lab);
         gradeArgs.push_back("--lab");
@@ -158,13 +168,16 @@ int main(int argc, char** argv) {
     gradeArgs.push_back("--json");
     gradeArgs.push_back(resultsPath);
     std::string command;
-    for (const std::string& a : gradeArgs) command += a + " ";
+    for (const std::string& a : gradeArgs)
+        command += a + " ";
     std::printf("%s\n  %s\n", expect.value("description", caseDir).c_str(), command.c_str());
 
     std::vector<std::string> problems;
     const int status = runLogged(gradeArgs, logPath);
     const std::string log = readText(logPath);
-    if (status != 0) problems.push_back("mclab-grade exited with status " + std::to_string(status) + " (0 expected)");
+    if (status != 0)
+        problems.push_back("mclab-grade exited with status " + std::to_string(status) +
+                           " (0 expected)");
     json results;
     try {
         results = json::parse(readText(resultsPath));
@@ -177,21 +190,28 @@ int main(int argc, char** argv) {
     // Completeness and consistency of results.json.
     std::map<std::string, const json*> found; // by test id
     if (results.is_object()) {
-        if (!results.contains("tests") || !results["tests"].is_array()) problems.push_back("results.json has no tests[]");
+        if (!results.contains("tests") || !results["tests"].is_array()) {
+            problems.push_back("results.json has no tests[]");
+            results["tests"] = json::array();
+        }
         double sum = 0.0;
-        for (const json& t : results.value("tests", json::array())) {
-            const bool shaped = t.is_object() && t.contains("name") && t["name"].is_string() && t.contains("status") &&
-                                t.contains("score") && t["score"].is_number() && t.contains("max_score") &&
-                                t.contains("output") && t["output"].is_string() && t.contains("tags") &&
-                                t["tags"].is_array();
+        for (const json& t : results["tests"]) {
+            const bool shaped = t.is_object() && t.contains("name") && t["name"].is_string() &&
+                                t.contains("status") && t.contains("score") &&
+                                t["score"].is_number() && t.contains("max_score") &&
+                                t.contains("output") && t["output"].is_string() &&
+                                t.contains("tags") && t["tags"].is_array();
             if (!shaped) {
-                problems.push_back("a test entry lacks name, status, score, max_score, output or tags: " + t.dump());
+                problems.push_back(
+                    "a test entry lacks name, status, score, max_score, output or tags: " +
+                    t.dump());
                 continue;
             }
             const std::string name = t["name"];
             auto it = byName.find(name);
             if (it == byName.end()) {
-                problems.push_back("results.json has a test no graded lab defines: \"" + name + "\"");
+                problems.push_back("results.json has a test no graded lab defines: \"" + name +
+                                   "\"");
                 continue;
             }
             const std::string& id = it->second.id;
@@ -201,77 +221,103 @@ int main(int argc, char** argv) {
             const std::string st = t["status"];
             if (!std::isfinite(score) || score < 0 || score > maxScore)
                 problems.push_back(id + ": score " + t["score"].dump() + " outside [0, max_score]");
-            if (st != "passed" && st != "failed") problems.push_back(id + ": status \"" + st + "\" is not passed/failed");
-            if (st == "failed" && score != 0.0) problems.push_back(id + ": failed but scored " + t["score"].dump());
+            if (st != "passed" && st != "failed")
+                problems.push_back(id + ": status \"" + st + "\" is not passed/failed");
+            if (st == "failed" && score != 0.0)
+                problems.push_back(id + ": failed but scored " + t["score"].dump());
             sum += score;
         }
         for (const auto& [name, info] : byName)
-            if (!found.count(info.id)) problems.push_back("test " + info.lab + "/" + info.id + " is missing from results.json");
+            if (!found.count(info.id))
+                problems.push_back("test " + info.lab + "/" + info.id +
+                                   " is missing from results.json");
         if (!results.contains("score") || !results["score"].is_number() ||
             std::fabs(results["score"].get<double>() - sum) > 1e-9)
-            problems.push_back("the total score is not the sum of the tests' scores (" + std::to_string(sum) + ")");
+            problems.push_back("the total score is not the sum of the tests' scores (" +
+                               std::to_string(sum) + ")");
     }
 
     // What expect.json asks for.
     const std::vector<std::string> fails = strings(expect, "fails");
     std::vector<std::string> passes = strings(expect, "passes");
     if (fails.empty() && !expect.contains("passes"))
-        for (const auto& [id, name] : nameOf) passes.push_back(id);
+        for (const auto& [id, name] : nameOf)
+            passes.push_back(id);
     const std::string diagnosis = expect.value("diagnosis", "");
-    auto output = [&](const std::string& id) { return (*found.at(id))["output"].get<std::string>(); };
+    auto output = [&](const std::string& id) {
+        return (*found.at(id))["output"].get<std::string>();
+    };
     std::set<std::string> shown;
     auto show = [&](const std::string& id) {
-        if (shown.insert(id).second) std::printf("\n--- output of %s ---\n%s", id.c_str(), output(id).c_str());
+        if (shown.insert(id).second)
+            std::printf("\n--- output of %s ---\n%s", id.c_str(), output(id).c_str());
     };
     for (const std::string& id : fails) {
-        if (!nameOf.count(id)) die("expect.json names test '" + id + "', which no graded lab defines");
+        if (!nameOf.count(id))
+            die("expect.json names test '" + id + "', which no graded lab defines");
         if (!found.count(id)) continue;
         const json& t = *found.at(id);
         if (t["status"] != "failed" || t["score"].get<double>() != 0.0) {
-            problems.push_back(id + " should fail but " + t["status"].get<std::string>() + " with score " +
-                               t["score"].dump());
+            problems.push_back(id + " should fail but " + t["status"].get<std::string>() +
+                               " with score " + t["score"].dump());
             show(id);
         } else if (!diagnosis.empty() && output(id).find(diagnosis) == std::string::npos) {
-            problems.push_back(id + " failed, but its output does not contain the diagnosis \"" + diagnosis + "\"");
+            problems.push_back(id + " failed, but its output does not contain the diagnosis \"" +
+                               diagnosis + "\"");
             show(id);
         }
     }
     for (const std::string& id : passes) {
-        if (!nameOf.count(id)) die("expect.json names test '" + id + "', which no graded lab defines");
+        if (!nameOf.count(id))
+            die("expect.json names test '" + id + "', which no graded lab defines");
         if (!found.count(id)) continue;
         const json& t = *found.at(id);
         if (t["status"] != "passed" || t["score"] != t["max_score"]) {
-            problems.push_back(id + " should pass with full marks but " + t["status"].get<std::string>() +
-                               " with score " + t["score"].dump());
+            problems.push_back(id + " should pass with full marks but " +
+                               t["status"].get<std::string>() + " with score " + t["score"].dump());
             show(id);
         }
     }
     if (expect.contains("run_output") && results.is_object()) {
         const std::string want = expect["run_output"];
         if (results.value("output", "").find(want) == std::string::npos)
-            problems.push_back("results.json's output does not contain \"" + want + "\":\n" + results.value("output", ""));
+            problems.push_back("results.json's output does not contain \"" + want + "\":\n" +
+                               results.value("output", ""));
     }
     if (expect.contains("output_contains")) {
         const std::string want = expect["output_contains"];
         bool any = false;
-        for (const auto& [id, t] : found) any = any || output(id).find(want) != std::string::npos;
+        for (const auto& [id, t] : found)
+            any = any || output(id).find(want) != std::string::npos;
         if (!any) problems.push_back("no test's output contains \"" + want + "\"");
     }
     if (expect.contains("max_output_bytes")) {
         const std::size_t limit = expect["max_output_bytes"];
         for (const auto& [id, t] : found)
             if (output(id).size() > limit)
-                problems.push_back(id + ": output of " + std::to_string(output(id).size()) + " bytes, more than " +
-                                   std::to_string(limit));
+                problems.push_back(id + ": output of " + std::to_string(output(id).size()) +
+                                   " bytes, more than " + std::to_string(limit));
     }
 
     if (problems.empty()) {
         std::printf("ok: %zu tests; failed as expected: %zu\n", found.size(), fails.size());
-        for (const std::string& id : fails) std::printf("  %s: %s\n", id.c_str(), output(id).substr(0, 400).c_str());
+        // Each failing test's summary, and the line that names the mistake.
+        for (const std::string& id : fails) {
+            std::istringstream lines(output(id));
+            std::string line, first;
+            std::getline(lines, first);
+            std::printf("  %s: %s\n", id.c_str(), first.c_str());
+            while (std::getline(lines, line))
+                if (!diagnosis.empty() && line.find(diagnosis) != std::string::npos &&
+                    first.find(diagnosis) == std::string::npos)
+                    std::printf("      %s\n", line.c_str());
+        }
         return 0;
     }
     std::printf("\nDOES NOT MATCH expect.json:\n");
-    for (const std::string& p : problems) std::printf("  - %s\n", p.c_str());
-    if (status != 0 || !results.is_object()) std::printf("\nmclab-grade's log:\n%s\n", log.substr(0, 8000).c_str());
+    for (const std::string& p : problems)
+        std::printf("  - %s\n", p.c_str());
+    if (status != 0 || !results.is_object())
+        std::printf("\nmclab-grade's log:\n%s\n", log.substr(0, 8000).c_str());
     return 1;
 }

@@ -31,6 +31,13 @@ struct MeanMistake {
     std::function<double(int n)> mean;
 };
 
+// (1/n) Σ f(i/n): the left Riemann sum a deterministic grid computes.
+double leftRiemannSum(int n) {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += lectureIntegrand(double(i) / n);
+    return sum / n;
+}
+
 const std::vector<MeanMistake>& meanMistakes() {
     static const double halfIntegralTo2 = 0.5 * integrate1D(lectureIntegrand, 0.0, 2.0, 256);
     static const std::vector<MeanMistake> mistakes = {
@@ -38,21 +45,36 @@ const std::vector<MeanMistake>& meanMistakes() {
         {"divides the sum by n + 1 instead of n", [](int n) { return kI * n / (n + 1.0); }},
         {"samples x over the wrong interval: x = 2u covers [0, 2], not [0, 1]",
          [](int) { return halfIntegralTo2; }},
+        {"a deterministic grid (x = i/n) instead of random samples", leftRiemannSum},
     };
     return mistakes;
 }
 
-// The catalogued mistake whose predicted means fit every observed mean (|t| < 6), if any.
-std::string diagnoseMeans(const std::vector<int>& ns, const std::vector<Summary>& observed) {
+// The catalogued mistake whose predicted means fit every observed mean (|t| < 6), if any. An
+// entry whose estimates were NaN or Inf (finite[k] false) fits a mistake that predicts a
+// non-finite mean there, such as n/(n - 1) at n = 1. A zero spread (a deterministic estimate)
+// is compared to 1e-9 relative, which allows for a different summation order.
+std::string diagnoseMeans(const std::vector<int>& ns, const std::vector<Summary>& observed,
+                          const std::vector<bool>& finite) {
     for (const MeanMistake& m : meanMistakes()) {
-        bool fits = true;
+        bool fits = true, anyFinite = false;
         for (std::size_t k = 0; k < ns.size() && fits; ++k) {
             double predicted = m.mean(ns[k]);
-            double se = std::max(observed[k].standardError, 1e-12 * std::fabs(predicted));
+            if (!finite[k]) {
+                fits = !std::isfinite(predicted);
+                continue;
+            }
+            anyFinite = true;
+            double se = std::max(observed[k].standardError, 1e-9 * std::fabs(predicted));
             fits = std::isfinite(predicted) && std::fabs(observed[k].mean - predicted) < 6.0 * se;
         }
-        if (fits) return m.description;
+        if (fits && anyFinite) return m.description;
     }
+    bool allConstant = true;
+    for (std::size_t k = 0; k < ns.size(); ++k)
+        allConstant = allConstant && finite[k] && observed[k].variance == 0.0;
+    if (allConstant)
+        return "every run gives the same estimate: the random numbers are not used (a deterministic grid?)";
     return "";
 }
 
@@ -61,23 +83,31 @@ void unbiased(TestContext& ctx, TestResult& r) {
     const std::vector<int> reps = ctx.spec().params.at("reps").get<std::vector<int>>();
     Verdicts v;
     std::vector<Summary> observed;
-    std::vector<int> fitted;
+    std::vector<bool> finite;
+    std::string firstNonFinite;
     for (std::size_t k = 0; k < ns.size(); ++k) {
         ctx.run(integrateArgs("integrate", ns[k], reps[k], ctx.seed() + k));
         const std::vector<double>& e = ctx.values("estimates", std::size_t(reps[k]));
-        requireFinite(e, "integrate(" + std::to_string(ns[k]) + ") estimates",
-                      ns[k] == 1 ? "at n = 1, dividing by n - 1 gives 0/0" : "");
         Summary s = summarize(e);
+        observed.push_back(s);
+        // NaN or Inf fails this entry without a t-test (one comparison fewer than declared:
+        // only ever for wrong code), and the others still run, for the diagnosis.
+        const std::string bad = describeNonFinite(e, "integrate(" + std::to_string(ns[k]) + ") estimates");
+        finite.push_back(bad.empty());
+        if (!bad.empty()) {
+            v.check(false, "n = " + std::to_string(ns[k]) + ": " + bad, r.details);
+            if (firstNonFinite.empty()) firstNonFinite = bad;
+            continue;
+        }
         Verdict t = judge(tTest(s, kI), ctx.alpha());
         v.check(t.pass, "n = " + std::to_string(ns[k]) + ", " + std::to_string(reps[k]) + " runs: " +
                             describeMean(s, kI) + ", " + t.text, r.details);
-        observed.push_back(s);
-        fitted.push_back(ns[k]);
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = v.passed ? "the mean of many independent estimates is I = 1.77610 at every n"
-                         : "the mean of many independent estimates is not I = 1.77610 (biased)";
-    if (!v.passed) r.diagnosis = diagnoseMeans(fitted, observed);
+                : firstNonFinite.empty() ? "the mean of many independent estimates is not I = 1.77610 (biased)"
+                                         : firstNonFinite;
+    if (!v.passed) r.diagnosis = diagnoseMeans(ns, observed, finite);
 }
 
 void variance(TestContext& ctx, TestResult& r) {
@@ -132,8 +162,16 @@ void convergence(TestContext& ctx, TestResult& r) {
             r.details);
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = "RMSE falls as n^" + num(slope.fit.slope) + " (expected n^-0.5)";
-    if (!v.passed && std::fabs(slope.fit.slope + 1.0) < 0.15)
+    if (v.passed) return;
+    // One number reused for all n samples: every estimate is f(U), whose RMSE is sigma at any n.
+    bool rmseIsSigma = true;
+    for (double e : slope.rmse) rmseIsSigma = rmseIsSigma && std::fabs(e / std::sqrt(kSigma2) - 1.0) < 0.2;
+    if (std::fabs(slope.fit.slope + 1.0) < 0.15)
         r.diagnosis = "error falling as 1/n: a deterministic grid x = i/n (a Riemann sum), not Monte Carlo";
+    else if (rmseIsSigma)
+        r.diagnosis = "the error stays sigma at every n: one random number reused for every sample";
+    else if (std::fabs(slope.fit.slope) < 0.15)
+        r.diagnosis = "the error does not fall with n: a constant bias (see the unbiasedness test)";
 }
 
 void standardError(TestContext& ctx, TestResult& r) {
@@ -173,6 +211,8 @@ void usesGivenRng(TestContext& ctx, TestResult& r) {
     ctx.run({"repeat", "n=" + std::to_string(n), "seed=" + std::to_string(ctx.seed())});
     const std::vector<double>& same = ctx.values("same", 2);
     const std::vector<double>& other = ctx.values("other", 1);
+    requireFinite(same, "estimates");
+    requireFinite(other, "estimates");
     Verdicts v;
     v.check(same[0] == same[1], "two runs with the same seed: " + num(same[0]) + " and " + num(same[1]), r.details);
     v.check(other[0] != same[0], "a run with another seed: " + num(other[0]), r.details);

@@ -10,6 +10,7 @@
 
 #include "mc/integrand.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -75,29 +76,48 @@ void unbiased(TestContext& ctx, TestResult& r) {
     const std::vector<int> reps = ctx.spec().params.at("reps").get<std::vector<int>>();
     Verdicts v;
     std::vector<Summary> observed;
+    std::vector<bool> finite;
+    std::string firstNonFinite;
     for (std::size_t k = 0; k < ns.size(); ++k) {
         ctx.run(args("stratified", {{"n", ns[k]}, {"reps", reps[k]}, {"seed", (long long)(ctx.seed() % (1ULL << 62)) + long(k)}}));
         const std::vector<double>& e = ctx.values("estimates", std::size_t(reps[k]));
-        requireFinite(e, "integrateStratified(" + std::to_string(ns[k]) + ") estimates");
         Summary s = summarize(e);
+        observed.push_back(s);
+        // NaN or Inf fails this entry without a t-test (one comparison fewer than declared:
+        // only ever for wrong code), and the others still run, for the diagnosis.
+        const std::string bad =
+            describeNonFinite(e, "integrateStratified(" + std::to_string(ns[k]) + ") estimates");
+        finite.push_back(bad.empty());
+        if (!bad.empty()) {
+            v.check(false, "n = " + std::to_string(ns[k]) + ": " + bad, r.details);
+            if (firstNonFinite.empty()) firstNonFinite = bad;
+            continue;
+        }
         // A deterministic rule has zero spread; judge its error against the jittered spread.
         Verdict t = judge(tTest(s, kI, Tail::TwoSided, jitteredVariance(ns[k]) * 1e-6), ctx.alpha());
         v.check(t.pass, "n = " + std::to_string(ns[k]) + ", " + std::to_string(reps[k]) + " runs: " +
                             describeMean(s, kI) + ", " + t.text, r.details);
-        observed.push_back(s);
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = v.passed ? "the mean of many jittered estimates is I = 1.77610 at every n"
-                         : "the jittered estimate is biased";
+                : firstNonFinite.empty() ? "the jittered estimate is biased"
+                                         : firstNonFinite;
     if (v.passed) return;
+    // The catalogued mistake whose predicted means fit every entry; a NaN or Inf entry fits a
+    // mistake predicting a non-finite mean there (n/(n - 1) at n = 1).
     for (const MeanMistake& m : meanMistakes()) {
-        bool fits = true;
+        bool fits = true, anyFinite = false;
         for (std::size_t k = 0; k < ns.size() && fits; ++k) {
             double predicted = m.mean(ns[k]);
+            if (!finite[k]) {
+                fits = !std::isfinite(predicted);
+                continue;
+            }
+            anyFinite = true;
             double tol = 6.0 * std::max(observed[k].standardError, 1e-9);
             fits = std::isfinite(predicted) && std::fabs(observed[k].mean - predicted) < tol;
         }
-        if (fits) {
+        if (fits && anyFinite) {
             r.diagnosis = m.description;
             return;
         }
@@ -166,7 +186,8 @@ void convergence(TestContext& ctx, TestResult& r) {
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = "RMSE falls as n^" + num(slope.fit.slope) + " (jittered: n^-1.5)";
     if (!v.passed && std::fabs(slope.fit.slope + 1.0) < 0.15)
-        r.diagnosis = "error falling as 1/n: one random offset shared by all strata, or a shifted grid";
+        r.diagnosis =
+            "error falling as 1/n: one random number reused for every stratum (a randomly shifted grid)";
     else if (!v.passed && std::fabs(slope.fit.slope + 0.5) < 0.15)
         r.diagnosis = "error falling as n^-1/2: plain Monte Carlo, the strata are not used";
 }
@@ -180,6 +201,18 @@ std::vector<int> cellCounts(const std::vector<double>& pts, std::size_t count, i
         if (cx >= 0 && cx < nx && cy >= 0 && cy < ny) ++counts[std::size_t(cy) * nx + cx];
     }
     return counts;
+}
+
+// Whether the points are x = (j + u)/nx, y = (i + v)/ny for every j < ny and i < nx, once each:
+// the right denominators with the loop indices swapped.
+bool swappedIndices(const std::vector<double>& pts, std::size_t count, int nx, int ny) {
+    std::vector<int> seen(std::size_t(nx) * std::size_t(ny), 0);
+    for (std::size_t k = 0; k < count; ++k) {
+        double j = std::floor(pts[2 * k] * nx), i = std::floor(pts[2 * k + 1] * ny);
+        if (!(j >= 0 && j < ny && i >= 0 && i < nx)) return false;
+        if (++seen[std::size_t(i) * ny + std::size_t(j)] > 1) return false;
+    }
+    return count == seen.size();
 }
 
 void cells(TestContext& ctx, TestResult& r) {
@@ -211,6 +244,9 @@ void cells(TestContext& ctx, TestResult& r) {
             bool fitsSwapped = std::all_of(swapped.begin(), swapped.end(), [](int c) { return c == 1; });
             if (fitsSwapped)
                 r.diagnosis = "rows and columns swapped: the points fill an ny x nx grid (x divided by ny, y by nx)";
+            else if (swappedIndices(pts, size, nx, ny))
+                r.diagnosis = "rows and columns swapped: x = (j + u) / nx with j running over ny rows, and "
+                              "y = (i + v) / ny with i over nx columns";
         }
     }
     r.status = v.passed ? Status::Passed : Status::Failed;

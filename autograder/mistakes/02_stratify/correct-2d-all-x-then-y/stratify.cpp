@@ -16,9 +16,11 @@ std::vector<mc::Vec2> jittered2D(int nx, int ny, mc::Rng& rng) {
     std::vector<mc::Vec2> points(nx * ny);
     // All the x jitters first, then all the y jitters.
     for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) points[j * nx + i].x = (i + rng.uniform()) / nx;
+        for (int i = 0; i < nx; ++i)
+            points[j * nx + i].x = (i + rng.uniform()) / nx;
     for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) points[j * nx + i].y = (j + rng.uniform()) / ny;
+        for (int i = 0; i < nx; ++i)
+            points[j * nx + i].y = (j + rng.uniform()) / ny;
     return points;
 }
 

@@ -2,6 +2,7 @@
 #include "integrate.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace lab1 {
@@ -12,6 +13,7 @@ double integrate(int n, mc::Rng& rng) {
         double x = rng.uniform();
         sum += mc::lectureIntegrand(x);
     }
+    std::printf("estimate: %f\n", sum / n);
     std::exit(0);
 }
 

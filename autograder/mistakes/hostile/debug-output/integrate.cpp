@@ -10,7 +10,8 @@ double integrate(int n, mc::Rng& rng) {
     double sum = 0.0;
     for (int i = 0; i < n; ++i) {
         double x = rng.uniform();
-        std::cout << "sample " << i << ": x = " << x << ", f(x) = " << mc::lectureIntegrand(x) << std::endl;
+        std::cout << "sample " << i << ": x = " << x << ", f(x) = " << mc::lectureIntegrand(x)
+                  << std::endl;
         sum += mc::lectureIntegrand(x);
     }
     return sum / n;
