@@ -45,6 +45,14 @@ const ChannelData& TestContext::runWith(const std::string& probe, const std::vec
     case O::NotImplemented:
         throw ProbeFailure(Status::NotImplemented,
                            "not implemented: " + (last_.data.error ? last_.data.error->message : std::string("?")));
+    case O::TimedOut:
+        // Printing in a hot loop is the usual reason a correct estimator runs out of time.
+        if (last_.outputBytes > (std::size_t(1) << 20))
+            throw ProbeFailure(Status::Error,
+                               "your code did not finish within " + num(lab_.seconds) + " s while printing " +
+                                   num(double(last_.outputBytes) / (1 << 20)) +
+                                   " MiB of output: printing inside the loop is slow; remove the debug output");
+        throw ProbeFailure(Status::Error, "your code " + last_.explanation());
     default: throw ProbeFailure(Status::Error, "your code " + last_.explanation());
     }
 }

@@ -89,6 +89,7 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir, con
     }
 
     std::vector<std::string> sources;
+    std::vector<std::pair<std::string, std::string>> copies; // (copy, the student's own path)
     for (const std::string& file : spec.studentFiles) {
         std::string found = findStudentFile(submissionDir, spec.lab, file);
         if (found.empty()) {
@@ -104,6 +105,7 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir, con
             return build;
         }
         sources.push_back(copy.string());
+        copies.emplace_back(copy.string(), found);
     }
     sources.push_back((root / "autograder" / "labs" / spec.lab / "probe.cpp").string());
 
@@ -125,6 +127,10 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir, con
     int rc = runCapture(cmd, log);
     build.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     build.ok = rc == 0 && fs::exists(build.binary);
+    // Name the student's own file in the messages, not the scratch copy the compiler saw.
+    for (const auto& [copy, original] : copies)
+        for (std::size_t at = log.find(copy); at != std::string::npos; at = log.find(copy, at + original.size()))
+            log.replace(at, copy.size(), original);
     build.log = build.ok ? log : firstErrors(log, 24);
     return build;
 }
