@@ -16,6 +16,8 @@
 //   "run_output"   optional: a substring of results.json's top-level output (e.g. a build log)
 //   "output_contains" optional: a substring of some test's output
 //   "max_output_bytes" optional: no test's output may be longer
+//   "submission"   optional: grade this folder (relative to SRC) instead of DIR, e.g. "labs" for
+//                  the untouched skeleton
 // Whatever expect.json says, results.json must be valid and complete: every test of every
 // graded lab present once, a finite score no larger than max_score, 0 for a failed test, and a
 // total that is the sum.
@@ -142,7 +144,9 @@ int main(int argc, char** argv) {
         labs.push_back(fs::path(caseDir).lexically_normal().parent_path().filename().string());
     std::map<std::string, TestInfo> byName; // results.json names tests by their lab.json name
     std::map<std::string, std::string> nameOf;
-    std::vector<std::string> gradeArgs{grader,   "--submission", caseDir,
+    const std::string submission =
+        expect.contains("submission") ? (fs::path(root) / expect["submission"].get<std::string>()).string() : caseDir;
+    std::vector<std::string> gradeArgs{grader,   "--submission", submission,
                                        "--seed", seed,           "--no-color"};
     for (std::string& lab : labs) {
         lab = labFolder(root, lab);
