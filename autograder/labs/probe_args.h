@@ -3,6 +3,8 @@
 
 #include "runner/channel.h"
 
+#include <time.h>
+
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -19,6 +21,14 @@ inline std::uint64_t probeArg(const ProbeArgs& args, const std::string& key) {
 inline const std::string& probeCommand(const ProbeArgs& args) {
     if (args.args.empty()) throw std::runtime_error("probe: no command");
     return args.args.front();
+}
+
+/// CPU time of the calling thread, in seconds: unlike wall time, it does not count the time the
+/// probe waited while another process had the core, so timing comparisons survive a busy machine.
+inline double threadCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
 } // namespace mc::grade

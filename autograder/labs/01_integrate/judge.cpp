@@ -235,10 +235,10 @@ void efficiency(TestContext& ctx, TestResult& r) {
         r.maxScore = 0.0;
         return;
     }
-    // Alternate student and reference runs, so that a busy machine slows both alike.
-    std::vector<double> ratios;
+    // Alternate student and reference runs, so that a busy machine slows both alike, and compare
+    // the fastest round of each (CPU time): interference only ever adds time.
+    double bestStudent = 1e300, bestReference = 1e300;
     std::vector<double> all, allRef;
-    double timeStudent = 0.0, timeReference = 0.0;
     for (int k = 0; k < rounds; ++k) {
         ctx.run(integrateArgs("integrate", n, reps, ctx.seed() + k));
         std::vector<double> e = ctx.values("estimates", std::size_t(reps));
@@ -247,20 +247,19 @@ void efficiency(TestContext& ctx, TestResult& r) {
         ctx.runWith(reference, integrateArgs("integrate", n, reps, ctx.seed() + 1000 + k));
         std::vector<double> er = ctx.values("estimates", std::size_t(reps));
         double tr = ctx.values("seconds", 1)[0];
-        ratios.push_back(tr / std::max(ts, 1e-9));
-        timeStudent += ts, timeReference += tr;
+        bestStudent = std::min(bestStudent, ts);
+        bestReference = std::min(bestReference, tr);
         all.insert(all.end(), e.begin(), e.end());
         allRef.insert(allRef.end(), er.begin(), er.end());
     }
-    std::sort(ratios.begin(), ratios.end());
-    const double speed = ratios[ratios.size() / 2]; // reference time / student time, median round
+    const double speed = bestReference / std::max(bestStudent, 1e-9); // > 1: the student's is faster
     const double varStudent = summarize(all).variance, varReference = summarize(allRef).variance;
     const double ratio = varStudent > 0 ? speed * varReference / varStudent : 0.0;
     Verdicts v;
     v.check(ratio >= minRatio,
             "efficiency 1/(variance x time) relative to the reference: " + num(ratio) + " (needs >= " +
-                num(minRatio) + "); time per run " + num(timeStudent / (rounds * reps)) + " s vs " +
-                num(timeReference / (rounds * reps)) + " s, variance " + num(varStudent) + " vs " + num(varReference),
+                num(minRatio) + "); CPU time per estimate, fastest round " + num(bestStudent / reps) + " s vs " +
+                num(bestReference / reps) + " s; variance " + num(varStudent) + " vs " + num(varReference),
             r.details);
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = "efficiency " + num(ratio) + " x the reference's";

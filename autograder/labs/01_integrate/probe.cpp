@@ -1,7 +1,7 @@
 // Lab 1 probe: runs the student's integrate() / integrateWithError() and hands the numbers over
 // the data channel. It judges nothing; the grader does.
 //
-//   probe integrate  n=N reps=R seed=S   -> "estimates" (R values), "seconds"
+//   probe integrate  n=N reps=R seed=S   -> "estimates" (R values), "seconds" (CPU time)
 //   probe with_error n=N reps=R seed=S   -> "values", "errors" (R each)
 //   probe repeat     n=N seed=S          -> "same" (two runs, one seed), "other" (another seed)
 // Replicate r draws from mc::Rng(seed, r): independent streams.
@@ -10,7 +10,6 @@
 
 #include "labs/probe_args.h"
 
-#include <chrono>
 #include <vector>
 
 using namespace mc::grade;
@@ -23,12 +22,12 @@ int main(int argc, char** argv) {
         if (command == "integrate") {
             const std::uint64_t reps = probeArg(args, "reps");
             std::vector<double> estimates(reps);
-            auto start = std::chrono::steady_clock::now();
+            const double start = threadCpuSeconds();
             for (std::uint64_t r = 0; r < reps; ++r) {
                 mc::Rng rng(seed, r);
                 estimates[r] = lab1::integrate(n, rng);
             }
-            double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            double seconds = threadCpuSeconds() - start;
             out.put("estimates", estimates);
             out.put("seconds", seconds);
         } else if (command == "with_error") {
