@@ -161,6 +161,13 @@ int main(int argc, char** argv) {
     if (!options.seedGiven) options.seed = (std::uint64_t(std::random_device{}()) << 32) ^ std::random_device{}();
     const fs::path work = fs::temp_directory_path() / ("mclab-grade-" + std::to_string(getpid()));
     options.grade.workDir = work.string();
+    if (!options.html.empty()) {
+        // Figures go beside the report, in REPORT_files/.
+        const fs::path html(options.html);
+        const std::string folder = html.stem().string() + "_files";
+        options.grade.attachmentsDir = (html.parent_path() / folder).string();
+        options.grade.attachmentsPrefix = folder + "/";
+    }
 
     int status = 0;
     try {

@@ -1,5 +1,7 @@
 #include "estimator_checks.h"
 
+#include "mc/plot.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -38,6 +40,16 @@ RmseSlope fitRmseSlope(const std::vector<int>& ns, const std::vector<std::vector
     for (double v : r.rmse) logRmse.push_back(v > 0 ? std::log10(v) : -300.0);
     r.fit = fitLine(r.n, logRmse, r.logSd);
     return r;
+}
+
+std::string rmsePlotSvg(const std::vector<int>& ns, const RmseSlope& measured, double c, double exponent,
+                        const std::string& title) {
+    mc::PlotSeries yours{"your code: RMSE over the runs", {}, measured.rmse, "#1f77b4"};
+    for (int n : ns) yours.x.push_back(n);
+    mc::LogLogPlot plot{title, "samples n", "RMSE",
+                        {yours, mc::guideLine("expected " + num(c) + " n^" + num(exponent), c, exponent,
+                                              double(ns.front()), double(ns.back()), "#d62728")}};
+    return mc::toSvg(plot);
 }
 
 std::string describeMean(const Summary& s, double expected) {

@@ -30,6 +30,10 @@ struct RmseSlope {
 RmseSlope fitRmseSlope(const std::vector<int>& ns, const std::vector<std::vector<double>>& estimates,
                        double exact);
 
+/// The measured RMSE against n beside the expected c·n^exponent, as an SVG for the HTML report.
+std::string rmsePlotSvg(const std::vector<int>& ns, const RmseSlope& measured, double c, double exponent,
+                        const std::string& title);
+
 /// "mean 1.9734 ± 0.0012 vs 1.7761" for a report line.
 std::string describeMean(const Summary& s, double expected);
 

@@ -100,6 +100,7 @@ GradeReport Grader::run(std::uint64_t seed, const std::function<void(const Grade
             } else {
                 TestContext ctx(spec, t, lab.build.binary, testSeed(seed, spec.lab, t.id), perCheckAlpha_,
                                 [this, &lab] { return referenceProbe(lab); });
+                ctx.setAttachments(options_.attachmentsDir, options_.attachmentsPrefix);
                 try {
                     def.body(ctx, r);
                 } catch (const ProbeFailure& f) {

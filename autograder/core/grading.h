@@ -21,6 +21,9 @@ struct GradeOptions {
     double timeLimit = 0.0;        ///< seconds per probe run; 0: each lab's own limit
     double familyAlpha = 1e-4;     ///< family-wise false-failure probability of one run
     std::string workDir;           ///< where probes are built (removed by the caller)
+    /// Where tests save figures for the HTML report ("" for none), and the same folder as the
+    /// report's links name it (relative to the report).
+    std::string attachmentsDir, attachmentsPrefix;
 };
 
 class Grader {

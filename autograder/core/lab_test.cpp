@@ -1,6 +1,9 @@
 #include "lab_test.h"
 
 #include "mc/rng.h"
+#include "mc/text_file.h"
+
+#include <filesystem>
 
 #include <cmath>
 #include <cstdio>
@@ -65,6 +68,17 @@ const std::vector<double>& TestContext::values(const std::string& name, std::siz
         throw ProbeFailure(Status::Error, "expected " + std::to_string(count) + " '" + name + "' values, got " +
                                               std::to_string(it->second.size()));
     return it->second;
+}
+
+void TestContext::attachSvg(TestResult& result, const std::string& name, const std::string& title,
+                            const std::string& svg) {
+    if (attachmentsDir_.empty()) return;
+    std::error_code ec;
+    std::filesystem::create_directories(attachmentsDir_, ec);
+    const std::string file = lab_.lab + "_" + test_.id + "_" + name;
+    std::string error;
+    if (mc::writeTextFileAtomically(attachmentsDir_ + "/" + file, svg, &error))
+        result.attachments.push_back({title, attachmentsPrefix_ + file});
 }
 
 std::uint64_t testSeed(std::uint64_t runSeed, const std::string& lab, const std::string& testId) {

@@ -50,6 +50,14 @@ public:
     /// through, for the test to judge.
     const std::vector<double>& values(const std::string& name, std::size_t count = 0) const;
 
+    /// Save a figure (SVG text) for the HTML report and list it in `result`, when this run writes
+    /// an HTML report; otherwise do nothing.
+    void attachSvg(TestResult& result, const std::string& name, const std::string& title, const std::string& svg);
+    void setAttachments(std::string dir, std::string prefix) {
+        attachmentsDir_ = std::move(dir);
+        attachmentsPrefix_ = std::move(prefix);
+    }
+
     /// What the student's code printed over all runs of this test (truncated).
     const std::string& studentOutput() const { return output_; }
     double seconds() const { return seconds_; }
@@ -64,6 +72,7 @@ private:
     ChildResult last_;
     std::string output_;
     double seconds_ = 0.0;
+    std::string attachmentsDir_, attachmentsPrefix_;
 };
 
 /// What a test body decides. A test passes when every check passes; no partial credit.

@@ -85,6 +85,7 @@ pre { background: var(--bg-soft); border: 1px solid var(--line); border-radius: 
   white-space: pre-wrap; word-break: break-all; margin: 6px 0; }
 .figures { display: flex; flex-wrap: wrap; gap: 14px; margin: 8px 0; }
 figure { margin: 0; width: 232px; }
+figure:has(img[src$=".svg"]) { width: 520px; max-width: 100%; }
 figure img { width: 100%; height: auto; border: 1px solid var(--line); border-radius: 4px;
   image-rendering: pixelated; background: #fff; }
 figure img[src$=".svg"] { image-rendering: auto; }

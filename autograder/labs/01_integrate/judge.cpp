@@ -152,6 +152,8 @@ void convergence(TestContext& ctx, TestResult& r) {
         requireFinite(estimates.back(), "estimates");
     }
     RmseSlope slope = fitRmseSlope(ns, estimates, kI);
+    ctx.attachSvg(r, "rmse.svg", "RMSE of integrate(n) against n",
+                  rmsePlotSvg(ns, slope, std::sqrt(kSigma2), -0.5, "integrate(n): RMSE against n"));
     for (std::size_t k = 0; k < ns.size(); ++k)
         r.details.push_back("      n = " + std::to_string(ns[k]) + ": RMSE " + num(slope.rmse[k]) +
                             " (sigma/sqrt(n) = " + num(std::sqrt(kSigma2 / ns[k])) + ")");

@@ -169,6 +169,9 @@ void convergence(TestContext& ctx, TestResult& r) {
         requireFinite(estimates.back(), "estimates");
     }
     RmseSlope slope = fitRmseSlope(ns, estimates, kI);
+    ctx.attachSvg(r, "rmse.svg", "RMSE of integrateStratified(n) against n",
+                  rmsePlotSvg(ns, slope, std::sqrt(kLectureDerivativeEnergy / 12.0), -1.5,
+                              "integrateStratified(n): RMSE against n"));
     Verdicts v;
     v.check(slope.fit.valid && slope.fit.slope <= maxSlope,
             "log-log slope of RMSE against n: " + num(slope.fit.slope) + " ± " + num(slope.fit.slopeSE) +
