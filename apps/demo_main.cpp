@@ -4,10 +4,9 @@
 //   mclab-demo [--out DIR] [--scenes DIR] [--spp N] [--threads N]
 
 #include "html_page.h"
-#include "preview_shading.h"
-
 #include "mc/render.h"
 #include "mc/scene_file.h"
+#include "preview_shading.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -28,8 +27,10 @@ struct Options {
 };
 
 [[noreturn]] void usage(const std::string& problem) {
-    std::fprintf(stderr, "mclab-demo: %s\nusage: mclab-demo [--out DIR] [--scenes DIR] [--spp N] [--threads N]\n",
-                 problem.c_str());
+    std::fprintf(
+        stderr,
+        "mclab-demo: %s\nusage: mclab-demo [--out DIR] [--scenes DIR] [--spp N] [--threads N]\n",
+        problem.c_str());
     std::exit(2);
 }
 
@@ -49,11 +50,16 @@ Options parseArgs(int argc, char** argv) {
             if (i + 1 >= argc) usage(a + " needs a value");
             return argv[++i];
         };
-        if (a == "--out") o.outDir = value();
-        else if (a == "--scenes") o.scenesDir = value();
-        else if (a == "--spp") o.spp = positiveInt(a, value());
-        else if (a == "--threads") o.threads = positiveInt(a, value());
-        else usage("unknown option '" + a + "'");
+        if (a == "--out")
+            o.outDir = value();
+        else if (a == "--scenes")
+            o.scenesDir = value();
+        else if (a == "--spp")
+            o.spp = positiveInt(a, value());
+        else if (a == "--threads")
+            o.threads = positiveInt(a, value());
+        else
+            usage("unknown option '" + a + "'");
     }
     return o;
 }
@@ -62,9 +68,11 @@ std::vector<fs::path> sceneFiles(const std::string& dir) {
     std::vector<fs::path> files;
     std::error_code ec;
     for (const auto& entry : fs::directory_iterator(dir, ec))
-        if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path());
+        if (entry.is_regular_file() && entry.path().extension() == ".json")
+            files.push_back(entry.path());
     if (ec) {
-        std::fprintf(stderr, "mclab-demo: %s: cannot list scenes: %s\n", dir.c_str(), ec.message().c_str());
+        std::fprintf(stderr, "mclab-demo: %s: cannot list scenes: %s\n", dir.c_str(),
+                     ec.message().c_str());
         std::exit(1);
     }
     std::sort(files.begin(), files.end());
@@ -110,8 +118,10 @@ int main(int argc, char** argv) {
                      scene.camera.width(), scene.camera.height(), ro.samplesPerPixel);
         mc::RenderResult r = mc::render(scene, mc::previewShade, ro);
         if (r.nonFiniteSamples)
-            std::fprintf(stderr, "warning: %llu NaN/Inf samples, the first at pixel (%d, %d); counted as black\n",
-                         (unsigned long long)r.nonFiniteSamples, r.firstNonFinite.x, r.firstNonFinite.y);
+            std::fprintf(
+                stderr,
+                "warning: %llu NaN/Inf samples, the first at pixel (%d, %d); counted as black\n",
+                (unsigned long long)r.nonFiniteSamples, r.firstNonFinite.x, r.firstNonFinite.y);
 
         std::string error;
         const std::string png = stem + ".png";
@@ -123,15 +133,17 @@ int main(int argc, char** argv) {
         }
         std::fprintf(stderr, "  %s\n", r.stats.summary().c_str());
         previews.figures.push_back({png, scene.name.empty() ? stem : scene.name,
-                                    file.filename().string() + ", " + std::to_string(ro.samplesPerPixel) +
-                                        " spp. " + r.stats.summary()});
+                                    file.filename().string() + ", " +
+                                        std::to_string(ro.samplesPerPixel) + " spp. " +
+                                        r.stats.summary()});
     }
 
     // The labs' sections, in lab order, then the tracer's previews.
     std::vector<mc::PageSection> sections;
     std::vector<fs::path> labDirs;
     for (const auto& entry : fs::directory_iterator(options.outDir, ec))
-        if (entry.is_directory() && fs::exists(entry.path() / "section.json")) labDirs.push_back(entry.path());
+        if (entry.is_directory() && fs::exists(entry.path() / "section.json"))
+            labDirs.push_back(entry.path());
     std::sort(labDirs.begin(), labDirs.end());
     for (const fs::path& dir : labDirs) {
         mc::PageSection ps{dir.filename().string(), {}};

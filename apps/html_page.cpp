@@ -11,12 +11,23 @@ std::string escapeHtml(const std::string& text) {
     out.reserve(text.size());
     for (char c : text) {
         switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&#39;"; break;
-        default: out += c;
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        case '\'':
+            out += "&#39;";
+            break;
+        default:
+            out += c;
         }
     }
     return out;
@@ -37,7 +48,9 @@ figcaption b { color: #222; }
 pre { background: #f6f6f6; padding: 0.8em; overflow-x: auto; font-size: 0.9em; }
 )";
 
-std::string anchor(std::size_t i) { return "s" + std::to_string(i + 1); }
+std::string anchor(std::size_t i) {
+    return "s" + std::to_string(i + 1);
+}
 
 } // namespace
 
@@ -48,20 +61,23 @@ bool writeHtmlPage(const std::string& path, const std::string& title,
          << "<title>" << escapeHtml(title) << "</title>\n<style>" << kStyle << "</style>\n"
          << "</head>\n<body>\n<h1>" << escapeHtml(title) << "</h1>\n<nav>";
     for (std::size_t i = 0; i < sections.size(); ++i)
-        html << "<a href=\"#" << anchor(i) << "\">" << escapeHtml(sections[i].section.heading) << "</a>";
+        html << "<a href=\"#" << anchor(i) << "\">" << escapeHtml(sections[i].section.heading)
+             << "</a>";
     html << "</nav>\n";
     for (std::size_t i = 0; i < sections.size(); ++i) {
         const PageSection& ps = sections[i];
         const std::string prefix = ps.folder.empty() ? "" : ps.folder + "/";
-        html << "<section id=\"" << anchor(i) << "\">\n<h2>" << escapeHtml(ps.section.heading) << "</h2>\n";
+        html << "<section id=\"" << anchor(i) << "\">\n<h2>" << escapeHtml(ps.section.heading)
+             << "</h2>\n";
         if (!ps.section.intro.empty()) html << "<p>" << escapeHtml(ps.section.intro) << "</p>\n";
         for (const DemoTable& t : ps.section.tables)
-            html << "<h3>" << escapeHtml(t.title) << "</h3>\n<pre>" << escapeHtml(t.text) << "</pre>\n";
+            html << "<h3>" << escapeHtml(t.title) << "</h3>\n<pre>" << escapeHtml(t.text)
+                 << "</pre>\n";
         html << "<div class=\"figures\">\n";
         for (const DemoFigure& f : ps.section.figures) {
-            html << "<figure><img src=\"" << escapeHtml(prefix + f.file) << "\" alt=\"" << escapeHtml(f.title)
-                 << "\"><figcaption><b>" << escapeHtml(f.title) << "</b><br>" << escapeHtml(f.caption)
-                 << "</figcaption></figure>\n";
+            html << "<figure><img src=\"" << escapeHtml(prefix + f.file) << "\" alt=\""
+                 << escapeHtml(f.title) << "\"><figcaption><b>" << escapeHtml(f.title) << "</b><br>"
+                 << escapeHtml(f.caption) << "</figcaption></figure>\n";
         }
         html << "</div>\n</section>\n";
     }

@@ -19,7 +19,8 @@ LightPoint lightPoint(const Scene& scene, const Light& light, const Vec3& shadin
     case ShapeKind::Quad: {
         const Quad& q = scene.quads[light.shapeIndex];
         Vec3 c = q.pointAt(0.5, 0.5);
-        return {{c, bound(c) + gamma(6) * (absVec(q.edge1) + absVec(q.edge2)), q.normal()}, q.area()};
+        return {{c, bound(c) + gamma(6) * (absVec(q.edge1) + absVec(q.edge2)), q.normal()},
+                q.area()};
     }
     case ShapeKind::Triangle: {
         const Triangle& t = scene.triangles[light.shapeIndex];

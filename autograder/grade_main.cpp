@@ -18,13 +18,12 @@
 #include "report/terminal_report.h"
 #include "stats/stats.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <random>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace mc::grade;
@@ -41,12 +40,13 @@ struct Options {
 };
 
 [[noreturn]] void usage(const std::string& problem) {
-    std::fprintf(stderr,
-                 "mclab grade: %s\n"
-                 "usage: ./mclab grade [--submission DIR] [--lab N ...] [--seed S] [--json FILE]\n"
-                 "                     [--junit FILE] [--html FILE] [--time-limit SECONDS] [--strict]\n"
-                 "                     [--keep-work] [--no-color] [--repeat K]\n",
-                 problem.c_str());
+    std::fprintf(
+        stderr,
+        "mclab grade: %s\n"
+        "usage: ./mclab grade [--submission DIR] [--lab N ...] [--seed S] [--json FILE]\n"
+        "                     [--junit FILE] [--html FILE] [--time-limit SECONDS] [--strict]\n"
+        "                     [--keep-work] [--no-color] [--repeat K]\n",
+        problem.c_str());
     std::exit(2);
 }
 
@@ -58,7 +58,8 @@ std::string resolveLab(const std::string& arg, const std::vector<std::string>& l
         if (!arg.empty() && *end == '\0' && n == std::stol(l.substr(0, 2))) return l;
     }
     std::string list;
-    for (const std::string& l : labs) list += " " + l;
+    for (const std::string& l : labs)
+        list += " " + l;
     usage("no lab '" + arg + "'; the labs are:" + list);
 }
 
@@ -66,7 +67,8 @@ double positiveNumber(const std::string& flag, const std::string& v, double max)
     char* end = nullptr;
     double x = std::strtod(v.c_str(), &end);
     if (v.empty() || *end != '\0' || !(x > 0.0 && x <= max))
-        usage(flag + " needs a number > 0 and <= " + std::to_string(long(max)) + ", got '" + v + "'");
+        usage(flag + " needs a number > 0 and <= " + std::to_string(long(max)) + ", got '" + v +
+              "'");
     return x;
 }
 
@@ -77,10 +79,12 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         auto value = [&]() -> std::string {
-            if (i + 1 >= argc || std::string(argv[i + 1]).rfind("--", 0) == 0) usage(a + " needs a value");
+            if (i + 1 >= argc || std::string(argv[i + 1]).rfind("--", 0) == 0)
+                usage(a + " needs a value");
             return argv[++i];
         };
-        if (a == "--submission") o.grade.submission = value();
+        if (a == "--submission")
+            o.grade.submission = value();
         else if (a == "--lab") {
             o.grade.labs.push_back(resolveLab(value(), labs));
             while (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0)
@@ -91,15 +95,24 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
             o.seed = std::strtoull(v.c_str(), &end, 10);
             if (*end != '\0') usage("--seed needs a whole number, got '" + v + "'");
             o.seedGiven = true;
-        } else if (a == "--json") o.json = value();
-        else if (a == "--junit") o.junit = value();
-        else if (a == "--html") o.html = value();
-        else if (a == "--time-limit") o.grade.timeLimit = positiveNumber(a, value(), 1e6);
-        else if (a == "--repeat") o.repeat = long(positiveNumber(a, value(), 1e7));
-        else if (a == "--strict") o.strict = true;
-        else if (a == "--keep-work") o.keepWork = true;
-        else if (a == "--no-color") o.color = false;
-        else usage("unknown option '" + a + "'");
+        } else if (a == "--json")
+            o.json = value();
+        else if (a == "--junit")
+            o.junit = value();
+        else if (a == "--html")
+            o.html = value();
+        else if (a == "--time-limit")
+            o.grade.timeLimit = positiveNumber(a, value(), 1e6);
+        else if (a == "--repeat")
+            o.repeat = long(positiveNumber(a, value(), 1e7));
+        else if (a == "--strict")
+            o.strict = true;
+        else if (a == "--keep-work")
+            o.keepWork = true;
+        else if (a == "--no-color")
+            o.color = false;
+        else
+            usage("unknown option '" + a + "'");
     }
     if (o.grade.labs.empty()) o.grade.labs = labs;
     std::error_code ec;
@@ -110,9 +123,12 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
 
 void writeReports(const Options& o, const GradeReport& report) {
     std::string error;
-    if (!o.json.empty() && !writeGradescopeJson(o.json, report, &error)) std::fprintf(stderr, "%s\n", error.c_str());
-    if (!o.junit.empty() && !writeJunitXml(o.junit, report, &error)) std::fprintf(stderr, "%s\n", error.c_str());
-    if (!o.html.empty() && !writeHtmlReport(o.html, report, &error)) std::fprintf(stderr, "%s\n", error.c_str());
+    if (!o.json.empty() && !writeGradescopeJson(o.json, report, &error))
+        std::fprintf(stderr, "%s\n", error.c_str());
+    if (!o.junit.empty() && !writeJunitXml(o.junit, report, &error))
+        std::fprintf(stderr, "%s\n", error.c_str());
+    if (!o.html.empty() && !writeHtmlReport(o.html, report, &error))
+        std::fprintf(stderr, "%s\n", error.c_str());
 }
 
 // --repeat: K gradings with consecutive seeds; how often did each test fail? Returns the number
@@ -131,19 +147,23 @@ long repeatRuns(Grader& grader, const Options& o) {
             failures[key] += t.status != Status::Passed;
             if (t.status != Status::Passed) {
                 any = true;
-                std::printf("seed %llu: %s failed: %s\n", (unsigned long long)r.seed, key.c_str(), t.summary.c_str());
+                std::printf("seed %llu: %s failed: %s\n", (unsigned long long)r.seed, key.c_str(),
+                            t.summary.c_str());
             }
         }
         runsWithAFailure += any;
         if ((k + 1) % 50 == 0) std::fprintf(stderr, "%ld of %ld runs graded\n", k + 1, o.repeat);
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("\n%-48s %10s\n", "test", "failures");
-    for (const std::string& key : order) std::printf("%-48s %6ld/%ld\n", key.c_str(), failures[key], o.repeat);
+    for (const std::string& key : order)
+        std::printf("%-48s %6ld/%ld\n", key.c_str(), failures[key], o.repeat);
     // Exact one-sided 95% upper bound on the per-run failure probability (Clopper-Pearson).
     double upper = runsWithAFailure == 0 ? 1.0 - std::pow(0.05, 1.0 / double(o.repeat)) : -1.0;
-    std::printf("\nruns with any failure: %ld of %ld (seeds %llu to %llu), %.1f s per run\n", runsWithAFailure,
-                o.repeat, (unsigned long long)o.seed, (unsigned long long)(o.seed + std::uint64_t(o.repeat) - 1),
+    std::printf("\nruns with any failure: %ld of %ld (seeds %llu to %llu), %.1f s per run\n",
+                runsWithAFailure, o.repeat, (unsigned long long)o.seed,
+                (unsigned long long)(o.seed + std::uint64_t(o.repeat) - 1),
                 seconds / double(o.repeat));
     std::printf("stated family-wise false-failure probability: %g (%d checks at alpha = %.3g)\n",
                 grader.totalChecks() ? 1e-4 : 0.0, grader.totalChecks(), grader.perCheckAlpha());
@@ -158,7 +178,8 @@ int main(int argc, char** argv) {
     const std::vector<std::string> labs = availableLabs(suiteRoot());
     if (labs.empty()) usage("no labs found under " + suiteRoot() + "/autograder/labs");
     Options options = parse(argc, argv, labs);
-    if (!options.seedGiven) options.seed = (std::uint64_t(std::random_device{}()) << 32) ^ std::random_device{}();
+    if (!options.seedGiven)
+        options.seed = (std::uint64_t(std::random_device{}()) << 32) ^ std::random_device{}();
     const fs::path work = fs::temp_directory_path() / ("mclab-grade-" + std::to_string(getpid()));
     options.grade.workDir = work.string();
     if (!options.html.empty()) {
@@ -177,15 +198,18 @@ int main(int argc, char** argv) {
             status = options.strict && failedRuns > 0 ? 1 : 0;
         } else {
             GradeReport report = grader.run(options.seed, [&](const GradeReport& partial) {
-                // Partial results after every test: a grader killed mid-run still leaves a whole file.
+                // Partial results after every test: a grader killed mid-run still leaves a whole
+                // file.
                 std::string error;
                 if (!options.json.empty()) writeGradescopeJson(options.json, partial, &error);
             });
-            report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            report.seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             std::fputs(terminalReport(report, options.color).c_str(), stdout);
             writeReports(options, report);
             bool anyFailed = false;
-            for (const TestResult& t : report.tests) anyFailed = anyFailed || t.status != Status::Passed;
+            for (const TestResult& t : report.tests)
+                anyFailed = anyFailed || t.status != Status::Passed;
             status = options.strict && anyFailed ? 1 : 0;
         }
     } catch (const std::exception& e) {

@@ -498,8 +498,10 @@ bool writePlots(const std::vector<Method>& methods, const std::vector<std::vecto
              "Gauss-Legendre quadrature as the deterministic anchor. Error against samples, and "
              "against seconds on this machine. docs/integration-benchmark.md discusses them.",
              {},
-             {{"rmse_vs_n.svg", "Error against samples", "RMSE over many seeds (|error| for Gauss-Legendre)."},
-              {"rmse_vs_time.svg", "Error against time", "The same, against the time per estimate."}}},
+             {{"rmse_vs_n.svg", "Error against samples",
+               "RMSE over many seeds (|error| for Gauss-Legendre)."},
+              {"rmse_vs_time.svg", "Error against time",
+               "The same, against the time per estimate."}}},
             &error)) {
         std::fprintf(stderr, "mclab-bench-integrate: %s\n", error.c_str());
         return false;

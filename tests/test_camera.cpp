@@ -4,7 +4,8 @@
 
 using namespace mc;
 
-TEST_CASE("Camera: the image centre looks at look_at and the corners span the field of view", "[camera]") {
+TEST_CASE("Camera: the image centre looks at look_at and the corners span the field of view",
+          "[camera]") {
     Camera cam(Vec3(1, 2, 3), Vec3(1, 2, -7), Vec3(0, 1, 0), 90.0, 200, 100);
     Ray centre = cam.generateRay(100, 50);
     CHECK(glm::length(centre.o - Vec3(1, 2, 3)) == 0.0);

@@ -24,13 +24,15 @@ void checkOrthonormal(const Frame& f, const Vec3& n) {
 TEST_CASE("Frame is orthonormal for random normals", "[frame]") {
     Rng rng(3, 1);
     for (int i = 0; i < 10000; ++i) {
-        Vec3 n = glm::normalize(Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5));
+        Vec3 n =
+            glm::normalize(Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5));
         checkOrthonormal(Frame(n), n);
     }
 }
 
 TEST_CASE("Frame stays orthonormal at and near both poles", "[frame]") {
-    for (double z : {1.0, -1.0}) checkOrthonormal(Frame(Vec3(0, 0, z)), Vec3(0, 0, z));
+    for (double z : {1.0, -1.0})
+        checkOrthonormal(Frame(Vec3(0, 0, z)), Vec3(0, 0, z));
     for (double eps : {1e-300, 1e-16, 1e-8, 1e-4}) {
         for (double sign : {1.0, -1.0}) {
             Vec3 n = glm::normalize(Vec3(eps, -eps, sign));
@@ -45,7 +47,8 @@ TEST_CASE("Frame stays orthonormal at and near both poles", "[frame]") {
 TEST_CASE("Frame: toLocal and toWorld are inverse, and the normal maps to +z", "[frame]") {
     Rng rng(4, 2);
     for (int i = 0; i < 1000; ++i) {
-        Vec3 n = glm::normalize(Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5));
+        Vec3 n =
+            glm::normalize(Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5));
         Frame f(n);
         Vec3 v(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
         CHECK(glm::length(f.toWorld(f.toLocal(v)) - v) < 1e-14);

@@ -2,7 +2,6 @@
 #include "mc/render.h"
 
 #include <catch2/catch.hpp>
-
 #include <cstring>
 
 using namespace mc;
@@ -38,7 +37,8 @@ Vec3 shadowedIntegrator(const Ray& ray, Tracer& tracer, Rng& rng) {
         if (!lightMayReach(scene, light, x.p, x.n)) continue;
         const Quad& q = scene.quads[light.shapeIndex];
         SurfacePoint y{q.pointAt(rng.uniform(), rng.uniform()), Vec3(1e-12), q.normal()};
-        if (tracer.visible(x, y)) L += light.radiance * std::fabs(glm::dot(x.n, glm::normalize(y.p - x.p)));
+        if (tracer.visible(x, y))
+            L += light.radiance * std::fabs(glm::dot(x.n, glm::normalize(y.p - x.p)));
     }
     return L;
 }
@@ -59,9 +59,12 @@ RenderOptions quiet(int spp, int threads) {
 
 } // namespace
 
-TEST_CASE("render: each pixel is the mean of its own samples' estimates, with their variance", "[render]") {
+TEST_CASE("render: each pixel is the mean of its own samples' estimates, with their variance",
+          "[render]") {
     Scene s = smallScene(true, 5, 4);
-    auto uniformEstimate = [](const Ray&, Tracer&, Rng& rng) { return Vec3(rng.uniform(), 0.0, 1.0); };
+    auto uniformEstimate = [](const Ray&, Tracer&, Rng& rng) {
+        return Vec3(rng.uniform(), 0.0, 1.0);
+    };
     const int spp = 9;
     RenderResult r = render(s, uniformEstimate, quiet(spp, 2));
     for (int y = 0; y < 4; ++y) {
@@ -112,7 +115,8 @@ TEST_CASE("render statistics: a light facing away costs no shadow ray", "[render
     CHECK(away.stats.rays.otherRays == 0);
 }
 
-TEST_CASE("render: NaN and Inf estimates are counted, located, and kept out of the image", "[render]") {
+TEST_CASE("render: NaN and Inf estimates are counted, located, and kept out of the image",
+          "[render]") {
     Scene s = smallScene(true, 8, 6);
     auto broken = [](const Ray& ray, Tracer&, Rng&) {
         // Poisoned in the pixels whose ray points right of centre and up.

@@ -1,7 +1,6 @@
 #include "mc/rng.h"
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <set>
 
@@ -10,8 +9,10 @@ using mc::Rng;
 TEST_CASE("PCG32 reproduces the reference implementation's published sequence", "[rng]") {
     // pcg32-demo.c of pcg-c-basic, seeded pcg32_srandom_r(42, 54).
     Rng rng(42u, 54u);
-    const std::uint32_t expected[] = {0xa15c02b7, 0x7b47f409, 0xba1d3330, 0x83d2f293, 0xbfa4784b, 0xcbed606e};
-    for (std::uint32_t e : expected) CHECK(rng.nextUInt32() == e);
+    const std::uint32_t expected[] = {0xa15c02b7, 0x7b47f409, 0xba1d3330,
+                                      0x83d2f293, 0xbfa4784b, 0xcbed606e};
+    for (std::uint32_t e : expected)
+        CHECK(rng.nextUInt32() == e);
 }
 
 TEST_CASE("uniform() lies in the unit interval, 1 excluded, and has the right mean", "[rng]") {
@@ -38,7 +39,8 @@ TEST_CASE("uniformInt stays below its bound and hits every value", "[rng]") {
     }
     // Each count is Binomial(70000, 1/7): mean 10000, sd 92.6; 6 sd per value, 7 values:
     // false-failure probability below 1.4e-8.
-    for (int c : counts) CHECK(std::abs(c - 10000) < 6 * 93);
+    for (int c : counts)
+        CHECK(std::abs(c - 10000) < 6 * 93);
 }
 
 TEST_CASE("distinct streams and distinct pixel samples give distinct sequences", "[rng]") {
@@ -50,11 +52,13 @@ TEST_CASE("distinct streams and distinct pixel samples give distinct sequences",
     CHECK(firsts.size() >= 4090);
 
     Rng a = Rng::forPixelSample(5, 10, 3), b = Rng::forPixelSample(5, 10, 3);
-    for (int i = 0; i < 100; ++i) REQUIRE(a.nextUInt32() == b.nextUInt32());
+    for (int i = 0; i < 100; ++i)
+        REQUIRE(a.nextUInt32() == b.nextUInt32());
     Rng c = Rng::forPixelSample(6, 10, 3);
     Rng d = Rng::forPixelSample(5, 10, 3);
     int same = 0;
-    for (int i = 0; i < 100; ++i) same += c.nextUInt32() == d.nextUInt32();
+    for (int i = 0; i < 100; ++i)
+        same += c.nextUInt32() == d.nextUInt32();
     CHECK(same < 3);
 }
 

@@ -833,7 +833,7 @@ std::vector<PairCase> makePairCases(double scale, const Vec3& shift) {
 
 } // namespace
 
-TEST_CASE("spawnRayBetween two surface points hits neither end; a blocker between is seen",
+TEST_CASE("spawnRayBetween two surface points hits neither end, and a blocker between them is seen",
           "[shapes]") {
     Rng rng(71, 5);
     for (double scale : kScales) {

@@ -16,18 +16,20 @@ std::string describeNonFinite(const std::vector<double>& values, const std::stri
            " are NaN or Inf (the first is number " + std::to_string(first) + ")";
 }
 
-void requireFinite(const std::vector<double>& values, const std::string& what, const std::string& hint) {
+void requireFinite(const std::vector<double>& values, const std::string& what,
+                   const std::string& hint) {
     const std::string bad = describeNonFinite(values, what);
     if (!bad.empty()) throw ProbeFailure(Status::Failed, bad + (hint.empty() ? "" : ": " + hint));
 }
 
-RmseSlope fitRmseSlope(const std::vector<int>& ns, const std::vector<std::vector<double>>& estimates,
-                       double exact) {
+RmseSlope fitRmseSlope(const std::vector<int>& ns,
+                       const std::vector<std::vector<double>>& estimates, double exact) {
     RmseSlope r;
     for (std::size_t k = 0; k < ns.size(); ++k) {
         std::vector<double> sq;
         sq.reserve(estimates[k].size());
-        for (double e : estimates[k]) sq.push_back((e - exact) * (e - exact));
+        for (double e : estimates[k])
+            sq.push_back((e - exact) * (e - exact));
         Summary s = summarize(sq);
         double mse = s.mean;
         // log10 RMSE = ½ log10 MSE; its sd by the delta method: ½ · se(MSE) / (MSE · ln 10).
@@ -37,18 +39,23 @@ RmseSlope fitRmseSlope(const std::vector<int>& ns, const std::vector<std::vector
         r.logSd.push_back(std::max(sd, 1e-3 / std::log(10.0)));
     }
     std::vector<double> logRmse;
-    for (double v : r.rmse) logRmse.push_back(v > 0 ? std::log10(v) : -300.0);
+    for (double v : r.rmse)
+        logRmse.push_back(v > 0 ? std::log10(v) : -300.0);
     r.fit = fitLine(r.n, logRmse, r.logSd);
     return r;
 }
 
-std::string rmsePlotSvg(const std::vector<int>& ns, const RmseSlope& measured, double c, double exponent,
-                        const std::string& title) {
+std::string rmsePlotSvg(const std::vector<int>& ns, const RmseSlope& measured, double c,
+                        double exponent, const std::string& title) {
     mc::PlotSeries yours{"your code: RMSE over the runs", {}, measured.rmse, "#1f77b4"};
-    for (int n : ns) yours.x.push_back(n);
-    mc::LogLogPlot plot{title, "samples n", "RMSE",
-                        {yours, mc::guideLine("expected " + num(c) + " n^" + num(exponent), c, exponent,
-                                              double(ns.front()), double(ns.back()), "#d62728")}};
+    for (int n : ns)
+        yours.x.push_back(n);
+    mc::LogLogPlot plot{
+        title,
+        "samples n",
+        "RMSE",
+        {yours, mc::guideLine("expected " + num(c) + " n^" + num(exponent), c, exponent,
+                              double(ns.front()), double(ns.back()), "#d62728")}};
     return mc::toSvg(plot);
 }
 

@@ -25,8 +25,11 @@ std::string isoNow() {
 
 const TestDefinition& definition(const std::string& lab, const std::string& id) {
     const auto& tests = labTests(lab);
-    auto it = std::find_if(tests.begin(), tests.end(), [&](const TestDefinition& d) { return d.id == id; });
-    if (it == tests.end()) throw std::runtime_error(lab + "/lab.json: test '" + id + "' is not implemented by the grader");
+    auto it = std::find_if(tests.begin(), tests.end(),
+                           [&](const TestDefinition& d) { return d.id == id; });
+    if (it == tests.end())
+        throw std::runtime_error(lab + "/lab.json: test '" + id +
+                                 "' is not implemented by the grader");
     return *it;
 }
 
@@ -36,7 +39,8 @@ std::vector<std::string> availableLabs(const std::string& root) {
     std::vector<std::string> labs;
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(fs::path(root) / "autograder" / "labs", ec))
-        if (e.is_directory() && fs::exists(e.path() / "lab.json")) labs.push_back(e.path().filename().string());
+        if (e.is_directory() && fs::exists(e.path() / "lab.json"))
+            labs.push_back(e.path().filename().string());
     std::sort(labs.begin(), labs.end());
     return labs;
 }
@@ -47,13 +51,16 @@ Grader::Grader(const GradeOptions& options) : options_(options) {
         Lab lab;
         lab.spec = loadLabSpec((root / "autograder" / "labs" / name / "lab.json").string());
         if (options.timeLimit > 0.0) lab.spec.seconds = options.timeLimit;
-        for (const TestSpec& t : lab.spec.tests) totalChecks_ += definition(name, t.id).statisticalChecks(t);
+        for (const TestSpec& t : lab.spec.tests)
+            totalChecks_ += definition(name, t.id).statisticalChecks(t);
         labs_.push_back(std::move(lab));
     }
     perCheckAlpha_ = sidakPerTestAlpha(options.familyAlpha, std::size_t(std::max(1, totalChecks_)));
     for (Lab& lab : labs_) {
-        std::fprintf(stderr, "building %s from %s ...\n", lab.spec.lab.c_str(), options.submission.c_str());
-        lab.build = buildProbe(lab.spec, options.submission, (fs::path(options.workDir) / lab.spec.lab).string());
+        std::fprintf(stderr, "building %s from %s ...\n", lab.spec.lab.c_str(),
+                     options.submission.c_str());
+        lab.build = buildProbe(lab.spec, options.submission,
+                               (fs::path(options.workDir) / lab.spec.lab).string());
     }
 }
 
@@ -62,17 +69,21 @@ std::string Grader::referenceProbe(Lab& lab) {
         lab.referenceTried = true;
         const fs::path solutions = fs::path(suiteRoot()) / "solutions";
         if (fs::exists(solutions / lab.spec.lab)) {
-            ProbeBuild ref = buildProbe(lab.spec, solutions.string(),
-                                        (fs::path(options_.workDir) / (lab.spec.lab + "-reference")).string());
-            if (ref.ok) lab.referenceBinary = ref.binary;
-            else std::fprintf(stderr, "warning: the reference solution of %s did not build:\n%s\n",
-                              lab.spec.lab.c_str(), ref.log.c_str());
+            ProbeBuild ref =
+                buildProbe(lab.spec, solutions.string(),
+                           (fs::path(options_.workDir) / (lab.spec.lab + "-reference")).string());
+            if (ref.ok)
+                lab.referenceBinary = ref.binary;
+            else
+                std::fprintf(stderr, "warning: the reference solution of %s did not build:\n%s\n",
+                             lab.spec.lab.c_str(), ref.log.c_str());
         }
     }
     return lab.referenceBinary;
 }
 
-GradeReport Grader::run(std::uint64_t seed, const std::function<void(const GradeReport&)>& afterEachTest) {
+GradeReport Grader::run(std::uint64_t seed,
+                        const std::function<void(const GradeReport&)>& afterEachTest) {
     const auto start = std::chrono::steady_clock::now();
     GradeReport report;
     report.seed = seed;
@@ -83,7 +94,8 @@ GradeReport Grader::run(std::uint64_t seed, const std::function<void(const Grade
     report.startedAt = isoNow();
     for (Lab& lab : labs_) {
         const LabSpec& spec = lab.spec;
-        LabSummary summary{spec.lab, spec.title, lab.build.ok, lab.build.ok ? "" : lab.build.log, 0.0, 0.0};
+        LabSummary summary{spec.lab, spec.title, lab.build.ok, lab.build.ok ? "" : lab.build.log,
+                           0.0,      0.0};
         for (const TestSpec& t : spec.tests) {
             const TestDefinition& def = definition(spec.lab, t.id);
             TestResult r;
@@ -95,11 +107,12 @@ GradeReport Grader::run(std::uint64_t seed, const std::function<void(const Grade
             r.statisticalChecks = def.statisticalChecks(t);
             if (!lab.build.ok) {
                 r.status = Status::Error;
-                r.summary = lab.build.missing.empty() ? "the submission does not compile (see the build log)"
-                                                      : "no " + lab.build.missing + " in the submission";
+                r.summary = lab.build.missing.empty()
+                                ? "the submission does not compile (see the build log)"
+                                : "no " + lab.build.missing + " in the submission";
             } else {
-                TestContext ctx(spec, t, lab.build.binary, testSeed(seed, spec.lab, t.id), perCheckAlpha_,
-                                [this, &lab] { return referenceProbe(lab); });
+                TestContext ctx(spec, t, lab.build.binary, testSeed(seed, spec.lab, t.id),
+                                perCheckAlpha_, [this, &lab] { return referenceProbe(lab); });
                 ctx.setAttachments(options_.attachmentsDir, options_.attachmentsPrefix);
                 try {
                     def.body(ctx, r);
@@ -117,7 +130,8 @@ GradeReport Grader::run(std::uint64_t seed, const std::function<void(const Grade
             summary.score += r.score;
             summary.maxScore += r.maxScore;
             report.tests.push_back(r);
-            report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            report.seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             if (afterEachTest) {
                 GradeReport partial = report;
                 partial.labs.push_back(summary);
@@ -126,7 +140,8 @@ GradeReport Grader::run(std::uint64_t seed, const std::function<void(const Grade
         }
         report.labs.push_back(summary);
     }
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return report;
 }
 

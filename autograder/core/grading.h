@@ -33,7 +33,8 @@ public:
     explicit Grader(const GradeOptions& options);
 
     /// Grade every test with `seed`. `afterEachTest` sees the report so far (for partial results).
-    GradeReport run(std::uint64_t seed, const std::function<void(const GradeReport&)>& afterEachTest = {});
+    GradeReport run(std::uint64_t seed,
+                    const std::function<void(const GradeReport&)>& afterEachTest = {});
 
     int totalChecks() const { return totalChecks_; }
     double perCheckAlpha() const { return perCheckAlpha_; }

@@ -21,18 +21,21 @@ void onlyKeys(const std::string& path, const std::string& where, const json& obj
     for (auto it = object.begin(); it != object.end(); ++it) {
         if (!allowed.count(it.key())) {
             std::string list;
-            for (const std::string& k : allowed) list += (list.empty() ? "" : ", ") + k;
+            for (const std::string& k : allowed)
+                list += (list.empty() ? "" : ", ") + k;
             fail(path, where + "/" + it.key(), "unknown key; expected one of: " + list);
         }
     }
 }
 
-Visibility parseVisibility(const std::string& path, const std::string& where, const std::string& v) {
+Visibility parseVisibility(const std::string& path, const std::string& where,
+                           const std::string& v) {
     if (v == "visible") return Visibility::Visible;
     if (v == "hidden") return Visibility::Hidden;
     if (v == "after_due_date") return Visibility::AfterDueDate;
     if (v == "after_published") return Visibility::AfterPublished;
-    fail(path, where, "visibility '" + v + "' is not one of visible, hidden, after_due_date, after_published");
+    fail(path, where,
+         "visibility '" + v + "' is not one of visible, hidden, after_due_date, after_published");
 }
 
 } // namespace
@@ -75,7 +78,8 @@ LabSpec loadLabSpec(const std::string& path) {
             test.points = t.value("points", 1.0);
             if (!(test.points >= 0) || !std::isfinite(test.points))
                 fail(path, where + "/points", "points must be a number ≥ 0");
-            test.visibility = parseVisibility(path, where + "/visibility", t.value("visibility", "visible"));
+            test.visibility =
+                parseVisibility(path, where + "/visibility", t.value("visibility", "visible"));
             test.params = t.value("params", json::object());
             if (!test.params.is_object()) fail(path, where + "/params", "expected an object");
             spec.tests.push_back(test);
@@ -98,7 +102,8 @@ double paramNumber(const TestSpec& test, const char* key) {
 int paramInt(const TestSpec& test, const char* key) {
     double v = paramNumber(test, key);
     if (v != std::floor(v) || v < 1 || v > 2e9)
-        throw std::runtime_error("test '" + test.id + "': params." + key + " must be a whole number ≥ 1");
+        throw std::runtime_error("test '" + test.id + "': params." + key +
+                                 " must be a whole number ≥ 1");
     return int(v);
 }
 

@@ -6,23 +6,22 @@
 #include "result.h"
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
 namespace mc::grade {
 
 struct TestSpec {
-    std::string id;          ///< matches a test implemented in the lab's judge
-    std::string name;        ///< shown in reports
+    std::string id;   ///< matches a test implemented in the lab's judge
+    std::string name; ///< shown in reports
     double points = 1.0;
     Visibility visibility = Visibility::Visible;
-    nlohmann::json params;   ///< the test's own parameters, an object
+    nlohmann::json params; ///< the test's own parameters, an object
 };
 
 struct LabSpec {
-    std::string lab;                       ///< folder name, e.g. "01_integrate"
-    int number = 0;                        ///< 1 for "01_integrate"
+    std::string lab; ///< folder name, e.g. "01_integrate"
+    int number = 0;  ///< 1 for "01_integrate"
     std::string title;
     std::vector<std::string> studentFiles; ///< the files the student edits, e.g. "integrate.cpp"
     double seconds = 30.0;                 ///< wall-clock limit of one probe run

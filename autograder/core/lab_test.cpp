@@ -3,10 +3,9 @@
 #include "mc/rng.h"
 #include "mc/text_file.h"
 
-#include <filesystem>
-
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace mc::grade {
 
@@ -28,9 +27,12 @@ CheckCount checksPerEntry(const char* arrayParam) {
     };
 }
 
-const ChannelData& TestContext::run(const std::vector<std::string>& args) { return runWith(probe_, args); }
+const ChannelData& TestContext::run(const std::vector<std::string>& args) {
+    return runWith(probe_, args);
+}
 
-const ChannelData& TestContext::runWith(const std::string& probe, const std::vector<std::string>& args) {
+const ChannelData& TestContext::runWith(const std::string& probe,
+                                        const std::vector<std::string>& args) {
     std::vector<std::string> argv{probe};
     argv.insert(argv.end(), args.begin(), args.end());
     ChildLimits limits;
@@ -40,33 +42,39 @@ const ChannelData& TestContext::runWith(const std::string& probe, const std::vec
     seconds_ += last_.seconds;
     if (!last_.output.empty() && output_.size() < 8192) {
         output_ += last_.output.substr(0, 8192 - output_.size());
-        if (last_.outputTruncated) output_ += "\n[... " + std::to_string(last_.outputBytes) + " bytes in all]\n";
+        if (last_.outputTruncated)
+            output_ += "\n[... " + std::to_string(last_.outputBytes) + " bytes in all]\n";
     }
     using O = ChildResult::Outcome;
     switch (last_.outcome) {
-    case O::Completed: return last_.data;
+    case O::Completed:
+        return last_.data;
     case O::NotImplemented:
         throw ProbeFailure(Status::NotImplemented,
-                           "not implemented: " + (last_.data.error ? last_.data.error->message : std::string("?")));
+                           "not implemented: " +
+                               (last_.data.error ? last_.data.error->message : std::string("?")));
     case O::TimedOut:
         // Printing in a hot loop is the usual reason a correct estimator runs out of time.
         if (last_.outputBytes > (std::size_t(1) << 20))
-            throw ProbeFailure(Status::Error,
-                               "your code did not finish within " + num(lab_.seconds) + " s while printing " +
-                                   num(double(last_.outputBytes) / (1 << 20)) +
-                                   " MiB of output: printing inside the loop is slow; remove the debug output");
+            throw ProbeFailure(
+                Status::Error,
+                "your code did not finish within " + num(lab_.seconds) + " s while printing " +
+                    num(double(last_.outputBytes) / (1 << 20)) +
+                    " MiB of output: printing inside the loop is slow; remove the debug output");
         throw ProbeFailure(Status::Error, "your code " + last_.explanation());
-    default: throw ProbeFailure(Status::Error, "your code " + last_.explanation());
+    default:
+        throw ProbeFailure(Status::Error, "your code " + last_.explanation());
     }
 }
 
 const std::vector<double>& TestContext::values(const std::string& name, std::size_t count) const {
     auto it = last_.data.values.find(name);
     if (it == last_.data.values.end())
-        throw ProbeFailure(Status::Error, "the probe handed over no '" + name + "' values (garbage output)");
+        throw ProbeFailure(Status::Error,
+                           "the probe handed over no '" + name + "' values (garbage output)");
     if (count && it->second.size() != count)
-        throw ProbeFailure(Status::Error, "expected " + std::to_string(count) + " '" + name + "' values, got " +
-                                              std::to_string(it->second.size()));
+        throw ProbeFailure(Status::Error, "expected " + std::to_string(count) + " '" + name +
+                                              "' values, got " + std::to_string(it->second.size()));
     return it->second;
 }
 
@@ -83,15 +91,18 @@ void TestContext::attachSvg(TestResult& result, const std::string& name, const s
 
 std::uint64_t testSeed(std::uint64_t runSeed, const std::string& lab, const std::string& testId) {
     std::uint64_t h = 1469598103934665603ULL; // FNV-1a over the names
-    for (char c : lab + "/" + testId) h = (h ^ std::uint8_t(c)) * 1099511628211ULL;
+    for (char c : lab + "/" + testId)
+        h = (h ^ std::uint8_t(c)) * 1099511628211ULL;
     return mixBits(runSeed ^ mixBits(h));
 }
 
 std::string num(double v) {
     char buf[48];
     double a = std::fabs(v);
-    if (v == 0.0 || (a >= 1e-3 && a < 1e5)) std::snprintf(buf, sizeof buf, "%.4g", v);
-    else std::snprintf(buf, sizeof buf, "%.3e", v);
+    if (v == 0.0 || (a >= 1e-3 && a < 1e5))
+        std::snprintf(buf, sizeof buf, "%.4g", v);
+    else
+        std::snprintf(buf, sizeof buf, "%.3e", v);
     return buf;
 }
 

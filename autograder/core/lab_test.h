@@ -4,7 +4,6 @@
 
 #include "lab_spec.h"
 #include "result.h"
-
 #include "runner/child_process.h"
 
 #include <cstdint>
@@ -52,7 +51,8 @@ public:
 
     /// Save a figure (SVG text) for the HTML report and list it in `result`, when this run writes
     /// an HTML report; otherwise do nothing.
-    void attachSvg(TestResult& result, const std::string& name, const std::string& title, const std::string& svg);
+    void attachSvg(TestResult& result, const std::string& name, const std::string& title,
+                   const std::string& svg);
     void setAttachments(std::string dir, std::string prefix) {
         attachmentsDir_ = std::move(dir);
         attachmentsPrefix_ = std::move(prefix);

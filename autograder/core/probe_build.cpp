@@ -2,14 +2,13 @@
 
 #include "probe_toolchain.h"
 
-#include <sys/wait.h>
-
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <sys/wait.h>
 
 namespace mc::grade {
 
@@ -28,7 +27,8 @@ std::vector<std::string> splitList(const std::string& list) {
 
 std::string shellQuote(const std::string& s) {
     std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    for (char c : s)
+        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return q + "'";
 }
 
@@ -38,7 +38,8 @@ int runCapture(const std::string& command, std::string& output) {
     if (!pipe) return -1;
     std::array<char, 4096> buffer;
     std::size_t n;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+        output.append(buffer.data(), n);
     int status = pclose(pipe);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -67,15 +68,18 @@ std::string suiteRoot() {
     return env && *env ? env : toolchain::kSourceDir;
 }
 
-std::string findStudentFile(const std::string& submissionDir, const std::string& lab, const std::string& file) {
-    for (const fs::path& p : {fs::path(submissionDir) / lab / file, fs::path(submissionDir) / file}) {
+std::string findStudentFile(const std::string& submissionDir, const std::string& lab,
+                            const std::string& file) {
+    for (const fs::path& p :
+         {fs::path(submissionDir) / lab / file, fs::path(submissionDir) / file}) {
         std::error_code ec;
         if (fs::is_regular_file(p, ec)) return p.string();
     }
     return "";
 }
 
-ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir, const std::string& workDir) {
+ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
+                      const std::string& workDir) {
     const auto start = std::chrono::steady_clock::now();
     ProbeBuild build;
     const fs::path root = suiteRoot();
@@ -94,8 +98,8 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir, con
         std::string found = findStudentFile(submissionDir, spec.lab, file);
         if (found.empty()) {
             build.missing = file;
-            build.log = "no " + file + " in " + submissionDir + " (looked for " + spec.lab + "/" + file +
-                        " and " + file + ")";
+            build.log = "no " + file + " in " + submissionDir + " (looked for " + spec.lab + "/" +
+                        file + " and " + file + ")";
             return build;
         }
         fs::path copy = fs::path(workDir) / file;
@@ -110,16 +114,21 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir, con
     sources.push_back((root / "autograder" / "labs" / spec.lab / "probe.cpp").string());
 
     std::string cmd = shellQuote(toolchain::kCompiler) + " -std=c++17 -O2 -DNDEBUG -pthread";
-    for (const std::string& d : splitList(toolchain::kDefinitions)) cmd += " -D" + shellQuote(d);
+    for (const std::string& d : splitList(toolchain::kDefinitions))
+        cmd += " -D" + shellQuote(d);
     // The lab's own folder first, so "integrate.h" is the suite's, never a student's copy.
-    cmd += " -I" + shellQuote(labDir.string()) + " -I" + shellQuote((root / "labs").string()) + " -I" +
-           shellQuote((root / "common").string()) + " -I" + shellQuote((root / "autograder").string());
+    cmd += " -I" + shellQuote(labDir.string()) + " -I" + shellQuote((root / "labs").string()) +
+           " -I" + shellQuote((root / "common").string()) + " -I" +
+           shellQuote((root / "autograder").string());
     for (const std::string& inc : splitList(toolchain::kIncludeDirs))
         // The compiler's own directories must keep their place: -isystem /usr/include would
         // break libstdc++'s #include_next <math.h>.
-        if (inc != "/usr/include" && inc != "/usr/local/include") cmd += " -isystem " + shellQuote(inc);
-    for (const std::string& s : sources) cmd += " " + shellQuote(s);
-    for (const std::string& lib : splitList(toolchain::kLibraries)) cmd += " " + shellQuote(lib);
+        if (inc != "/usr/include" && inc != "/usr/local/include")
+            cmd += " -isystem " + shellQuote(inc);
+    for (const std::string& s : sources)
+        cmd += " " + shellQuote(s);
+    for (const std::string& lib : splitList(toolchain::kLibraries))
+        cmd += " " + shellQuote(lib);
     build.binary = (fs::path(workDir) / "probe").string();
     cmd += " -o " + shellQuote(build.binary);
 
@@ -129,7 +138,8 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir, con
     build.ok = rc == 0 && fs::exists(build.binary);
     // Name the student's own file in the messages, not the scratch copy the compiler saw.
     for (const auto& [copy, original] : copies)
-        for (std::size_t at = log.find(copy); at != std::string::npos; at = log.find(copy, at + original.size()))
+        for (std::size_t at = log.find(copy); at != std::string::npos;
+             at = log.find(copy, at + original.size()))
             log.replace(at, copy.size(), original);
     build.log = build.ok ? log : firstErrors(log, 24);
     return build;

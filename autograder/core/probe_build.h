@@ -20,12 +20,14 @@ struct ProbeBuild {
 
 /// Where a submission keeps `file` of `lab`: DIR/<lab>/<file> (laid out like labs/), else
 /// DIR/<file> (a flat upload). Empty when neither exists.
-std::string findStudentFile(const std::string& submissionDir, const std::string& lab, const std::string& file);
+std::string findStudentFile(const std::string& submissionDir, const std::string& lab,
+                            const std::string& file);
 
 /// Compile the probe of `spec` from the student files found in `submissionDir` into `workDir`.
 /// The suite's headers always win: each student file is copied alone into workDir first, so an
 /// edited header beside it cannot change the contract.
-ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir, const std::string& workDir);
+ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
+                      const std::string& workDir);
 
 /// The root of the mclab source tree the grader was built from (or $MCLAB_ROOT).
 std::string suiteRoot();

@@ -11,7 +11,8 @@ double integrate1D(const std::function<double(double)>& f, double a, double b, i
     double sum = 0.0, h = (b - a) / pieces;
     for (int p = 0; p < pieces; ++p) {
         double mid = a + (p + 0.5) * h, half = 0.5 * h;
-        for (int k = 0; k < 5; ++k) sum += w[k] * half * (f(mid - half * x[k]) + f(mid + half * x[k]));
+        for (int k = 0; k < 5; ++k)
+            sum += w[k] * half * (f(mid - half * x[k]) + f(mid + half * x[k]));
     }
     return sum;
 }

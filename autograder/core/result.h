@@ -23,9 +23,9 @@ struct Attachment {
 };
 
 struct TestResult {
-    std::string lab;        ///< e.g. "01_integrate"
-    std::string id;         ///< stable id within the lab, e.g. "integrate_unbiased"
-    std::string name;       ///< one line for people, e.g. "integrate() is unbiased"
+    std::string lab;  ///< e.g. "01_integrate"
+    std::string id;   ///< stable id within the lab, e.g. "integrate_unbiased"
+    std::string name; ///< one line for people, e.g. "integrate() is unbiased"
     double score = 0.0;
     double maxScore = 0.0;
     Status status = Status::Error;
@@ -40,9 +40,9 @@ struct TestResult {
     std::string diagnosis;
     /// Earlier labs' functions this test relied on, e.g. "lab 2: jittered2D (reference version)".
     std::vector<std::string> reliedOn;
-    int statisticalChecks = 0;      ///< p-value comparisons made, each at the run's per-check α
-    double seconds = 0.0;           ///< wall time of the test, student code included
-    std::string studentOutput;      ///< what the student's code printed, truncated
+    int statisticalChecks = 0; ///< p-value comparisons made, each at the run's per-check α
+    double seconds = 0.0;      ///< wall time of the test, student code included
+    std::string studentOutput; ///< what the student's code printed, truncated
     std::vector<Attachment> attachments;
 };
 
@@ -55,13 +55,13 @@ struct LabSummary {
 };
 
 struct GradeReport {
-    std::uint64_t seed = 0;          ///< --seed reproduces the run exactly
-    double familyAlpha = 1e-4;       ///< family-wise false-failure probability of the run
-    double perCheckAlpha = 0.0;      ///< Šidák: 1 - (1 - familyAlpha)^(1 / totalChecks)
+    std::uint64_t seed = 0;     ///< --seed reproduces the run exactly
+    double familyAlpha = 1e-4;  ///< family-wise false-failure probability of the run
+    double perCheckAlpha = 0.0; ///< Šidák: 1 - (1 - familyAlpha)^(1 / totalChecks)
     int totalChecks = 0;
-    std::string submission;          ///< the graded folder
-    std::string startedAt;           ///< ISO 8601, UTC
-    double seconds = 0.0;            ///< the whole run, builds included
+    std::string submission; ///< the graded folder
+    std::string startedAt;  ///< ISO 8601, UTC
+    double seconds = 0.0;   ///< the whole run, builds included
     std::vector<LabSummary> labs;
     std::vector<TestResult> tests;
 

@@ -3,11 +3,10 @@
 
 #include "runner/channel.h"
 
-#include <time.h>
-
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <time.h>
 
 namespace mc::grade {
 

@@ -145,7 +145,9 @@ int main(int argc, char** argv) {
     std::map<std::string, TestInfo> byName; // results.json names tests by their lab.json name
     std::map<std::string, std::string> nameOf;
     const std::string submission =
-        expect.contains("submission") ? (fs::path(root) / expect["submission"].get<std::string>()).string() : caseDir;
+        expect.contains("submission")
+            ? (fs::path(root) / expect["submission"].get<std::string>()).string()
+            : caseDir;
     std::vector<std::string> gradeArgs{grader,   "--submission", submission,
                                        "--seed", seed,           "--no-color"};
     for (std::string& lab : labs) {

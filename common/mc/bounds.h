@@ -8,15 +8,21 @@
 namespace mc {
 
 struct Bounds3 {
-    Vec3 lo{kInfinity, kInfinity, kInfinity};   // empty by default: lo > hi
+    Vec3 lo{kInfinity, kInfinity, kInfinity}; // empty by default: lo > hi
     Vec3 hi{-kInfinity, -kInfinity, -kInfinity};
 
     Bounds3() = default;
     Bounds3(const Vec3& a, const Vec3& b) : lo(glm::min(a, b)), hi(glm::max(a, b)) {}
 
     bool isEmpty() const { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
-    void extend(const Vec3& p) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
-    void extend(const Bounds3& b) { lo = glm::min(lo, b.lo); hi = glm::max(hi, b.hi); }
+    void extend(const Vec3& p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    void extend(const Bounds3& b) {
+        lo = glm::min(lo, b.lo);
+        hi = glm::max(hi, b.hi);
+    }
     Vec3 centroid() const { return 0.5 * (lo + hi); }
     Vec3 diagonal() const { return hi - lo; }
     double surfaceArea() const {

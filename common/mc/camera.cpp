@@ -13,7 +13,8 @@ Camera::Camera(const Vec3& eye, const Vec3& lookAt, const Vec3& up, double fovY,
     // Per-pixel steps on the image plane at distance 1.
     right_ = right * (2.0 * halfWidth / width);
     down_ = -trueUp * (2.0 * halfHeight / height);
-    forward_ = forward_ - right * halfWidth + trueUp * halfHeight; // points at pixel (0, 0)'s corner
+    forward_ =
+        forward_ - right * halfWidth + trueUp * halfHeight; // points at pixel (0, 0)'s corner
 }
 
 Ray Camera::generateRay(double x, double y) const {

@@ -2,9 +2,8 @@
 
 #include "mc/text_file.h"
 
-#include <nlohmann/json.hpp>
-
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 namespace mc {
 
@@ -15,7 +14,8 @@ bool writeDemoSection(const std::string& dir, const DemoSection& section, std::s
     j["heading"] = section.heading;
     j["intro"] = section.intro;
     j["tables"] = json::array();
-    for (const DemoTable& t : section.tables) j["tables"].push_back({{"title", t.title}, {"text", t.text}});
+    for (const DemoTable& t : section.tables)
+        j["tables"].push_back({{"title", t.title}, {"text", t.text}});
     j["figures"] = json::array();
     for (const DemoFigure& f : section.figures)
         j["figures"].push_back({{"file", f.file}, {"title", f.title}, {"caption", f.caption}});
@@ -35,10 +35,11 @@ bool readDemoSection(const std::string& dir, DemoSection& section, std::string* 
         section.heading = j.at("heading").get<std::string>();
         section.intro = j.value("intro", "");
         for (const json& t : j.value("tables", json::array()))
-            section.tables.push_back({t.at("title").get<std::string>(), t.at("text").get<std::string>()});
+            section.tables.push_back(
+                {t.at("title").get<std::string>(), t.at("text").get<std::string>()});
         for (const json& f : j.value("figures", json::array()))
-            section.figures.push_back({f.at("file").get<std::string>(), f.value("title", ""),
-                                       f.value("caption", "")});
+            section.figures.push_back(
+                {f.at("file").get<std::string>(), f.value("title", ""), f.value("caption", "")});
     } catch (const json::exception& e) {
         if (error) *error = path + ": " + e.what();
         return false;

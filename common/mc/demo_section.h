@@ -1,7 +1,8 @@
 // One section of the lecture demo page, as a lab driver hands it to the page.
 //
 // Each lab driver writes OUT/section.json beside its tables and figures; mclab-demo gathers the
-// sections, in lab order, into OUT/../index.html. Paths inside are relative to the section's folder.
+// sections, in lab order, into OUT/../index.html. Paths inside are relative to the section's
+// folder.
 #pragma once
 
 #include <string>
@@ -10,7 +11,7 @@
 namespace mc {
 
 struct DemoFigure {
-    std::string file;    ///< an image (PNG or SVG) in the section's folder
+    std::string file; ///< an image (PNG or SVG) in the section's folder
     std::string title;
     std::string caption; ///< plain text
 };

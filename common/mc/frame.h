@@ -17,7 +17,9 @@ struct Frame {
     /// Revisited"): branch on the sign of z only, so no pole loses precision or gives NaN.
     explicit Frame(const Vec3& normal);
 
-    Vec3 toLocal(const Vec3& world) const { return {glm::dot(world, s), glm::dot(world, t), glm::dot(world, n)}; }
+    Vec3 toLocal(const Vec3& world) const {
+        return {glm::dot(world, s), glm::dot(world, t), glm::dot(world, n)};
+    }
     Vec3 toWorld(const Vec3& local) const { return local.x * s + local.y * t + local.z * n; }
 };
 

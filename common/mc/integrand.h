@@ -9,7 +9,9 @@ namespace mc {
 
 /// f(x) = exp(sin(3x²)). Smooth, between e^-1 and e on any interval; on [0, 1] it rises from 1 to
 /// e at x = √(π/6) ≈ 0.72 and falls to exp(sin 3) ≈ 1.15 at x = 1.
-inline double lectureIntegrand(double x) { return std::exp(std::sin(3.0 * x * x)); }
+inline double lectureIntegrand(double x) {
+    return std::exp(std::sin(3.0 * x * x));
+}
 
 /// ∫₀¹ exp(sin(3x²)) dx, from 30-digit quadrature.
 inline constexpr double kLectureIntegral = 1.7760990452428437;

@@ -7,7 +7,9 @@ namespace mc {
 namespace {
 
 // Height of q above the horizon plane of (p, n).
-double heightAbove(const Vec3& q, const Vec3& p, const Vec3& n) { return glm::dot(q - p, n); }
+double heightAbove(const Vec3& q, const Vec3& p, const Vec3& n) {
+    return glm::dot(q - p, n);
+}
 
 } // namespace
 
@@ -28,8 +30,8 @@ bool lightMayReach(const Scene& scene, const Light& light, const Vec3& p, const 
     case ShapeKind::Triangle: {
         const Triangle& t = scene.triangles[light.shapeIndex];
         if (glm::dot(p - t.p0, glm::cross(t.p1 - t.p0, t.p2 - t.p0)) <= 0.0) return false;
-        double top = std::max(
-            {heightAbove(t.p0, p, n), heightAbove(t.p1, p, n), heightAbove(t.p2, p, n)});
+        double top =
+            std::max({heightAbove(t.p0, p, n), heightAbove(t.p1, p, n), heightAbove(t.p2, p, n)});
         return top > 0.0;
     }
     case ShapeKind::Disc: {

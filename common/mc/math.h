@@ -4,9 +4,8 @@
 // renderer's own rounding would show up in the students' convergence plots.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cmath>
+#include <glm/glm.hpp>
 #include <limits>
 
 namespace mc {
@@ -25,10 +24,14 @@ inline constexpr double kOneMinusEpsilon = 0x1.fffffffffffffp-1;
 /// Unit roundoff of double (half the machine epsilon).
 inline constexpr double kMachineEpsilon = std::numeric_limits<double>::epsilon() * 0.5;
 
-inline double sqr(double x) { return x * x; }
+inline double sqr(double x) {
+    return x * x;
+}
 
 /// sqrt that clamps tiny negative arguments, produced by rounding, to 0 instead of NaN.
-inline double safeSqrt(double x) { return std::sqrt(x > 0.0 ? x : 0.0); }
+inline double safeSqrt(double x) {
+    return std::sqrt(x > 0.0 ? x : 0.0);
+}
 
 /// Bound on the relative error of n chained floating-point operations (Higham's gamma_n), used
 /// to bound the error of computed hit points.
@@ -39,14 +42,26 @@ inline constexpr double gamma(int n) {
 inline bool isFinite(const Vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
-inline double maxComponent(const Vec3& v) { return std::fmax(v.x, std::fmax(v.y, v.z)); }
-inline double minComponent(const Vec3& v) { return std::fmin(v.x, std::fmin(v.y, v.z)); }
-inline Vec3 absVec(const Vec3& v) { return {std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}; }
+inline double maxComponent(const Vec3& v) {
+    return std::fmax(v.x, std::fmax(v.y, v.z));
+}
+inline double minComponent(const Vec3& v) {
+    return std::fmin(v.x, std::fmin(v.y, v.z));
+}
+inline Vec3 absVec(const Vec3& v) {
+    return {std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)};
+}
 /// Rec. 709 luminance of a linear RGB value.
-inline double luminance(const Vec3& rgb) { return 0.2126 * rgb.x + 0.7152 * rgb.y + 0.0722 * rgb.z; }
+inline double luminance(const Vec3& rgb) {
+    return 0.2126 * rgb.x + 0.7152 * rgb.y + 0.0722 * rgb.z;
+}
 
 /// The next representable double above / below x (used to round offsets away from surfaces).
-inline double nextUp(double x) { return std::nextafter(x, kInfinity); }
-inline double nextDown(double x) { return std::nextafter(x, -kInfinity); }
+inline double nextUp(double x) {
+    return std::nextafter(x, kInfinity);
+}
+inline double nextDown(double x) {
+    return std::nextafter(x, -kInfinity);
+}
 
 } // namespace mc

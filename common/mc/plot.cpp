@@ -23,16 +23,23 @@ PlotSeries guideLine(const std::string& label, double c, double exponent, double
 
 namespace {
 
-bool plottable(double x, double y) { return std::isfinite(x) && std::isfinite(y) && x > 0 && y > 0; }
+bool plottable(double x, double y) {
+    return std::isfinite(x) && std::isfinite(y) && x > 0 && y > 0;
+}
 
 std::string escapeXml(const std::string& text) {
     std::string out;
     for (char c : text) {
-        if (c == '&') out += "&amp;";
-        else if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '"') out += "&quot;";
-        else out += c;
+        if (c == '&')
+            out += "&amp;";
+        else if (c == '<')
+            out += "&lt;";
+        else if (c == '>')
+            out += "&gt;";
+        else if (c == '"')
+            out += "&quot;";
+        else
+            out += c;
     }
     return out;
 }
@@ -60,7 +67,8 @@ std::string toSvg(const LogLogPlot& plot, int width, int height) {
     std::ostringstream svg;
     svg.precision(5);
     svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-        << "\" viewBox=\"0 0 " << width << ' ' << height << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+        << "\" viewBox=\"0 0 " << width << ' ' << height
+        << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
         << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
         << "<text x=\"" << width / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">"
         << escapeXml(plot.title) << "</text>\n";
@@ -69,29 +77,33 @@ std::string toSvg(const LogLogPlot& plot, int width, int height) {
         double x = left + (d - lx0) / (lx1 - lx0) * pw;
         svg << "<line x1=\"" << x << "\" y1=\"" << top << "\" x2=\"" << x << "\" y2=\"" << top + ph
             << "\" stroke=\"#e4e4e4\"/>\n<text x=\"" << x << "\" y=\"" << top + ph + 16
-            << "\" text-anchor=\"middle\">10<tspan dy=\"-5\" font-size=\"9\">" << d << "</tspan></text>\n";
+            << "\" text-anchor=\"middle\">10<tspan dy=\"-5\" font-size=\"9\">" << d
+            << "</tspan></text>\n";
     }
     for (int d = int(ly0); d <= int(ly1); ++d) {
         double y = top + (ly1 - d) / (ly1 - ly0) * ph;
-        svg << "<line x1=\"" << left << "\" y1=\"" << y << "\" x2=\"" << left + pw << "\" y2=\"" << y
-            << "\" stroke=\"#e4e4e4\"/>\n<text x=\"" << left - 6 << "\" y=\"" << y + 4
-            << "\" text-anchor=\"end\">10<tspan dy=\"-5\" font-size=\"9\">" << d << "</tspan></text>\n";
+        svg << "<line x1=\"" << left << "\" y1=\"" << y << "\" x2=\"" << left + pw << "\" y2=\""
+            << y << "\" stroke=\"#e4e4e4\"/>\n<text x=\"" << left - 6 << "\" y=\"" << y + 4
+            << "\" text-anchor=\"end\">10<tspan dy=\"-5\" font-size=\"9\">" << d
+            << "</tspan></text>\n";
     }
     svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph
         << "\" fill=\"none\" stroke=\"#444\"/>\n"
         << "<text x=\"" << left + pw / 2 << "\" y=\"" << height - 12 << "\" text-anchor=\"middle\">"
         << escapeXml(plot.xLabel) << "</text>\n"
-        << "<text transform=\"translate(16," << top + ph / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
-        << escapeXml(plot.yLabel) << "</text>\n";
+        << "<text transform=\"translate(16," << top + ph / 2
+        << ") rotate(-90)\" text-anchor=\"middle\">" << escapeXml(plot.yLabel) << "</text>\n";
     // Series, then the legend in the lower left, where decreasing error curves leave room.
     std::ostringstream legend;
     legend.precision(5);
     const double rowHeight = 16, legendX = left + 10;
     const double legendY = top + ph - 10 - rowHeight * double(plot.series.size());
     std::size_t longest = 0;
-    for (const PlotSeries& s : plot.series) longest = std::max(longest, s.label.size());
-    legend << "<rect x=\"" << legendX - 4 << "\" y=\"" << legendY - 4 << "\" width=\"" << 40 + 6.5 * double(longest)
-           << "\" height=\"" << rowHeight * double(plot.series.size()) + 6
+    for (const PlotSeries& s : plot.series)
+        longest = std::max(longest, s.label.size());
+    legend << "<rect x=\"" << legendX - 4 << "\" y=\"" << legendY - 4 << "\" width=\""
+           << 40 + 6.5 * double(longest) << "\" height=\""
+           << rowHeight * double(plot.series.size()) + 6
            << "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#ccc\"/>\n";
     int legendRow = 0;
     for (const PlotSeries& s : plot.series) {
@@ -103,18 +115,21 @@ std::string toSvg(const LogLogPlot& plot, int width, int height) {
             points << px(s.x[i]) << ',' << py(s.y[i]) << ' ';
             if (s.markers) {
                 char dot[128];
-                std::snprintf(dot, sizeof dot, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"3\" fill=\"%s\"/>\n",
-                              px(s.x[i]), py(s.y[i]), s.color.c_str());
+                std::snprintf(dot, sizeof dot,
+                              "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"3\" fill=\"%s\"/>\n", px(s.x[i]),
+                              py(s.y[i]), s.color.c_str());
                 dots += dot;
             }
         }
         svg << "<polyline fill=\"none\" stroke=\"" << s.color << "\" stroke-width=\"1.8\""
-            << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"" << points.str() << "\"/>\n"
+            << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"" << points.str()
+            << "\"/>\n"
             << dots;
         double ly = legendY + rowHeight * legendRow++ + 8;
-        legend << "<line x1=\"" << legendX << "\" y1=\"" << ly - 4 << "\" x2=\"" << legendX + 24 << "\" y2=\"" << ly - 4
-               << "\" stroke=\"" << s.color << "\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"6,4\"" : "")
-               << "/>\n<text x=\"" << legendX + 30 << "\" y=\"" << ly << "\">" << escapeXml(s.label) << "</text>\n";
+        legend << "<line x1=\"" << legendX << "\" y1=\"" << ly - 4 << "\" x2=\"" << legendX + 24
+               << "\" y2=\"" << ly - 4 << "\" stroke=\"" << s.color << "\" stroke-width=\"2\""
+               << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>\n<text x=\"" << legendX + 30
+               << "\" y=\"" << ly << "\">" << escapeXml(s.label) << "</text>\n";
     }
     svg << legend.str();
     svg << "</svg>\n";

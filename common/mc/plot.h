@@ -13,8 +13,8 @@ struct PlotSeries {
     std::string label;
     std::vector<double> x, y; ///< points; those with x ≤ 0, y ≤ 0 or non-finite are left out
     std::string color = "#1f77b4";
-    bool dashed = false;  ///< guide lines are dashed
-    bool markers = true;  ///< a dot at each point
+    bool dashed = false; ///< guide lines are dashed
+    bool markers = true; ///< a dot at each point
 };
 
 struct LogLogPlot {

@@ -1,13 +1,12 @@
 #include "mc/render.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <mutex>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
 namespace mc {
@@ -58,7 +57,8 @@ struct PixelMoments {
 
 } // namespace
 
-RenderResult render(const Scene& scene, const Integrator& integrator, const RenderOptions& options) {
+RenderResult render(const Scene& scene, const Integrator& integrator,
+                    const RenderOptions& options) {
     const Camera& camera = scene.camera;
     const int width = camera.width(), height = camera.height();
     const int spp = std::max(1, options.samplesPerPixel);
@@ -86,7 +86,8 @@ RenderResult render(const Scene& scene, const Integrator& integrator, const Rend
             const Tile& tile = tiles[t];
             for (int y = tile.y0; y < tile.y1; ++y) {
                 for (int x = tile.x0; x < tile.x1; ++x) {
-                    const std::uint64_t pixel = std::uint64_t(y) * std::uint64_t(width) + std::uint64_t(x);
+                    const std::uint64_t pixel =
+                        std::uint64_t(y) * std::uint64_t(width) + std::uint64_t(x);
                     PixelMoments moments;
                     bool pixelHadNonFinite = false;
                     for (int s = 0; s < spp; ++s) {
@@ -125,7 +126,8 @@ RenderResult render(const Scene& scene, const Integrator& integrator, const Rend
 
     // Every thread renders; the calling thread only waits, drawing the bar if asked to.
     std::vector<std::thread> pool;
-    for (int i = 0; i < threads; ++i) pool.emplace_back(worker, i);
+    for (int i = 0; i < threads; ++i)
+        pool.emplace_back(worker, i);
     if (showProgress) {
         while (tilesDone.load() < tiles.size()) {
             drawProgress(tilesDone.load(), tiles.size(), elapsed());
@@ -134,7 +136,8 @@ RenderResult render(const Scene& scene, const Integrator& integrator, const Rend
         drawProgress(tiles.size(), tiles.size(), elapsed());
         std::fputc('\n', stderr);
     }
-    for (std::thread& th : pool) th.join();
+    for (std::thread& th : pool)
+        th.join();
 
     result.stats.seconds = elapsed();
     result.stats.threads = threads;

@@ -22,8 +22,8 @@ using Integrator = std::function<Vec3(const Ray& cameraRay, Tracer& tracer, Rng&
 struct RenderOptions {
     int samplesPerPixel = 16; ///< ≥ 1
     std::uint64_t seed = 1;
-    int threads = 0;          ///< 0: one per hardware thread
-    int tileSize = 16;        ///< pixels per tile side
+    int threads = 0;   ///< 0: one per hardware thread
+    int tileSize = 16; ///< pixels per tile side
     /// Progress bar with ETA on stderr. Auto: only when stderr is a terminal.
     enum class Progress { Auto, Never, Always } progress = Progress::Auto;
 
@@ -32,7 +32,7 @@ struct RenderOptions {
 };
 
 struct RenderResult {
-    Image mean;     ///< per pixel, the mean of its samples: the rendered image
+    Image mean; ///< per pixel, the mean of its samples: the rendered image
     /// Per pixel, the unbiased sample variance s² of the per-sample estimates (0 when spp = 1);
     /// the variance of the mean is s² / samplesPerPixel.
     Image variance;

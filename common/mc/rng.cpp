@@ -13,7 +13,8 @@ std::uint64_t mixBits(std::uint64_t v) {
 
 Rng Rng::forPixelSample(std::uint64_t seed, std::uint64_t pixelIndex, std::uint64_t sampleIndex) {
     // Stream per pixel, state per (seed, sample): distinct pixels never share a sequence.
-    return Rng(mixBits(seed ^ mixBits(sampleIndex + 0x9e3779b97f4a7c15ULL)), mixBits(pixelIndex ^ seed));
+    return Rng(mixBits(seed ^ mixBits(sampleIndex + 0x9e3779b97f4a7c15ULL)),
+               mixBits(pixelIndex ^ seed));
 }
 
 std::uint32_t Rng::uniformInt(std::uint32_t bound) {

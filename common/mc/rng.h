@@ -12,13 +12,15 @@ namespace mc {
 class Rng {
 public:
     /// Seeded as pcg32_srandom_r(seed, stream) in the reference implementation.
-    explicit Rng(std::uint64_t seed = 0x853c49e6748fea9bULL, std::uint64_t stream = 0xda3e39cb94b95bdbULL) {
+    explicit Rng(std::uint64_t seed = 0x853c49e6748fea9bULL,
+                 std::uint64_t stream = 0xda3e39cb94b95bdbULL) {
         seedWith(seed, stream);
     }
 
     /// The generator for sample `sampleIndex` of pixel `pixelIndex` of a render seeded `seed`.
     /// Depends on these three numbers alone, never on which thread draws or in what order.
-    static Rng forPixelSample(std::uint64_t seed, std::uint64_t pixelIndex, std::uint64_t sampleIndex);
+    static Rng forPixelSample(std::uint64_t seed, std::uint64_t pixelIndex,
+                              std::uint64_t sampleIndex);
 
     void seedWith(std::uint64_t seed, std::uint64_t stream) {
         state_ = 0;

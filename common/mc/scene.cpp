@@ -4,10 +4,14 @@ namespace mc {
 
 const char* shapeKindName(ShapeKind kind) {
     switch (kind) {
-    case ShapeKind::Sphere: return "sphere";
-    case ShapeKind::Triangle: return "triangle";
-    case ShapeKind::Quad: return "quad";
-    case ShapeKind::Disc: return "disc";
+    case ShapeKind::Sphere:
+        return "sphere";
+    case ShapeKind::Triangle:
+        return "triangle";
+    case ShapeKind::Quad:
+        return "quad";
+    case ShapeKind::Disc:
+        return "disc";
     }
     return "?";
 }
@@ -43,7 +47,8 @@ std::uint32_t Scene::makeLight(std::uint32_t primitive, const Vec3& radiance) {
 
 void Scene::build() {
     std::vector<Bounds3> bounds(primitives.size());
-    for (std::uint32_t i = 0; i < primitives.size(); ++i) bounds[i] = primitiveBounds(i);
+    for (std::uint32_t i = 0; i < primitives.size(); ++i)
+        bounds[i] = primitiveBounds(i);
     bvh_.build(bounds);
 }
 
@@ -51,10 +56,14 @@ bool Scene::intersectPrimitive(std::uint32_t primitive, const Ray& ray, double t
                                ShapeHit& hit) const {
     const Primitive& p = primitives[primitive];
     switch (p.kind) {
-    case ShapeKind::Sphere: return spheres[p.index].intersect(ray, tMax, hit);
-    case ShapeKind::Triangle: return triangles[p.index].intersect(ray, tMax, hit);
-    case ShapeKind::Quad: return quads[p.index].intersect(ray, tMax, hit);
-    case ShapeKind::Disc: return discs[p.index].intersect(ray, tMax, hit);
+    case ShapeKind::Sphere:
+        return spheres[p.index].intersect(ray, tMax, hit);
+    case ShapeKind::Triangle:
+        return triangles[p.index].intersect(ray, tMax, hit);
+    case ShapeKind::Quad:
+        return quads[p.index].intersect(ray, tMax, hit);
+    case ShapeKind::Disc:
+        return discs[p.index].intersect(ray, tMax, hit);
     }
     return false;
 }
@@ -62,10 +71,14 @@ bool Scene::intersectPrimitive(std::uint32_t primitive, const Ray& ray, double t
 SurfacePoint Scene::surfaceAt(std::uint32_t primitive, const Ray& ray, const ShapeHit& hit) const {
     const Primitive& p = primitives[primitive];
     switch (p.kind) {
-    case ShapeKind::Sphere: return spheres[p.index].surfaceAt(ray, hit);
-    case ShapeKind::Triangle: return triangles[p.index].surfaceAt(ray, hit);
-    case ShapeKind::Quad: return quads[p.index].surfaceAt(ray, hit);
-    case ShapeKind::Disc: return discs[p.index].surfaceAt(ray, hit);
+    case ShapeKind::Sphere:
+        return spheres[p.index].surfaceAt(ray, hit);
+    case ShapeKind::Triangle:
+        return triangles[p.index].surfaceAt(ray, hit);
+    case ShapeKind::Quad:
+        return quads[p.index].surfaceAt(ray, hit);
+    case ShapeKind::Disc:
+        return discs[p.index].surfaceAt(ray, hit);
     }
     return {};
 }
@@ -73,10 +86,14 @@ SurfacePoint Scene::surfaceAt(std::uint32_t primitive, const Ray& ray, const Sha
 Bounds3 Scene::primitiveBounds(std::uint32_t primitive) const {
     const Primitive& p = primitives[primitive];
     switch (p.kind) {
-    case ShapeKind::Sphere: return spheres[p.index].bounds();
-    case ShapeKind::Triangle: return triangles[p.index].bounds();
-    case ShapeKind::Quad: return quads[p.index].bounds();
-    case ShapeKind::Disc: return discs[p.index].bounds();
+    case ShapeKind::Sphere:
+        return spheres[p.index].bounds();
+    case ShapeKind::Triangle:
+        return triangles[p.index].bounds();
+    case ShapeKind::Quad:
+        return quads[p.index].bounds();
+    case ShapeKind::Disc:
+        return discs[p.index].bounds();
     }
     return {};
 }
@@ -84,10 +101,14 @@ Bounds3 Scene::primitiveBounds(std::uint32_t primitive) const {
 double Scene::primitiveArea(std::uint32_t primitive) const {
     const Primitive& p = primitives[primitive];
     switch (p.kind) {
-    case ShapeKind::Sphere: return spheres[p.index].area();
-    case ShapeKind::Triangle: return triangles[p.index].area();
-    case ShapeKind::Quad: return quads[p.index].area();
-    case ShapeKind::Disc: return discs[p.index].area();
+    case ShapeKind::Sphere:
+        return spheres[p.index].area();
+    case ShapeKind::Triangle:
+        return triangles[p.index].area();
+    case ShapeKind::Quad:
+        return quads[p.index].area();
+    case ShapeKind::Disc:
+        return discs[p.index].area();
     }
     return 0.0;
 }
@@ -98,7 +119,8 @@ const Material& Scene::materialOf(std::uint32_t primitive) const {
     return m == kNone ? kBlack : materials[std::size_t(m)];
 }
 
-Vec3 Scene::emitted(std::uint32_t primitive, const SurfacePoint& at, const Vec3& towardViewer) const {
+Vec3 Scene::emitted(std::uint32_t primitive, const SurfacePoint& at,
+                    const Vec3& towardViewer) const {
     const Light* light = lightOf(primitive);
     if (!light || glm::dot(at.n, towardViewer) <= 0.0) return Vec3(0.0);
     return light->radiance;

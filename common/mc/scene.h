@@ -22,16 +22,16 @@ inline constexpr std::int32_t kNone = -1;
 /// when it emits, its light.
 struct Primitive {
     ShapeKind kind = ShapeKind::Sphere;
-    std::uint32_t index = 0;        ///< into Scene::spheres / triangles / quads / discs
-    std::int32_t material = kNone;  ///< into Scene::materials; kNone: black (lights)
-    std::int32_t light = kNone;     ///< into Scene::lights; kNone: does not emit
+    std::uint32_t index = 0;       ///< into Scene::spheres / triangles / quads / discs
+    std::int32_t material = kNone; ///< into Scene::materials; kNone: black (lights)
+    std::int32_t light = kNone;    ///< into Scene::lights; kNone: does not emit
 };
 
 /// The closest hit of a ray.
 struct Hit {
     double t = kInfinity;
-    SurfacePoint surface;   ///< point, error bound, unit geometric normal
-    Vec2 uv;                ///< the shape's surface parameters (see each shape's header)
+    SurfacePoint surface; ///< point, error bound, unit geometric normal
+    Vec2 uv;              ///< the shape's surface parameters (see each shape's header)
     std::uint32_t primitive = 0;
 };
 
@@ -73,7 +73,8 @@ public:
     bool occluded(const Ray& ray) const;
 
     /// The ray test of one primitive (no acceleration structure): t in (0, tMax).
-    bool intersectPrimitive(std::uint32_t primitive, const Ray& ray, double tMax, ShapeHit& hit) const;
+    bool intersectPrimitive(std::uint32_t primitive, const Ray& ray, double tMax,
+                            ShapeHit& hit) const;
     /// The surface point of a hit found by intersectPrimitive().
     SurfacePoint surfaceAt(std::uint32_t primitive, const Ray& ray, const ShapeHit& hit) const;
     Bounds3 primitiveBounds(std::uint32_t primitive) const;

@@ -27,7 +27,8 @@ struct RenderStats {
     int threads = 1;
 
     double raysPerSecond() const { return seconds > 0.0 ? double(rays.total()) / seconds : 0.0; }
-    /// One line, e.g. "0.42 s on 2 threads: 262144 camera, 262144 shadow, 0 other rays (1.25 M rays/s)".
+    /// One line, e.g. "0.42 s on 2 threads: 262144 camera, 262144 shadow, 0 other rays (1.25 M
+    /// rays/s)".
     std::string summary() const;
 };
 

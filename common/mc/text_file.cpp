@@ -7,7 +7,8 @@
 
 namespace mc {
 
-bool writeTextFileAtomically(const std::string& path, const std::string& contents, std::string* error) {
+bool writeTextFileAtomically(const std::string& path, const std::string& contents,
+                             std::string* error) {
     const std::string tmp = path + ".tmp";
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

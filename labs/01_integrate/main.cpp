@@ -3,10 +3,8 @@
 //
 //   lab01_integrate [--out DIR] [--seed S] [--quick]
 
-#include "integrate.h"
-
 #include "../common/driver.h"
-
+#include "integrate.h"
 #include "mc/math.h"
 #include "mc/plot.h"
 
@@ -65,7 +63,8 @@ void run(const lab::DriverOptions& options) {
     lab::writeOutputFile(options.outDir, "table.txt", table);
 
     const int runs = options.quick ? 40 : 400;
-    mc::PlotSeries measured{"your integrate(N), RMSE over " + std::to_string(runs) + " seeds", {}, {}, "#1f77b4"};
+    mc::PlotSeries measured{
+        "your integrate(N), RMSE over " + std::to_string(runs) + " seeds", {}, {}, "#1f77b4"};
     std::printf("\n%8s  %12s  %14s\n", "N", "RMSE", "sigma/sqrt(N)");
     for (int n : {1, 3, 10, 30, 100, 300, 1000, 3000, 10000, 30000, 100000}) {
         if (options.quick && n > 10000) break;
@@ -75,24 +74,30 @@ void run(const lab::DriverOptions& options) {
         std::printf("%8d  %12.3e  %14.3e\n", n, e, std::sqrt(mc::kLectureVariance / n));
     }
     const double nMax = measured.x.back();
-    mc::LogLogPlot plot{"Lab 1: plain Monte Carlo converges as N^-1/2", "samples N", "RMSE",
-                        {measured,
-                         mc::guideLine("sigma N^-1/2 (theory)", std::sqrt(mc::kLectureVariance), -0.5, 1, nMax),
-                         mc::guideLine("N^-3/2 (for comparison)", 1.1612, -1.5, 1, nMax, "#d62728")}};
+    mc::LogLogPlot plot{
+        "Lab 1: plain Monte Carlo converges as N^-1/2",
+        "samples N",
+        "RMSE",
+        {measured,
+         mc::guideLine("sigma N^-1/2 (theory)", std::sqrt(mc::kLectureVariance), -0.5, 1, nMax),
+         mc::guideLine("N^-3/2 (for comparison)", 1.1612, -1.5, 1, nMax, "#d62728")}};
     lab::writeOutputFile(options.outDir, "convergence.svg", mc::toSvg(plot));
 
-    lab::writeSection(options.outDir,
-                      {"Lab 1: Monte Carlo integration",
-                       "The estimate (1/N) sum f(X_i) of the integral of exp(sin(3x^2)) over [0,1], X_i "
-                       "uniform: one run per N, as in the lecture's table, and the root-mean-square error "
-                       "over many runs, which falls as sigma / sqrt(N) with sigma = 0.6002.",
-                       {{"Monte Carlo integration (single runs)", table}},
-                       {{"convergence.svg", "Convergence", "RMSE against N on log-log axes: a line of slope -1/2."}}});
+    lab::writeSection(
+        options.outDir,
+        {"Lab 1: Monte Carlo integration",
+         "The estimate (1/N) sum f(X_i) of the integral of exp(sin(3x^2)) over [0,1], X_i "
+         "uniform: one run per N, as in the lecture's table, and the root-mean-square error "
+         "over many runs, which falls as sigma / sqrt(N) with sigma = 0.6002.",
+         {{"Monte Carlo integration (single runs)", table}},
+         {{"convergence.svg", "Convergence",
+           "RMSE against N on log-log axes: a line of slope -1/2."}}});
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-    lab::DriverOptions options = lab::parseDriverOptions(argc, argv, "lab01_integrate", "out/01_integrate");
+    lab::DriverOptions options =
+        lab::parseDriverOptions(argc, argv, "lab01_integrate", "out/01_integrate");
     return lab::runDriver(options, "labs/01_integrate/integrate.cpp", run);
 }

@@ -3,12 +3,10 @@
 //
 //   lab02_stratify [--out DIR] [--seed S] [--quick]
 
-#include "stratify.h"
-
 #include "../common/driver.h"
-
 #include "mc/math.h"
 #include "mc/plot.h"
+#include "stratify.h"
 
 #include <cmath>
 #include <cstdio>
@@ -33,7 +31,8 @@ std::string lectureTable(std::uint64_t seed) {
         std::string lecture = row < 6 ? std::to_string(kLectureTable[row]).substr(0, 7) : "-";
         std::snprintf(line, sizeof line, "%8d  %14.8f  %12.3e  %12.3e  %10s\n", n, value,
                       std::fabs(value - mc::kLectureIntegral),
-                      std::sqrt(mc::kLectureDerivativeEnergy / 12.0) * std::pow(n, -1.5), lecture.c_str());
+                      std::sqrt(mc::kLectureDerivativeEnergy / 12.0) * std::pow(n, -1.5),
+                      lecture.c_str());
         text += line;
     }
     return text;
@@ -57,8 +56,8 @@ std::string jitteredPicture(int nx, int ny, std::uint64_t seed) {
     svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size + 2 * pad << "\" height=\""
         << size + 2 * pad << "\"><rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
     for (int i = 0; i <= nx; ++i)
-        svg << "<line x1=\"" << pad + size * i / nx << "\" y1=\"" << pad << "\" x2=\"" << pad + size * i / nx
-            << "\" y2=\"" << pad + size << "\" stroke=\"#ccc\"/>\n";
+        svg << "<line x1=\"" << pad + size * i / nx << "\" y1=\"" << pad << "\" x2=\""
+            << pad + size * i / nx << "\" y2=\"" << pad + size << "\" stroke=\"#ccc\"/>\n";
     for (int j = 0; j <= ny; ++j)
         svg << "<line x1=\"" << pad << "\" y1=\"" << pad + size * j / ny << "\" x2=\"" << pad + size
             << "\" y2=\"" << pad + size * j / ny << "\" stroke=\"#ccc\"/>\n";
@@ -76,33 +75,43 @@ void run(const lab::DriverOptions& options) {
     lab::writeOutputFile(options.outDir, "table.txt", table);
 
     const int runs = options.quick ? 40 : 400;
-    mc::PlotSeries measured{"your integrateStratified(N), RMSE over " + std::to_string(runs) + " seeds",
-                            {}, {}, "#2ca02c"};
+    mc::PlotSeries measured{"your integrateStratified(N), RMSE over " + std::to_string(runs) +
+                                " seeds",
+                            {},
+                            {},
+                            "#2ca02c"};
     for (int n : {1, 3, 10, 30, 100, 300, 1000, 3000, 10000, 30000, 100000}) {
         if (options.quick && n > 10000) break;
         measured.x.push_back(n);
         measured.y.push_back(rmse(n, runs, options.seed));
     }
     const double nMax = measured.x.back();
-    mc::LogLogPlot plot{"Lab 2: jittered sampling converges as N^-3/2", "samples N", "RMSE",
-                        {measured,
-                         mc::guideLine("sigma N^-1/2 (plain Monte Carlo)", std::sqrt(mc::kLectureVariance), -0.5, 1, nMax),
-                         mc::guideLine("1.1612 N^-3/2 (jittered, theory)", 1.1612, -1.5, 1, nMax, "#d62728")}};
+    mc::LogLogPlot plot{
+        "Lab 2: jittered sampling converges as N^-3/2",
+        "samples N",
+        "RMSE",
+        {measured,
+         mc::guideLine("sigma N^-1/2 (plain Monte Carlo)", std::sqrt(mc::kLectureVariance), -0.5, 1,
+                       nMax),
+         mc::guideLine("1.1612 N^-3/2 (jittered, theory)", 1.1612, -1.5, 1, nMax, "#d62728")}};
     lab::writeOutputFile(options.outDir, "convergence.svg", mc::toSvg(plot));
     lab::writeOutputFile(options.outDir, "jittered_8x5.svg", jitteredPicture(8, 5, options.seed));
 
-    lab::writeSection(options.outDir,
-                      {"Lab 2: stratified sampling",
-                       "One jittered sample in each of N equal strata: the error falls as N^-3/2 for this "
-                       "smooth integrand, against plain Monte Carlo's N^-1/2.",
-                       {{"Stratified sampling (single runs)", table}},
-                       {{"convergence.svg", "Convergence", "RMSE of the jittered estimate against N."},
-                        {"jittered_8x5.svg", "A 2D jittered set", "8 x 5 cells, one point in each: lab 4's light samples."}}});
+    lab::writeSection(
+        options.outDir,
+        {"Lab 2: stratified sampling",
+         "One jittered sample in each of N equal strata: the error falls as N^-3/2 for this "
+         "smooth integrand, against plain Monte Carlo's N^-1/2.",
+         {{"Stratified sampling (single runs)", table}},
+         {{"convergence.svg", "Convergence", "RMSE of the jittered estimate against N."},
+          {"jittered_8x5.svg", "A 2D jittered set",
+           "8 x 5 cells, one point in each: lab 4's light samples."}}});
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-    lab::DriverOptions options = lab::parseDriverOptions(argc, argv, "lab02_stratify", "out/02_stratify");
+    lab::DriverOptions options =
+        lab::parseDriverOptions(argc, argv, "lab02_stratify", "out/02_stratify");
     return lab::runDriver(options, "labs/02_stratify/stratify.cpp", run);
 }

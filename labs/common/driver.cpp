@@ -14,8 +14,8 @@ DriverOptions parseDriverOptions(int argc, char** argv, const std::string& progr
     DriverOptions o;
     o.outDir = defaultOut;
     auto usage = [&](const std::string& problem) {
-        std::fprintf(stderr, "%s: %s\nusage: %s [--out DIR] [--seed S] [--quick]\n", program.c_str(),
-                     problem.c_str(), program.c_str());
+        std::fprintf(stderr, "%s: %s\nusage: %s [--out DIR] [--seed S] [--quick]\n",
+                     program.c_str(), problem.c_str(), program.c_str());
         std::exit(2);
     };
     for (int i = 1; i < argc; ++i) {
@@ -30,7 +30,8 @@ DriverOptions parseDriverOptions(int argc, char** argv, const std::string& progr
             } else {
                 char* end = nullptr;
                 o.seed = std::strtoull(v.c_str(), &end, 10);
-                if (v.empty() || *end != '\0') usage("--seed needs a whole number, got '" + v + "'");
+                if (v.empty() || *end != '\0')
+                    usage("--seed needs a whole number, got '" + v + "'");
             }
         } else if (a == "-h" || a == "--help") {
             usage("options");

@@ -7,7 +7,8 @@ namespace lab1 {
 
 double integrate(int n, mc::Rng& rng) {
     double sum = 0.0;
-    for (int i = 0; i < n; ++i) sum += mc::lectureIntegrand(rng.uniform());
+    for (int i = 0; i < n; ++i)
+        sum += mc::lectureIntegrand(rng.uniform());
     return sum / n;
 }
 

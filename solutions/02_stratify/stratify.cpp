@@ -5,7 +5,8 @@ namespace lab2 {
 
 double integrateStratified(int n, mc::Rng& rng) {
     double sum = 0.0;
-    for (int i = 0; i < n; ++i) sum += mc::lectureIntegrand((i + rng.uniform()) / n);
+    for (int i = 0; i < n; ++i)
+        sum += mc::lectureIntegrand((i + rng.uniform()) / n);
     return sum / n;
 }
 

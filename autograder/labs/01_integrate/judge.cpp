@@ -4,11 +4,9 @@
 // mathematics says they must be: mean I (unbiased), variance σ²/N, RMSE ∝ N^-1/2, a standard
 // error that matches the spread. Nothing depends on the order in which random numbers are drawn.
 
-#include "labs/judges.h"
-
 #include "core/estimator_checks.h"
 #include "core/quadrature.h"
-
+#include "labs/judges.h"
 #include "mc/integrand.h"
 
 #include <algorithm>
@@ -22,7 +20,8 @@ const double kI = kLectureIntegral;
 const double kSigma2 = kLectureVariance;
 
 std::vector<std::string> integrateArgs(const char* command, int n, int reps, std::uint64_t seed) {
-    return {command, "n=" + std::to_string(n), "reps=" + std::to_string(reps), "seed=" + std::to_string(seed)};
+    return {command, "n=" + std::to_string(n), "reps=" + std::to_string(reps),
+            "seed=" + std::to_string(seed)};
 }
 
 // The mean a catalogued mistake would give at sample count n.
@@ -34,7 +33,8 @@ struct MeanMistake {
 // (1/n) Σ f(i/n): the left Riemann sum a deterministic grid computes.
 double leftRiemannSum(int n) {
     double sum = 0.0;
-    for (int i = 0; i < n; ++i) sum += lectureIntegrand(double(i) / n);
+    for (int i = 0; i < n; ++i)
+        sum += lectureIntegrand(double(i) / n);
     return sum / n;
 }
 
@@ -74,7 +74,8 @@ std::string diagnoseMeans(const std::vector<int>& ns, const std::vector<Summary>
     for (std::size_t k = 0; k < ns.size(); ++k)
         allConstant = allConstant && finite[k] && observed[k].variance == 0.0;
     if (allConstant)
-        return "every run gives the same estimate: the random numbers are not used (a deterministic grid?)";
+        return "every run gives the same estimate: the random numbers are not used (a "
+               "deterministic grid?)";
     return "";
 }
 
@@ -92,7 +93,8 @@ void unbiased(TestContext& ctx, TestResult& r) {
         observed.push_back(s);
         // NaN or Inf fails this entry without a t-test (one comparison fewer than declared:
         // only ever for wrong code), and the others still run, for the diagnosis.
-        const std::string bad = describeNonFinite(e, "integrate(" + std::to_string(ns[k]) + ") estimates");
+        const std::string bad =
+            describeNonFinite(e, "integrate(" + std::to_string(ns[k]) + ") estimates");
         finite.push_back(bad.empty());
         if (!bad.empty()) {
             v.check(false, "n = " + std::to_string(ns[k]) + ": " + bad, r.details);
@@ -100,13 +102,16 @@ void unbiased(TestContext& ctx, TestResult& r) {
             continue;
         }
         Verdict t = judge(tTest(s, kI), ctx.alpha());
-        v.check(t.pass, "n = " + std::to_string(ns[k]) + ", " + std::to_string(reps[k]) + " runs: " +
-                            describeMean(s, kI) + ", " + t.text, r.details);
+        v.check(t.pass,
+                "n = " + std::to_string(ns[k]) + ", " + std::to_string(reps[k]) +
+                    " runs: " + describeMean(s, kI) + ", " + t.text,
+                r.details);
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = v.passed ? "the mean of many independent estimates is I = 1.77610 at every n"
-                : firstNonFinite.empty() ? "the mean of many independent estimates is not I = 1.77610 (biased)"
-                                         : firstNonFinite;
+                : firstNonFinite.empty()
+                    ? "the mean of many independent estimates is not I = 1.77610 (biased)"
+                    : firstNonFinite;
     if (!v.passed) r.diagnosis = diagnoseMeans(ns, observed, finite);
 }
 
@@ -120,26 +125,34 @@ void variance(TestContext& ctx, TestResult& r) {
     const double ratio = s.variance / expected;
     Verdicts v;
     if (s.variance == 0.0) {
-        v.check(false, "all " + std::to_string(reps) + " estimates are equal: the estimate does not depend on the random numbers",
+        v.check(false,
+                "all " + std::to_string(reps) +
+                    " estimates are equal: the estimate does not depend on the random numbers",
                 r.details);
         r.diagnosis = "a deterministic grid (x = i/n) instead of random samples";
     } else {
         Verdict t = judge(varianceLargeSampleTest(s, expected), ctx.alpha());
-        v.check(t.pass, "variance of " + std::to_string(reps) + " estimates at n = " + std::to_string(n) + ": " +
-                            num(s.variance) + " vs sigma^2/n = " + num(expected) + " (ratio " + num(ratio) + "), " + t.text,
+        v.check(t.pass,
+                "variance of " + std::to_string(reps) + " estimates at n = " + std::to_string(n) +
+                    ": " + num(s.variance) + " vs sigma^2/n = " + num(expected) + " (ratio " +
+                    num(ratio) + "), " + t.text,
                 r.details);
         if (!t.pass) {
             if (std::fabs(ratio - n) < 0.2 * n)
-                r.diagnosis = "one random number reused for every sample (variance sigma^2, not sigma^2/n)";
+                r.diagnosis =
+                    "one random number reused for every sample (variance sigma^2, not sigma^2/n)";
             else if (ratio > 1.0)
-                r.diagnosis = "the estimate varies " + num(ratio) + "x more than sigma^2/n: as if it used about n/" +
-                              num(ratio) + " independent samples (samples correlated, reused, or fewer than n)";
+                r.diagnosis = "the estimate varies " + num(ratio) +
+                              "x more than sigma^2/n: as if it used about n/" + num(ratio) +
+                              " independent samples (samples correlated, reused, or fewer than n)";
             else
-                r.diagnosis = "the estimate varies less than sigma^2/n allows: the samples are not independent uniforms";
+                r.diagnosis = "the estimate varies less than sigma^2/n allows: the samples are not "
+                              "independent uniforms";
         }
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
-    r.summary = "variance of integrate(" + std::to_string(n) + ") is " + num(ratio) + " x sigma^2/n";
+    r.summary =
+        "variance of integrate(" + std::to_string(n) + ") is " + num(ratio) + " x sigma^2/n";
 }
 
 void convergence(TestContext& ctx, TestResult& r) {
@@ -159,17 +172,20 @@ void convergence(TestContext& ctx, TestResult& r) {
                             " (sigma/sqrt(n) = " + num(std::sqrt(kSigma2 / ns[k])) + ")");
     Verdict t = judge(slopeTest(slope.fit, -0.5), ctx.alpha());
     Verdicts v;
-    v.check(t.pass, "log-log slope of RMSE against n: " + num(slope.fit.slope) + " ± " + num(slope.fit.slopeSE) +
-                        " vs -0.5, " + t.text,
+    v.check(t.pass,
+            "log-log slope of RMSE against n: " + num(slope.fit.slope) + " ± " +
+                num(slope.fit.slopeSE) + " vs -0.5, " + t.text,
             r.details);
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = "RMSE falls as n^" + num(slope.fit.slope) + " (expected n^-0.5)";
     if (v.passed) return;
     // One number reused for all n samples: every estimate is f(U), whose RMSE is sigma at any n.
     bool rmseIsSigma = true;
-    for (double e : slope.rmse) rmseIsSigma = rmseIsSigma && std::fabs(e / std::sqrt(kSigma2) - 1.0) < 0.2;
+    for (double e : slope.rmse)
+        rmseIsSigma = rmseIsSigma && std::fabs(e / std::sqrt(kSigma2) - 1.0) < 0.2;
     if (std::fabs(slope.fit.slope + 1.0) < 0.15)
-        r.diagnosis = "error falling as 1/n: a deterministic grid x = i/n (a Riemann sum), not Monte Carlo";
+        r.diagnosis =
+            "error falling as 1/n: a deterministic grid x = i/n (a Riemann sum), not Monte Carlo";
     else if (rmseIsSigma)
         r.diagnosis = "the error stays sigma at every n: one random number reused for every sample";
     else if (std::fabs(slope.fit.slope) < 0.15)
@@ -189,22 +205,28 @@ void standardError(TestContext& ctx, TestResult& r) {
     v.check(unbiased.pass, "value: " + describeMean(sv, kI) + ", " + unbiased.text, r.details);
 
     std::vector<double> se2;
-    for (double e : errors) se2.push_back(e * e);
+    for (double e : errors)
+        se2.push_back(e * e);
     Summary s2 = summarize(se2);
     const double expected = kSigma2 / n;
-    Verdict agree = judge(zTest(s2.mean, expected, s2.standardError > 0 ? s2.standardError : 1e-300), ctx.alpha());
+    Verdict agree = judge(
+        zTest(s2.mean, expected, s2.standardError > 0 ? s2.standardError : 1e-300), ctx.alpha());
     const double ratio = s2.mean / expected;
-    v.check(agree.pass, "mean of standardError^2: " + num(s2.mean) + " vs sigma^2/n = " + num(expected) +
-                            " (ratio " + num(ratio) + "); observed variance of the values " + num(sv.variance) +
-                            ", " + agree.text,
+    v.check(agree.pass,
+            "mean of standardError^2: " + num(s2.mean) + " vs sigma^2/n = " + num(expected) +
+                " (ratio " + num(ratio) + "); observed variance of the values " + num(sv.variance) +
+                ", " + agree.text,
             r.details);
     r.status = v.passed ? Status::Passed : Status::Failed;
-    r.summary = "reported standard error^2 is " + num(ratio) + " x the true variance of the estimate";
+    r.summary =
+        "reported standard error^2 is " + num(ratio) + " x the true variance of the estimate";
     if (!agree.pass) {
-        if (std::fabs(ratio - n) < 0.2 * n) r.diagnosis = "reports the sample standard deviation s, not s / sqrt(n)";
+        if (std::fabs(ratio - n) < 0.2 * n)
+            r.diagnosis = "reports the sample standard deviation s, not s / sqrt(n)";
         else if (std::fabs(ratio - expected) < 0.3 * expected)
             r.diagnosis = "reports the variance s^2 / n, not its square root";
-        else if (s2.mean == 0.0) r.diagnosis = "the standard error is always 0";
+        else if (s2.mean == 0.0)
+            r.diagnosis = "the standard error is always 0";
     }
 }
 
@@ -216,22 +238,26 @@ void usesGivenRng(TestContext& ctx, TestResult& r) {
     requireFinite(same, "estimates");
     requireFinite(other, "estimates");
     Verdicts v;
-    v.check(same[0] == same[1], "two runs with the same seed: " + num(same[0]) + " and " + num(same[1]), r.details);
+    v.check(same[0] == same[1],
+            "two runs with the same seed: " + num(same[0]) + " and " + num(same[1]), r.details);
     v.check(other[0] != same[0], "a run with another seed: " + num(other[0]), r.details);
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = v.passed ? "same seed, same estimate; another seed, another estimate"
                          : "the estimate does not follow the generator it is given";
     if (same[0] != same[1])
-        r.diagnosis = "uses a random source other than the rng argument (rand(), std::random_device, a static generator)";
+        r.diagnosis = "uses a random source other than the rng argument (rand(), "
+                      "std::random_device, a static generator)";
     else if (other[0] == same[0])
-        r.diagnosis = "ignores the random numbers: a deterministic grid, or a generator of its own with a fixed seed";
+        r.diagnosis = "ignores the random numbers: a deterministic grid, or a generator of its own "
+                      "with a fixed seed";
 }
 
 void efficiency(TestContext& ctx, TestResult& r) {
     const int n = ctx.param("n"), reps = ctx.param("reps"), rounds = ctx.param("rounds");
     const double minRatio = ctx.paramNumber("min_ratio");
     const std::string reference = ctx.referenceProbe();
-    r.summary = "skipped: the reference solution is not part of this release (instructors grade it)";
+    r.summary =
+        "skipped: the reference solution is not part of this release (instructors grade it)";
     if (reference.empty()) {
         r.status = Status::Passed;
         r.maxScore = 0.0;
@@ -254,19 +280,23 @@ void efficiency(TestContext& ctx, TestResult& r) {
         all.insert(all.end(), e.begin(), e.end());
         allRef.insert(allRef.end(), er.begin(), er.end());
     }
-    const double speed = bestReference / std::max(bestStudent, 1e-9); // > 1: the student's is faster
+    const double speed =
+        bestReference / std::max(bestStudent, 1e-9); // > 1: the student's is faster
     const double varStudent = summarize(all).variance, varReference = summarize(allRef).variance;
     const double ratio = varStudent > 0 ? speed * varReference / varStudent : 0.0;
     Verdicts v;
     v.check(ratio >= minRatio,
-            "efficiency 1/(variance x time) relative to the reference: " + num(ratio) + " (needs >= " +
-                num(minRatio) + "); CPU time per estimate, fastest round " + num(bestStudent / reps) + " s vs " +
-                num(bestReference / reps) + " s; variance " + num(varStudent) + " vs " + num(varReference),
+            "efficiency 1/(variance x time) relative to the reference: " + num(ratio) +
+                " (needs >= " + num(minRatio) + "); CPU time per estimate, fastest round " +
+                num(bestStudent / reps) + " s vs " + num(bestReference / reps) + " s; variance " +
+                num(varStudent) + " vs " + num(varReference),
             r.details);
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = "efficiency " + num(ratio) + " x the reference's";
-    if (!v.passed) r.diagnosis = speed < minRatio ? "correct but slow: look for work repeated inside the loop"
-                                                  : "correct but noisy: the estimate varies more than it should";
+    if (!v.passed)
+        r.diagnosis = speed < minRatio
+                          ? "correct but slow: look for work repeated inside the loop"
+                          : "correct but noisy: the estimate varies more than it should";
 }
 
 } // namespace

@@ -7,7 +7,6 @@
 // Replicate r draws from mc::Rng(seed, r): independent streams.
 
 #include "integrate.h"
-
 #include "labs/probe_args.h"
 
 #include <vector>

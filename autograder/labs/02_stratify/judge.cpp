@@ -3,11 +3,9 @@
 // The exact mean and variance of the jittered estimator are computed here by quadrature, stratum
 // by stratum, so the tests hold for any correct way of drawing the jitter.
 
-#include "labs/judges.h"
-
 #include "core/estimator_checks.h"
 #include "core/quadrature.h"
-
+#include "labs/judges.h"
 #include "mc/integrand.h"
 
 #include <algorithm>
@@ -20,7 +18,9 @@ namespace {
 
 const double kI = kLectureIntegral;
 
-double f(double x) { return lectureIntegrand(x); }
+double f(double x) {
+    return lectureIntegrand(x);
+}
 
 // Var of the jittered estimate with n strata: (1/n²) Σᵢ Var f((i+U)/n).
 double jitteredVariance(int n) {
@@ -38,7 +38,8 @@ double jitteredVariance(int n) {
 double sharedJitterVariance(int n) {
     auto g = [n](double u) {
         double s = 0.0;
-        for (int i = 0; i < n; ++i) s += f((i + u) / n);
+        for (int i = 0; i < n; ++i)
+            s += f((i + u) / n);
         return s / n;
     };
     double m1 = integrate1D(g, 0.0, 1.0, 16);
@@ -48,7 +49,8 @@ double sharedJitterVariance(int n) {
 
 std::vector<std::string> args(const char* command, std::map<std::string, long long> kv) {
     std::vector<std::string> a{command};
-    for (const auto& [k, v] : kv) a.push_back(k + "=" + std::to_string(v));
+    for (const auto& [k, v] : kv)
+        a.push_back(k + "=" + std::to_string(v));
     return a;
 }
 
@@ -79,7 +81,9 @@ void unbiased(TestContext& ctx, TestResult& r) {
     std::vector<bool> finite;
     std::string firstNonFinite;
     for (std::size_t k = 0; k < ns.size(); ++k) {
-        ctx.run(args("stratified", {{"n", ns[k]}, {"reps", reps[k]}, {"seed", (long long)(ctx.seed() % (1ULL << 62)) + long(k)}}));
+        ctx.run(args("stratified", {{"n", ns[k]},
+                                    {"reps", reps[k]},
+                                    {"seed", (long long)(ctx.seed() % (1ULL << 62)) + long(k)}}));
         const std::vector<double>& e = ctx.values("estimates", std::size_t(reps[k]));
         Summary s = summarize(e);
         observed.push_back(s);
@@ -94,9 +98,12 @@ void unbiased(TestContext& ctx, TestResult& r) {
             continue;
         }
         // A deterministic rule has zero spread; judge its error against the jittered spread.
-        Verdict t = judge(tTest(s, kI, Tail::TwoSided, jitteredVariance(ns[k]) * 1e-6), ctx.alpha());
-        v.check(t.pass, "n = " + std::to_string(ns[k]) + ", " + std::to_string(reps[k]) + " runs: " +
-                            describeMean(s, kI) + ", " + t.text, r.details);
+        Verdict t =
+            judge(tTest(s, kI, Tail::TwoSided, jitteredVariance(ns[k]) * 1e-6), ctx.alpha());
+        v.check(t.pass,
+                "n = " + std::to_string(ns[k]) + ", " + std::to_string(reps[k]) +
+                    " runs: " + describeMean(s, kI) + ", " + t.text,
+                r.details);
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = v.passed ? "the mean of many jittered estimates is I = 1.77610 at every n"
@@ -130,31 +137,40 @@ void jittered(TestContext& ctx, TestResult& r) {
     Verdicts v;
     for (std::size_t k = 0; k < ns.size(); ++k) {
         const int n = ns[k];
-        ctx.run(args("stratified", {{"n", n}, {"reps", reps}, {"seed", (long long)(ctx.seed() % (1ULL << 62)) + long(k)}}));
+        ctx.run(args("stratified", {{"n", n},
+                                    {"reps", reps},
+                                    {"seed", (long long)(ctx.seed() % (1ULL << 62)) + long(k)}}));
         const std::vector<double>& e = ctx.values("estimates", std::size_t(reps));
         requireFinite(e, "estimates");
         Summary s = summarize(e);
         const double expected = jitteredVariance(n);
         if (s.variance == 0.0) {
-            v.check(false, "n = " + std::to_string(n) + ": all " + std::to_string(reps) +
-                               " estimates are equal: no jitter", r.details);
-            r.diagnosis = "the midpoint rule x = (i + 0.5) / n (or another fixed grid) in place of a random jitter";
+            v.check(false,
+                    "n = " + std::to_string(n) + ": all " + std::to_string(reps) +
+                        " estimates are equal: no jitter",
+                    r.details);
+            r.diagnosis = "the midpoint rule x = (i + 0.5) / n (or another fixed grid) in place of "
+                          "a random jitter";
             continue;
         }
         Verdict t = judge(varianceLargeSampleTest(s, expected), ctx.alpha());
-        v.check(t.pass, "n = " + std::to_string(n) + ": variance " + num(s.variance) + " vs jittered " +
-                            num(expected) + " (ratio " + num(s.variance / expected) + "), " + t.text,
+        v.check(t.pass,
+                "n = " + std::to_string(n) + ": variance " + num(s.variance) + " vs jittered " +
+                    num(expected) + " (ratio " + num(s.variance / expected) + "), " + t.text,
                 r.details);
         if (!t.pass && r.diagnosis.empty()) {
             double shared = sharedJitterVariance(n);
             if (std::fabs(s.variance / shared - 1.0) < 0.25)
-                r.diagnosis = "one random number reused for every stratum: x = (i + u) / n with the same u "
-                              "(variance " + num(shared) + " predicted)";
+                r.diagnosis =
+                    "one random number reused for every stratum: x = (i + u) / n with the same u "
+                    "(variance " +
+                    num(shared) + " predicted)";
         }
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
-    r.summary = v.passed ? "the spread of the estimates is that of one independent jitter per stratum"
-                         : "the spread of the estimates is not that of jittered sampling";
+    r.summary = v.passed
+                    ? "the spread of the estimates is that of one independent jitter per stratum"
+                    : "the spread of the estimates is not that of jittered sampling";
 }
 
 void convergence(TestContext& ctx, TestResult& r) {
@@ -164,7 +180,9 @@ void convergence(TestContext& ctx, TestResult& r) {
     const int nCheck = ctx.param("rmse_at_n");
     std::vector<std::vector<double>> estimates;
     for (std::size_t k = 0; k < ns.size(); ++k) {
-        ctx.run(args("stratified", {{"n", ns[k]}, {"reps", reps}, {"seed", (long long)(ctx.seed() % (1ULL << 62)) + long(k)}}));
+        ctx.run(args("stratified", {{"n", ns[k]},
+                                    {"reps", reps},
+                                    {"seed", (long long)(ctx.seed() % (1ULL << 62)) + long(k)}}));
         estimates.push_back(ctx.values("estimates", std::size_t(reps)));
         requireFinite(estimates.back(), "estimates");
     }
@@ -174,23 +192,26 @@ void convergence(TestContext& ctx, TestResult& r) {
                               "integrateStratified(n): RMSE against n"));
     Verdicts v;
     v.check(slope.fit.valid && slope.fit.slope <= maxSlope,
-            "log-log slope of RMSE against n: " + num(slope.fit.slope) + " ± " + num(slope.fit.slopeSE) +
-                " (needs <= " + num(maxSlope) + "; jittered sampling gives -1.5)",
+            "log-log slope of RMSE against n: " + num(slope.fit.slope) + " ± " +
+                num(slope.fit.slopeSE) + " (needs <= " + num(maxSlope) +
+                "; jittered sampling gives -1.5)",
             r.details);
-    const double theory = std::sqrt(kLectureDerivativeEnergy / 12.0) * std::pow(double(nCheck), -1.5);
+    const double theory =
+        std::sqrt(kLectureDerivativeEnergy / 12.0) * std::pow(double(nCheck), -1.5);
     for (std::size_t k = 0; k < ns.size(); ++k) {
         if (ns[k] != nCheck) continue;
         double ratio = slope.rmse[k] / theory;
         v.check(ratio <= factor && ratio >= 1.0 / factor,
-                "RMSE at n = " + std::to_string(nCheck) + ": " + num(slope.rmse[k]) + " vs 1.1612 n^-1.5 = " +
-                    num(theory) + " (ratio " + num(ratio) + ", needs within " + num(factor) + "x)",
+                "RMSE at n = " + std::to_string(nCheck) + ": " + num(slope.rmse[k]) +
+                    " vs 1.1612 n^-1.5 = " + num(theory) + " (ratio " + num(ratio) +
+                    ", needs within " + num(factor) + "x)",
                 r.details);
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = "RMSE falls as n^" + num(slope.fit.slope) + " (jittered: n^-1.5)";
     if (!v.passed && std::fabs(slope.fit.slope + 1.0) < 0.15)
-        r.diagnosis =
-            "error falling as 1/n: one random number reused for every stratum (a randomly shifted grid)";
+        r.diagnosis = "error falling as 1/n: one random number reused for every stratum (a "
+                      "randomly shifted grid)";
     else if (!v.passed && std::fabs(slope.fit.slope + 0.5) < 0.15)
         r.diagnosis = "error falling as n^-1/2: plain Monte Carlo, the strata are not used";
 }
@@ -219,53 +240,74 @@ bool swappedIndices(const std::vector<double>& pts, std::size_t count, int nx, i
 }
 
 void cells(TestContext& ctx, TestResult& r) {
-    const std::vector<std::vector<int>> grids = ctx.spec().params.at("grids").get<std::vector<std::vector<int>>>();
+    const std::vector<std::vector<int>> grids =
+        ctx.spec().params.at("grids").get<std::vector<std::vector<int>>>();
     Verdicts v;
     for (const std::vector<int>& g : grids) {
         const int nx = g.at(0), ny = g.at(1);
         const std::string name = std::to_string(nx) + " x " + std::to_string(ny);
-        ctx.run(args("jittered2d", {{"nx", nx}, {"ny", ny}, {"reps", 1}, {"seed", (long long)(ctx.seed() % (1ULL << 62))}}));
+        ctx.run(args("jittered2d", {{"nx", nx},
+                                    {"ny", ny},
+                                    {"reps", 1},
+                                    {"seed", (long long)(ctx.seed() % (1ULL << 62))}}));
         const std::size_t size = std::size_t(ctx.values("sizes", 1)[0]);
         const std::vector<double>& pts = ctx.values("points");
         requireFinite(pts, "points");
         const std::size_t expected = std::size_t(nx) * std::size_t(ny);
         if (size != expected) {
-            v.check(false, name + ": " + std::to_string(size) + " points, expected nx*ny = " + std::to_string(expected), r.details);
+            v.check(false,
+                    name + ": " + std::to_string(size) +
+                        " points, expected nx*ny = " + std::to_string(expected),
+                    r.details);
             continue;
         }
         std::size_t outside = 0;
-        for (double c : pts) outside += !(c >= 0.0 && c < 1.0);
+        for (double c : pts)
+            outside += !(c >= 0.0 && c < 1.0);
         std::vector<int> counts = cellCounts(pts, size, nx, ny);
         int empty = 0, crowded = 0;
-        for (int c : counts) empty += c == 0, crowded += c > 1;
+        for (int c : counts)
+            empty += c == 0, crowded += c > 1;
         bool ok = outside == 0 && empty == 0;
-        v.check(ok, name + ": " + std::to_string(size) + " points, " + std::to_string(outside) +
-                        " coordinates outside [0,1), " + std::to_string(empty) + " empty cells, " +
-                        std::to_string(crowded) + " cells with more than one point", r.details);
+        v.check(ok,
+                name + ": " + std::to_string(size) + " points, " + std::to_string(outside) +
+                    " coordinates outside [0,1), " + std::to_string(empty) + " empty cells, " +
+                    std::to_string(crowded) + " cells with more than one point",
+                r.details);
         if (!ok && nx != ny && r.diagnosis.empty()) {
             std::vector<int> swapped = cellCounts(pts, size, ny, nx);
-            bool fitsSwapped = std::all_of(swapped.begin(), swapped.end(), [](int c) { return c == 1; });
+            bool fitsSwapped =
+                std::all_of(swapped.begin(), swapped.end(), [](int c) { return c == 1; });
             if (fitsSwapped)
-                r.diagnosis = "rows and columns swapped: the points fill an ny x nx grid (x divided by ny, y by nx)";
+                r.diagnosis = "rows and columns swapped: the points fill an ny x nx grid (x "
+                              "divided by ny, y by nx)";
             else if (swappedIndices(pts, size, nx, ny))
-                r.diagnosis = "rows and columns swapped: x = (j + u) / nx with j running over ny rows, and "
-                              "y = (i + v) / ny with i over nx columns";
+                r.diagnosis =
+                    "rows and columns swapped: x = (j + u) / nx with j running over ny rows, and "
+                    "y = (i + v) / ny with i over nx columns";
         }
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
-    r.summary = v.passed ? "exactly one point in every cell, for every grid" : "not one point per cell";
+    r.summary =
+        v.passed ? "exactly one point in every cell, for every grid" : "not one point per cell";
 }
 
 void withinCells(TestContext& ctx, TestResult& r) {
-    const int nx = ctx.param("nx"), ny = ctx.param("ny"), reps = ctx.param("reps"), bins = ctx.param("bins");
-    ctx.run(args("jittered2d", {{"nx", nx}, {"ny", ny}, {"reps", reps}, {"seed", (long long)(ctx.seed() % (1ULL << 62))}}));
+    const int nx = ctx.param("nx"), ny = ctx.param("ny"), reps = ctx.param("reps"),
+              bins = ctx.param("bins");
+    ctx.run(args("jittered2d", {{"nx", nx},
+                                {"ny", ny},
+                                {"reps", reps},
+                                {"seed", (long long)(ctx.seed() % (1ULL << 62))}}));
     const std::vector<double>& sizes = ctx.values("sizes", std::size_t(reps));
     const std::vector<double>& pts = ctx.values("points");
     requireFinite(pts, "points");
     const std::size_t perSet = std::size_t(nx) * std::size_t(ny);
     for (double s : sizes)
         if (std::size_t(s) != perSet)
-            throw ProbeFailure(Status::Failed, "a set had " + num(s) + " points, expected nx*ny = " + std::to_string(perSet));
+            throw ProbeFailure(Status::Failed,
+                               "a set had " + num(s) +
+                                   " points, expected nx*ny = " + std::to_string(perSet));
     // Histogram of the position within its cell, (x·nx mod 1, y·ny mod 1), over all points.
     std::vector<double> observed(std::size_t(bins) * std::size_t(bins), 0.0);
     const std::size_t points = pts.size() / 2;
@@ -279,16 +321,22 @@ void withinCells(TestContext& ctx, TestResult& r) {
     ChiSquareResult chi = chiSquareGoodnessOfFit(observed, expected);
     Verdict t = judge(chi, ctx.alpha());
     Verdicts v;
-    v.check(t.pass, "positions within their cells, " + std::to_string(points) + " points in " +
-                        std::to_string(bins) + " x " + std::to_string(bins) + " bins: " + t.text, r.details);
+    v.check(t.pass,
+            "positions within their cells, " + std::to_string(points) + " points in " +
+                std::to_string(bins) + " x " + std::to_string(bins) + " bins: " + t.text,
+            r.details);
     r.status = v.passed ? Status::Passed : Status::Failed;
-    r.summary = v.passed ? "points are uniform within their cells" : "points are not uniform within their cells";
+    r.summary = v.passed ? "points are uniform within their cells"
+                         : "points are not uniform within their cells";
     if (!v.passed) {
         double diagonal = 0.0;
-        for (int b = 0; b < bins; ++b) diagonal += observed[std::size_t(b) * bins + b];
+        for (int b = 0; b < bins; ++b)
+            diagonal += observed[std::size_t(b) * bins + b];
         double maxBin = *std::max_element(observed.begin(), observed.end());
-        if (maxBin > 0.9 * points) r.diagnosis = "every point at the same place in its cell (the cell centre?): no jitter";
-        else if (diagonal > 0.9 * points) r.diagnosis = "the same random number used for x and y: points on the cell's diagonal";
+        if (maxBin > 0.9 * points)
+            r.diagnosis = "every point at the same place in its cell (the cell centre?): no jitter";
+        else if (diagonal > 0.9 * points)
+            r.diagnosis = "the same random number used for x and y: points on the cell's diagonal";
     }
 }
 

@@ -5,9 +5,8 @@
 //   probe jittered2d nx=X ny=Y reps=R seed=S     -> "sizes" (R point counts), "points" (x, y, ...)
 // Replicate r draws from mc::Rng(seed, r): independent streams.
 
-#include "stratify.h"
-
 #include "labs/probe_args.h"
+#include "stratify.h"
 
 #include <vector>
 
@@ -36,7 +35,8 @@ int main(int argc, char** argv) {
                 sizes.push_back(double(set.size()));
                 // Never hand over more than 4x the points asked for: the grader needs no more to
                 // see that the count is wrong.
-                std::size_t keep = std::min(set.size(), std::size_t(4) * std::size_t(nx) * std::size_t(ny));
+                std::size_t keep =
+                    std::min(set.size(), std::size_t(4) * std::size_t(nx) * std::size_t(ny));
                 for (std::size_t i = 0; i < keep; ++i) {
                     points.push_back(set[i].x);
                     points.push_back(set[i].y);

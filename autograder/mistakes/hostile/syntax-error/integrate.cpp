@@ -8,8 +8,7 @@ namespace lab1 {
 double integrate(int n, mc::Rng& rng) {
     double sum = 0.0;
     for (int i = 0; i < n; ++i) {
-        double x = rng.uniform()
-        sum += mc::lectureIntegrand(x);
+        double x = rng.uniform() sum += mc::lectureIntegrand(x);
     }
     return sum / n;
 }
