@@ -1,37 +1,11 @@
 #include "html_page.h"
 
+#include "mc/markup.h"
 #include "mc/text_file.h"
 
 #include <sstream>
 
 namespace mc {
-
-std::string escapeHtml(const std::string& text) {
-    std::string out;
-    out.reserve(text.size());
-    for (char c : text) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        case '\'':
-            out += "&#39;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
-}
 
 namespace {
 
@@ -58,26 +32,26 @@ bool writeHtmlPage(const std::string& path, const std::string& title,
                    const std::vector<PageSection>& sections, std::string* error) {
     std::ostringstream html;
     html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-         << "<title>" << escapeHtml(title) << "</title>\n<style>" << kStyle << "</style>\n"
-         << "</head>\n<body>\n<h1>" << escapeHtml(title) << "</h1>\n<nav>";
+         << "<title>" << escapeMarkup(title) << "</title>\n<style>" << kStyle << "</style>\n"
+         << "</head>\n<body>\n<h1>" << escapeMarkup(title) << "</h1>\n<nav>";
     for (std::size_t i = 0; i < sections.size(); ++i)
-        html << "<a href=\"#" << anchor(i) << "\">" << escapeHtml(sections[i].section.heading)
+        html << "<a href=\"#" << anchor(i) << "\">" << escapeMarkup(sections[i].section.heading)
              << "</a>";
     html << "</nav>\n";
     for (std::size_t i = 0; i < sections.size(); ++i) {
         const PageSection& ps = sections[i];
         const std::string prefix = ps.folder.empty() ? "" : ps.folder + "/";
-        html << "<section id=\"" << anchor(i) << "\">\n<h2>" << escapeHtml(ps.section.heading)
+        html << "<section id=\"" << anchor(i) << "\">\n<h2>" << escapeMarkup(ps.section.heading)
              << "</h2>\n";
-        if (!ps.section.intro.empty()) html << "<p>" << escapeHtml(ps.section.intro) << "</p>\n";
+        if (!ps.section.intro.empty()) html << "<p>" << escapeMarkup(ps.section.intro) << "</p>\n";
         for (const DemoTable& t : ps.section.tables)
-            html << "<h3>" << escapeHtml(t.title) << "</h3>\n<pre>" << escapeHtml(t.text)
+            html << "<h3>" << escapeMarkup(t.title) << "</h3>\n<pre>" << escapeMarkup(t.text)
                  << "</pre>\n";
         html << "<div class=\"figures\">\n";
         for (const DemoFigure& f : ps.section.figures) {
-            html << "<figure><img src=\"" << escapeHtml(prefix + f.file) << "\" alt=\""
-                 << escapeHtml(f.title) << "\"><figcaption><b>" << escapeHtml(f.title) << "</b><br>"
-                 << escapeHtml(f.caption) << "</figcaption></figure>\n";
+            html << "<figure><img src=\"" << escapeMarkup(prefix + f.file) << "\" alt=\""
+                 << escapeMarkup(f.title) << "\"><figcaption><b>" << escapeMarkup(f.title)
+                 << "</b><br>" << escapeMarkup(f.caption) << "</figcaption></figure>\n";
         }
         html << "</div>\n</section>\n";
     }

@@ -9,9 +9,6 @@
 
 namespace mc {
 
-/// Escape &, <, >, " and ' for use in HTML text and attribute values.
-std::string escapeHtml(const std::string& text);
-
 /// A section with the folder its files are in, relative to the page.
 struct PageSection {
     std::string folder; ///< "" for files beside the page

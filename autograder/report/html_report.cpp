@@ -1,5 +1,6 @@
 #include "html_report.h"
 
+#include "mc/markup.h"
 #include "mc/text_file.h"
 #include "report_text.h"
 
@@ -98,30 +99,7 @@ footer { margin-top: 40px; color: var(--muted); font-size: 12.5px; border-top: 1
 
 // Escapes already-clean text for element content and double-quoted attributes alike.
 std::string escape(const std::string& clean) {
-    std::string out;
-    out.reserve(clean.size() + clean.size() / 8);
-    for (char c : clean) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        case '\'':
-            out += "&#39;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
+    return mc::escapeMarkup(clean);
 }
 
 std::string h(const std::string& s) {

@@ -1,5 +1,6 @@
 #include "mc/plot.h"
 
+#include "mc/markup.h"
 #include "mc/text_file.h"
 
 #include <algorithm>
@@ -25,23 +26,6 @@ namespace {
 
 bool plottable(double x, double y) {
     return std::isfinite(x) && std::isfinite(y) && x > 0 && y > 0;
-}
-
-std::string escapeXml(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        if (c == '&')
-            out += "&amp;";
-        else if (c == '<')
-            out += "&lt;";
-        else if (c == '>')
-            out += "&gt;";
-        else if (c == '"')
-            out += "&quot;";
-        else
-            out += c;
-    }
-    return out;
 }
 
 } // namespace
@@ -71,7 +55,7 @@ std::string toSvg(const LogLogPlot& plot, int width, int height) {
         << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
         << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
         << "<text x=\"" << width / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">"
-        << escapeXml(plot.title) << "</text>\n";
+        << escapeMarkup(plot.title) << "</text>\n";
     // Decade grid and labels.
     for (int d = int(lx0); d <= int(lx1); ++d) {
         double x = left + (d - lx0) / (lx1 - lx0) * pw;
@@ -90,9 +74,9 @@ std::string toSvg(const LogLogPlot& plot, int width, int height) {
     svg << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph
         << "\" fill=\"none\" stroke=\"#444\"/>\n"
         << "<text x=\"" << left + pw / 2 << "\" y=\"" << height - 12 << "\" text-anchor=\"middle\">"
-        << escapeXml(plot.xLabel) << "</text>\n"
+        << escapeMarkup(plot.xLabel) << "</text>\n"
         << "<text transform=\"translate(16," << top + ph / 2
-        << ") rotate(-90)\" text-anchor=\"middle\">" << escapeXml(plot.yLabel) << "</text>\n";
+        << ") rotate(-90)\" text-anchor=\"middle\">" << escapeMarkup(plot.yLabel) << "</text>\n";
     // Series, then the legend in the lower left, where decreasing error curves leave room.
     std::ostringstream legend;
     legend.precision(5);
@@ -129,7 +113,7 @@ std::string toSvg(const LogLogPlot& plot, int width, int height) {
         legend << "<line x1=\"" << legendX << "\" y1=\"" << ly - 4 << "\" x2=\"" << legendX + 24
                << "\" y2=\"" << ly - 4 << "\" stroke=\"" << s.color << "\" stroke-width=\"2\""
                << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>\n<text x=\"" << legendX + 30
-               << "\" y=\"" << ly << "\">" << escapeXml(s.label) << "</text>\n";
+               << "\" y=\"" << ly << "\">" << escapeMarkup(s.label) << "</text>\n";
     }
     svg << legend.str();
     svg << "</svg>\n";
