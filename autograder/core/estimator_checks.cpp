@@ -45,6 +45,83 @@ RmseSlope fitRmseSlope(const std::vector<int>& ns,
     return r;
 }
 
+std::vector<std::string> probeArgs(const std::string& command, int n, int reps,
+                                   std::uint64_t seed) {
+    return {command, "n=" + std::to_string(n), "reps=" + std::to_string(reps),
+            "seed=" + std::to_string(seed)};
+}
+
+namespace {
+
+// The catalogued mistake whose predicted means fit every observed mean. An entry whose
+// estimates were NaN or Inf (finite[k] false) fits a mistake that predicts a non-finite mean
+// there, such as n/(n - 1) at n = 1. A zero spread (a deterministic estimate) is compared to
+// 1e-9 (relative, or absolute below 1), which allows for a different summation order.
+std::string diagnoseMeans(const std::vector<int>& ns, const std::vector<Summary>& observed,
+                          const std::vector<bool>& finite,
+                          const std::vector<MeanMistake>& mistakes) {
+    for (const MeanMistake& m : mistakes) {
+        bool fits = true, anyFinite = false;
+        for (std::size_t k = 0; k < ns.size() && fits; ++k) {
+            double predicted = m.mean(ns[k]);
+            if (!finite[k]) {
+                fits = !std::isfinite(predicted);
+                continue;
+            }
+            anyFinite = true;
+            double se = std::max(observed[k].standardError, 1e-9 * std::max(std::fabs(predicted), 1.0));
+            fits = std::isfinite(predicted) && std::fabs(observed[k].mean - predicted) < 6.0 * se;
+        }
+        if (fits && anyFinite) return m.description;
+    }
+    bool allConstant = true;
+    for (std::size_t k = 0; k < ns.size(); ++k)
+        allConstant = allConstant && finite[k] && observed[k].variance == 0.0;
+    if (allConstant)
+        return "every run gives the same estimate: the random numbers are not used (a "
+               "deterministic grid?)";
+    return "";
+}
+
+} // namespace
+
+void checkUnbiased(TestContext& ctx, TestResult& r, const UnbiasedCheck& check) {
+    const std::vector<int> ns = ctx.spec().params.at("n").get<std::vector<int>>();
+    const std::vector<int> reps = ctx.spec().params.at("reps").get<std::vector<int>>();
+    if (reps.size() != ns.size())
+        throw std::runtime_error("test '" + ctx.spec().id +
+                                 "': params.n and params.reps must have the same length");
+    Verdicts v;
+    std::vector<Summary> observed;
+    std::vector<bool> finite;
+    std::string firstNonFinite;
+    for (std::size_t k = 0; k < ns.size(); ++k) {
+        ctx.run(probeArgs(check.command, ns[k], reps[k], ctx.seed() + k));
+        const std::vector<double>& e = ctx.values("estimates", std::size_t(reps[k]));
+        Summary s = summarize(e);
+        observed.push_back(s);
+        // NaN or Inf fails this entry without a t-test (one comparison fewer than declared:
+        // only ever for wrong code), and the others still run, for the diagnosis.
+        const std::string bad =
+            describeNonFinite(e, check.function + "(" + std::to_string(ns[k]) + ") estimates");
+        finite.push_back(bad.empty());
+        if (!bad.empty()) {
+            v.check(false, "n = " + std::to_string(ns[k]) + ": " + bad, r.details);
+            if (firstNonFinite.empty()) firstNonFinite = bad;
+            continue;
+        }
+        const double floor = check.varianceFloor ? check.varianceFloor(ns[k]) : 0.0;
+        Verdict t = judge(tTest(s, check.exact, Tail::TwoSided, floor), ctx.alpha());
+        v.check(t.pass,
+                "n = " + std::to_string(ns[k]) + ", " + std::to_string(reps[k]) +
+                    " runs: " + describeMean(s, check.exact) + ", " + t.text,
+                r.details);
+    }
+    r.status = v.passed ? Status::Passed : Status::Failed;
+    r.summary = v.passed ? check.passed : firstNonFinite.empty() ? check.failed : firstNonFinite;
+    if (!v.passed) r.diagnosis = diagnoseMeans(ns, observed, finite, check.mistakes);
+}
+
 std::string rmsePlotSvg(const std::vector<int>& ns, const RmseSlope& measured, double c,
                         double exponent, const std::string& title) {
     mc::PlotSeries yours{"your code: RMSE over the runs", {}, measured.rmse, "#1f77b4"};

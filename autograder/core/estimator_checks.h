@@ -5,6 +5,8 @@
 #include "lab_test.h"
 #include "stats/stats.h"
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,34 @@ struct RmseSlope {
 };
 RmseSlope fitRmseSlope(const std::vector<int>& ns,
                        const std::vector<std::vector<double>>& estimates, double exact);
+
+/// A catalogued mistake that shows in the mean: its description, and the mean it gives at n.
+struct MeanMistake {
+    const char* description;
+    std::function<double(int n)> mean;
+};
+
+/// What checkUnbiased needs to know about one lab's estimator.
+struct UnbiasedCheck {
+    std::string command;  ///< the probe command that hands over "estimates", e.g. "integrate"
+    std::string function; ///< how reports name it, e.g. "integrate"
+    double exact;         ///< the integral it estimates
+    /// The variance the t-test assumes at least (so that a deterministic rule, with zero spread,
+    /// is judged against a realistic error); 0 for none.
+    std::function<double(int n)> varianceFloor;
+    std::vector<MeanMistake> mistakes;
+    std::string passed, failed; ///< the summary line either way
+};
+
+/// The unbiasedness test of an estimator lab: for each entry of params "n" (with "reps"), many
+/// independent estimates, a t-test of their mean against the exact value at ctx.alpha() (one
+/// check per entry; an entry with NaN or Inf estimates fails without one). On failure, names
+/// the first catalogued mistake whose predicted means fit every entry (|error| < 6 standard
+/// errors), or a deterministic estimator when every run gave the same value.
+void checkUnbiased(TestContext& ctx, TestResult& r, const UnbiasedCheck& check);
+
+/// The probe arguments {command, "n=N", "reps=R", "seed=S"}.
+std::vector<std::string> probeArgs(const std::string& command, int n, int reps, std::uint64_t seed);
 
 /// The measured RMSE against n beside the expected c·n^exponent, as an SVG for the HTML report.
 std::string rmsePlotSvg(const std::vector<int>& ns, const RmseSlope& measured, double c,

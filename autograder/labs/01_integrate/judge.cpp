@@ -19,17 +19,6 @@ namespace {
 const double kI = kLectureIntegral;
 const double kSigma2 = kLectureVariance;
 
-std::vector<std::string> integrateArgs(const char* command, int n, int reps, std::uint64_t seed) {
-    return {command, "n=" + std::to_string(n), "reps=" + std::to_string(reps),
-            "seed=" + std::to_string(seed)};
-}
-
-// The mean a catalogued mistake would give at sample count n.
-struct MeanMistake {
-    const char* description;
-    std::function<double(int n)> mean;
-};
-
 // (1/n) Σ f(i/n): the left Riemann sum a deterministic grid computes.
 double leftRiemannSum(int n) {
     double sum = 0.0;
@@ -50,74 +39,16 @@ const std::vector<MeanMistake>& meanMistakes() {
     return mistakes;
 }
 
-// The catalogued mistake whose predicted means fit every observed mean (|t| < 6), if any. An
-// entry whose estimates were NaN or Inf (finite[k] false) fits a mistake that predicts a
-// non-finite mean there, such as n/(n - 1) at n = 1. A zero spread (a deterministic estimate)
-// is compared to 1e-9 relative, which allows for a different summation order.
-std::string diagnoseMeans(const std::vector<int>& ns, const std::vector<Summary>& observed,
-                          const std::vector<bool>& finite) {
-    for (const MeanMistake& m : meanMistakes()) {
-        bool fits = true, anyFinite = false;
-        for (std::size_t k = 0; k < ns.size() && fits; ++k) {
-            double predicted = m.mean(ns[k]);
-            if (!finite[k]) {
-                fits = !std::isfinite(predicted);
-                continue;
-            }
-            anyFinite = true;
-            double se = std::max(observed[k].standardError, 1e-9 * std::fabs(predicted));
-            fits = std::isfinite(predicted) && std::fabs(observed[k].mean - predicted) < 6.0 * se;
-        }
-        if (fits && anyFinite) return m.description;
-    }
-    bool allConstant = true;
-    for (std::size_t k = 0; k < ns.size(); ++k)
-        allConstant = allConstant && finite[k] && observed[k].variance == 0.0;
-    if (allConstant)
-        return "every run gives the same estimate: the random numbers are not used (a "
-               "deterministic grid?)";
-    return "";
-}
-
 void unbiased(TestContext& ctx, TestResult& r) {
-    const std::vector<int> ns = ctx.spec().params.at("n").get<std::vector<int>>();
-    const std::vector<int> reps = ctx.spec().params.at("reps").get<std::vector<int>>();
-    Verdicts v;
-    std::vector<Summary> observed;
-    std::vector<bool> finite;
-    std::string firstNonFinite;
-    for (std::size_t k = 0; k < ns.size(); ++k) {
-        ctx.run(integrateArgs("integrate", ns[k], reps[k], ctx.seed() + k));
-        const std::vector<double>& e = ctx.values("estimates", std::size_t(reps[k]));
-        Summary s = summarize(e);
-        observed.push_back(s);
-        // NaN or Inf fails this entry without a t-test (one comparison fewer than declared:
-        // only ever for wrong code), and the others still run, for the diagnosis.
-        const std::string bad =
-            describeNonFinite(e, "integrate(" + std::to_string(ns[k]) + ") estimates");
-        finite.push_back(bad.empty());
-        if (!bad.empty()) {
-            v.check(false, "n = " + std::to_string(ns[k]) + ": " + bad, r.details);
-            if (firstNonFinite.empty()) firstNonFinite = bad;
-            continue;
-        }
-        Verdict t = judge(tTest(s, kI), ctx.alpha());
-        v.check(t.pass,
-                "n = " + std::to_string(ns[k]) + ", " + std::to_string(reps[k]) +
-                    " runs: " + describeMean(s, kI) + ", " + t.text,
-                r.details);
-    }
-    r.status = v.passed ? Status::Passed : Status::Failed;
-    r.summary = v.passed ? "the mean of many independent estimates is I = 1.77610 at every n"
-                : firstNonFinite.empty()
-                    ? "the mean of many independent estimates is not I = 1.77610 (biased)"
-                    : firstNonFinite;
-    if (!v.passed) r.diagnosis = diagnoseMeans(ns, observed, finite);
+    checkUnbiased(ctx, r,
+                  {"integrate", "integrate", kI, nullptr, meanMistakes(),
+                   "the mean of many independent estimates is I = 1.77610 at every n",
+                   "the mean of many independent estimates is not I = 1.77610 (biased)"});
 }
 
 void variance(TestContext& ctx, TestResult& r) {
     const int n = ctx.param("n"), reps = ctx.param("reps");
-    ctx.run(integrateArgs("integrate", n, reps, ctx.seed()));
+    ctx.run(probeArgs("integrate", n, reps, ctx.seed()));
     const std::vector<double>& e = ctx.values("estimates", std::size_t(reps));
     requireFinite(e, "estimates");
     Summary s = summarize(e);
@@ -160,7 +91,7 @@ void convergence(TestContext& ctx, TestResult& r) {
     const int reps = ctx.param("reps");
     std::vector<std::vector<double>> estimates;
     for (std::size_t k = 0; k < ns.size(); ++k) {
-        ctx.run(integrateArgs("integrate", ns[k], reps, ctx.seed() + k));
+        ctx.run(probeArgs("integrate", ns[k], reps, ctx.seed() + k));
         estimates.push_back(ctx.values("estimates", std::size_t(reps)));
         requireFinite(estimates.back(), "estimates");
     }
@@ -194,7 +125,7 @@ void convergence(TestContext& ctx, TestResult& r) {
 
 void standardError(TestContext& ctx, TestResult& r) {
     const int n = ctx.param("n"), reps = ctx.param("reps");
-    ctx.run(integrateArgs("with_error", n, reps, ctx.seed()));
+    ctx.run(probeArgs("with_error", n, reps, ctx.seed()));
     const std::vector<double>& values = ctx.values("values", std::size_t(reps));
     const std::vector<double>& errors = ctx.values("errors", std::size_t(reps));
     requireFinite(values, "integrateWithError values");
@@ -268,11 +199,11 @@ void efficiency(TestContext& ctx, TestResult& r) {
     double bestStudent = 1e300, bestReference = 1e300;
     std::vector<double> all, allRef;
     for (int k = 0; k < rounds; ++k) {
-        ctx.run(integrateArgs("integrate", n, reps, ctx.seed() + k));
+        ctx.run(probeArgs("integrate", n, reps, ctx.seed() + k));
         std::vector<double> e = ctx.values("estimates", std::size_t(reps));
         requireFinite(e, "estimates");
         double ts = ctx.values("seconds", 1)[0];
-        ctx.runWith(reference, integrateArgs("integrate", n, reps, ctx.seed() + 1000 + k));
+        ctx.runWith(reference, probeArgs("integrate", n, reps, ctx.seed() + 1000 + k));
         std::vector<double> er = ctx.values("estimates", std::size_t(reps));
         double tr = ctx.values("seconds", 1)[0];
         bestStudent = std::min(bestStudent, ts);

@@ -54,11 +54,6 @@ std::vector<std::string> args(const char* command, std::map<std::string, long lo
     return a;
 }
 
-struct MeanMistake {
-    const char* description;
-    std::function<double(int n)> mean;
-};
-
 const std::vector<MeanMistake>& meanMistakes() {
     static const std::vector<MeanMistake> mistakes = {
         {"divides the sum by n - 1 instead of n", [](int n) { return kI * n / (n - 1.0); }},
@@ -74,61 +69,12 @@ const std::vector<MeanMistake>& meanMistakes() {
 }
 
 void unbiased(TestContext& ctx, TestResult& r) {
-    const std::vector<int> ns = ctx.spec().params.at("n").get<std::vector<int>>();
-    const std::vector<int> reps = ctx.spec().params.at("reps").get<std::vector<int>>();
-    Verdicts v;
-    std::vector<Summary> observed;
-    std::vector<bool> finite;
-    std::string firstNonFinite;
-    for (std::size_t k = 0; k < ns.size(); ++k) {
-        ctx.run(args("stratified", {{"n", ns[k]},
-                                    {"reps", reps[k]},
-                                    {"seed", (long long)(ctx.seed() % (1ULL << 62)) + long(k)}}));
-        const std::vector<double>& e = ctx.values("estimates", std::size_t(reps[k]));
-        Summary s = summarize(e);
-        observed.push_back(s);
-        // NaN or Inf fails this entry without a t-test (one comparison fewer than declared:
-        // only ever for wrong code), and the others still run, for the diagnosis.
-        const std::string bad =
-            describeNonFinite(e, "integrateStratified(" + std::to_string(ns[k]) + ") estimates");
-        finite.push_back(bad.empty());
-        if (!bad.empty()) {
-            v.check(false, "n = " + std::to_string(ns[k]) + ": " + bad, r.details);
-            if (firstNonFinite.empty()) firstNonFinite = bad;
-            continue;
-        }
-        // A deterministic rule has zero spread; judge its error against the jittered spread.
-        Verdict t =
-            judge(tTest(s, kI, Tail::TwoSided, jitteredVariance(ns[k]) * 1e-6), ctx.alpha());
-        v.check(t.pass,
-                "n = " + std::to_string(ns[k]) + ", " + std::to_string(reps[k]) +
-                    " runs: " + describeMean(s, kI) + ", " + t.text,
-                r.details);
-    }
-    r.status = v.passed ? Status::Passed : Status::Failed;
-    r.summary = v.passed ? "the mean of many jittered estimates is I = 1.77610 at every n"
-                : firstNonFinite.empty() ? "the jittered estimate is biased"
-                                         : firstNonFinite;
-    if (v.passed) return;
-    // The catalogued mistake whose predicted means fit every entry; a NaN or Inf entry fits a
-    // mistake predicting a non-finite mean there (n/(n - 1) at n = 1).
-    for (const MeanMistake& m : meanMistakes()) {
-        bool fits = true, anyFinite = false;
-        for (std::size_t k = 0; k < ns.size() && fits; ++k) {
-            double predicted = m.mean(ns[k]);
-            if (!finite[k]) {
-                fits = !std::isfinite(predicted);
-                continue;
-            }
-            anyFinite = true;
-            double tol = 6.0 * std::max(observed[k].standardError, 1e-9);
-            fits = std::isfinite(predicted) && std::fabs(observed[k].mean - predicted) < tol;
-        }
-        if (fits && anyFinite) {
-            r.diagnosis = m.description;
-            return;
-        }
-    }
+    // A deterministic rule has zero spread: judge its error against the jittered spread.
+    checkUnbiased(ctx, r,
+                  {"stratified", "integrateStratified", kI,
+                   [](int n) { return jitteredVariance(n) * 1e-6; }, meanMistakes(),
+                   "the mean of many jittered estimates is I = 1.77610 at every n",
+                   "the jittered estimate is biased"});
 }
 
 void jittered(TestContext& ctx, TestResult& r) {
