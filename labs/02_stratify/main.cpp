@@ -22,17 +22,19 @@ std::string lectureTable(std::uint64_t seed) {
     std::string text;
     char line[160];
     std::snprintf(line, sizeof line, "%8s  %14s  %12s  %12s  %10s\n", "N", "estimate", "|error|",
-                  "RMSE theory", "lecture");
+                  "RMSE (theory)", "lecture");
     text += line;
     int n = 1;
     for (int row = 0; row <= 6; ++row, n *= 10) {
         mc::Rng rng(seed, std::uint64_t(row));
         double value = lab2::integrateStratified(n, rng);
+        // The asymptotic 1.1612 N^-1.5 overstates the error at N = 1, where jittered sampling
+        // is plain Monte Carlo: sigma = 0.6002.
+        double theory = n == 1 ? std::sqrt(mc::kLectureVariance)
+                               : std::sqrt(mc::kLectureDerivativeEnergy / 12.0) * std::pow(n, -1.5);
         std::string lecture = row < 6 ? std::to_string(kLectureTable[row]).substr(0, 7) : "-";
         std::snprintf(line, sizeof line, "%8d  %14.8f  %12.3e  %12.3e  %10s\n", n, value,
-                      std::fabs(value - mc::kLectureIntegral),
-                      std::sqrt(mc::kLectureDerivativeEnergy / 12.0) * std::pow(n, -1.5),
-                      lecture.c_str());
+                      std::fabs(value - mc::kLectureIntegral), theory, lecture.c_str());
         text += line;
     }
     return text;
