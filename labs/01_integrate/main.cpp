@@ -46,16 +46,6 @@ std::string lectureTable(std::uint64_t seed) {
     return text;
 }
 
-// Root-mean-square error of integrate(n) over `runs` independent seeds.
-double rmse(int n, int runs, std::uint64_t seed) {
-    double sum = 0.0;
-    for (int r = 0; r < runs; ++r) {
-        mc::Rng rng(seed + 1000003ULL * std::uint64_t(r), std::uint64_t(n));
-        sum += mc::sqr(lab1::integrate(n, rng) - mc::kLectureIntegral);
-    }
-    return std::sqrt(sum / runs);
-}
-
 void run(const lab::DriverOptions& options) {
     const std::string table = lectureTable(options.seed);
     std::printf("Monte Carlo integration of exp(sin(3x^2)) over [0,1]; exact value %.16f\n\n%s\n",
@@ -68,7 +58,7 @@ void run(const lab::DriverOptions& options) {
     std::printf("\n%8s  %12s  %14s\n", "N", "RMSE", "sigma/sqrt(N)");
     for (int n : {1, 3, 10, 30, 100, 300, 1000, 3000, 10000, 30000, 100000}) {
         if (options.quick && n > 10000) break;
-        double e = rmse(n, runs, options.seed);
+        double e = lab::rmseOverRuns(lab1::integrate, n, runs, options.seed);
         measured.x.push_back(n);
         measured.y.push_back(e);
         std::printf("%8d  %12.3e  %14.3e\n", n, e, std::sqrt(mc::kLectureVariance / n));

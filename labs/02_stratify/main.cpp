@@ -40,15 +40,6 @@ std::string lectureTable(std::uint64_t seed) {
     return text;
 }
 
-double rmse(int n, int runs, std::uint64_t seed) {
-    double sum = 0.0;
-    for (int r = 0; r < runs; ++r) {
-        mc::Rng rng(seed + 1000003ULL * std::uint64_t(r), std::uint64_t(n));
-        sum += mc::sqr(lab2::integrateStratified(n, rng) - mc::kLectureIntegral);
-    }
-    return std::sqrt(sum / runs);
-}
-
 // The 2D jittered set as an SVG: the cell grid and one dot per point.
 std::string jitteredPicture(int nx, int ny, std::uint64_t seed) {
     mc::Rng rng(seed, 77);
@@ -85,7 +76,7 @@ void run(const lab::DriverOptions& options) {
     for (int n : {1, 3, 10, 30, 100, 300, 1000, 3000, 10000, 30000, 100000}) {
         if (options.quick && n > 10000) break;
         measured.x.push_back(n);
-        measured.y.push_back(rmse(n, runs, options.seed));
+        measured.y.push_back(lab::rmseOverRuns(lab2::integrateStratified, n, runs, options.seed));
     }
     const double nMax = measured.x.back();
     mc::LogLogPlot plot{

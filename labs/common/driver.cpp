@@ -1,7 +1,9 @@
 #include "driver.h"
 
+#include "mc/integrand.h"
 #include "mc/text_file.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -62,6 +64,17 @@ int runDriver(const DriverOptions& options, const std::string& studentFile,
         return 1;
     }
     return 0;
+}
+
+double rmseOverRuns(const std::function<double(int, mc::Rng&)>& estimate, int n, int runs,
+                    std::uint64_t seed) {
+    double sum = 0.0;
+    for (int r = 0; r < runs; ++r) {
+        mc::Rng rng(seed + 1000003ULL * std::uint64_t(r), std::uint64_t(n));
+        double error = estimate(n, rng) - mc::kLectureIntegral;
+        sum += error * error;
+    }
+    return std::sqrt(sum / runs);
 }
 
 void writeOutputFile(const std::string& dir, const std::string& name, const std::string& contents) {

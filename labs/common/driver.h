@@ -3,6 +3,7 @@
 
 #include "mc/demo_section.h"
 #include "mc/not_implemented.h"
+#include "mc/rng.h"
 
 #include <cstdint>
 #include <functional>
@@ -24,6 +25,11 @@ DriverOptions parseDriverOptions(int argc, char** argv, const std::string& progr
 /// the function and the file to edit (exit 1); report other exceptions (exit 1).
 int runDriver(const DriverOptions& options, const std::string& studentFile,
               const std::function<void(const DriverOptions&)>& body);
+
+/// Root-mean-square error against the lecture's exact integral of `estimate(n, rng)` over `runs`
+/// independent generators derived from `seed`.
+double rmseOverRuns(const std::function<double(int, mc::Rng&)>& estimate, int n, int runs,
+                    std::uint64_t seed);
 
 /// Write dir/name and say so on stdout; exits 1 with the reason on failure.
 void writeOutputFile(const std::string& dir, const std::string& name, const std::string& contents);
