@@ -7,6 +7,7 @@
 //     second)
 //     --out DIR  where rmse_vs_n.svg and rmse_vs_time.svg go (default out/bench_integrate)
 #include "integrate.h"
+#include "mc/cpu_time.h"
 #include "mc/demo_section.h"
 #include "mc/integrand.h"
 #include "mc/math.h"
@@ -264,13 +265,6 @@ double secondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// This thread's CPU time: unlike steady_clock it stops while the thread waits for a core.
-double threadCpuSeconds() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
 struct Timing {
     double seconds = 1e300, cpuSeconds = 1e300; ///< per call, best batch of each clock
 };
@@ -288,11 +282,11 @@ Timing bestTimePerCall(const std::function<double(int)>& batch, const Settings& 
     auto cellStart = Clock::now();
     for (int r = 0; r < 100; ++r) {
         if (r >= settings.repetitions && secondsSince(cellStart) >= settings.minCellSeconds) break;
-        double cpuStart = threadCpuSeconds();
+        double cpuStart = mc::threadCpuSeconds();
         start = Clock::now();
         gSink = gSink + batch(count);
         best.seconds = std::min(best.seconds, secondsSince(start) / count);
-        best.cpuSeconds = std::min(best.cpuSeconds, (threadCpuSeconds() - cpuStart) / count);
+        best.cpuSeconds = std::min(best.cpuSeconds, (mc::threadCpuSeconds() - cpuStart) / count);
     }
     return best;
 }

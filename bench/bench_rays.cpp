@@ -6,6 +6,7 @@
 //     repetitions: best of this many timed passes (default 5)
 //     scene: lab, spheres, mesh or threshold (the direct-loop measurement); default all
 #include "mc/bvh.h"
+#include "mc/cpu_time.h"
 #include "mc/rng.h"
 #include "mc/scene.h"
 
@@ -130,14 +131,9 @@ BenchScene meshScene() {
 /// CPU time of this thread running f: on a shared machine, time spent descheduled would
 /// otherwise count against whichever tracer happened to be running.
 double seconds(const std::function<void()>& f) {
-    auto now = [] {
-        timespec ts{};
-        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-        return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-    };
-    double t0 = now();
+    double t0 = threadCpuSeconds();
     f();
-    return now() - t0;
+    return threadCpuSeconds() - t0;
 }
 
 double bestOf(int repetitions, const std::function<void()>& f) {

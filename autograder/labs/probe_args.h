@@ -1,13 +1,12 @@
 // Argument parsing for the lab probes: "name=value" words after the command.
 #pragma once
 
+#include "mc/cpu_time.h"
 #include "runner/channel.h"
 
 #include <cstdint>
 #include <stdexcept>
 #include <string>
-#include <time.h>
-
 namespace mc::grade {
 
 /// The value of `key=...` among the probe's arguments, as a whole number. Throws when absent.
@@ -20,14 +19,6 @@ inline std::uint64_t probeArg(const ProbeArgs& args, const std::string& key) {
 inline const std::string& probeCommand(const ProbeArgs& args) {
     if (args.args.empty()) throw std::runtime_error("probe: no command");
     return args.args.front();
-}
-
-/// CPU time of the calling thread, in seconds: unlike wall time, it does not count the time the
-/// probe waited while another process had the core, so timing comparisons survive a busy machine.
-inline double threadCpuSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
 } // namespace mc::grade

@@ -21,12 +21,12 @@ int main(int argc, char** argv) {
         if (command == "integrate") {
             const std::uint64_t reps = probeArg(args, "reps");
             std::vector<double> estimates(reps);
-            const double start = threadCpuSeconds();
+            const double start = mc::threadCpuSeconds();
             for (std::uint64_t r = 0; r < reps; ++r) {
                 mc::Rng rng(seed, r);
                 estimates[r] = lab1::integrate(n, rng);
             }
-            double seconds = threadCpuSeconds() - start;
+            double seconds = mc::threadCpuSeconds() - start;
             out.put("estimates", estimates);
             out.put("seconds", seconds);
         } else if (command == "with_error") {

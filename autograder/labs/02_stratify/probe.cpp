@@ -19,13 +19,13 @@ int main(int argc, char** argv) {
         if (command == "stratified") {
             const int n = int(probeArg(args, "n"));
             std::vector<double> estimates(reps);
-            const double start = threadCpuSeconds();
+            const double start = mc::threadCpuSeconds();
             for (std::uint64_t r = 0; r < reps; ++r) {
                 mc::Rng rng(seed, r);
                 estimates[r] = lab2::integrateStratified(n, rng);
             }
             out.put("estimates", estimates);
-            out.put("seconds", threadCpuSeconds() - start);
+            out.put("seconds", mc::threadCpuSeconds() - start);
         } else if (command == "jittered2d") {
             const int nx = int(probeArg(args, "nx")), ny = int(probeArg(args, "ny"));
             std::vector<double> sizes, points;
