@@ -2,6 +2,7 @@
 
 #include "probe_toolchain.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -120,10 +121,9 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
     cmd += " -I" + shellQuote(labDir.string()) + " -I" + shellQuote((root / "labs").string()) +
            " -I" + shellQuote((root / "common").string()) + " -I" +
            shellQuote((root / "autograder").string());
+    const std::vector<std::string> implicit = splitList(toolchain::kImplicitIncludeDirs);
     for (const std::string& inc : splitList(toolchain::kIncludeDirs))
-        // The compiler's own directories must keep their place: -isystem /usr/include would
-        // break libstdc++'s #include_next <math.h>.
-        if (inc != "/usr/include" && inc != "/usr/local/include")
+        if (std::find(implicit.begin(), implicit.end(), inc) == implicit.end())
             cmd += " -isystem " + shellQuote(inc);
     for (const std::string& s : sources)
         cmd += " " + shellQuote(s);
