@@ -19,6 +19,7 @@ endfunction()
 
 mclab_lab(01 integrate integrate.cpp)
 mclab_lab(02 stratify stratify.cpp)
+mclab_lab(03 sampling sampling.cpp)
 
 # Smoke tests: the solution's driver writes its table, plot and demo section; the untouched
 # skeleton's driver stops with a message naming the function to write, not a crash.

@@ -76,3 +76,13 @@ TEST_CASE("consecutive samples of neighbouring pixels are uncorrelated", "[rng]"
     double corr = cov / std::sqrt((sxx / n - sx * sx / n / n) * (syy / n - sy * sy / n / n));
     CHECK(std::fabs(corr) < 6.0 / std::sqrt(double(n)));
 }
+
+TEST_CASE("Generators compare equal exactly when they will produce the same numbers", "[rng]") {
+    Rng a(7, 3), b(7, 3), otherStream(7, 4);
+    CHECK(a == b);
+    CHECK(a != otherStream);
+    a.uniform();
+    CHECK(a != b);
+    b.uniform();
+    CHECK(a == b);
+}

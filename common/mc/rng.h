@@ -45,6 +45,14 @@ public:
     /// Uniform integer in [0, bound), without modulo bias. bound > 0.
     std::uint32_t uniformInt(std::uint32_t bound);
 
+    /// Same state and stream: the two will produce the same numbers from here on. (The
+    /// autograder counts how many numbers a student's sampler drew by stepping a copy until the
+    /// two compare equal.)
+    friend bool operator==(const Rng& a, const Rng& b) {
+        return a.state_ == b.state_ && a.inc_ == b.inc_;
+    }
+    friend bool operator!=(const Rng& a, const Rng& b) { return !(a == b); }
+
 private:
     std::uint64_t state_ = 0;
     std::uint64_t inc_ = 1;
