@@ -105,6 +105,7 @@ GradeReport Grader::run(std::uint64_t seed,
             r.maxScore = t.points;
             r.visibility = t.visibility;
             r.statisticalChecks = def.statisticalChecks(t);
+            r.reliedOn = lab.build.reliedOn;
             if (!lab.build.ok) {
                 r.status = Status::Error;
                 r.summary = lab.build.missing.empty()

@@ -50,7 +50,8 @@ LabSpec loadLabSpec(const std::string& path) {
         fail(path, "byte " + std::to_string(e.byte), std::string("not valid JSON: ") + e.what());
     }
     if (!j.is_object()) fail(path, "/", "expected a JSON object");
-    onlyKeys(path, "", j, {"lab", "title", "student_files", "limits", "tests"});
+    onlyKeys(path, "", j,
+             {"lab", "title", "student_files", "uses", "probe_sources", "limits", "tests"});
 
     LabSpec spec;
     try {
@@ -58,6 +59,20 @@ LabSpec loadLabSpec(const std::string& path) {
         spec.title = j.at("title").get<std::string>();
         spec.studentFiles = j.at("student_files").get<std::vector<std::string>>();
         spec.number = std::stoi(spec.lab.substr(0, 2));
+        spec.uses = j.value("uses", std::vector<std::string>{});
+        spec.probeSources = j.value("probe_sources", std::vector<std::string>{});
+        for (std::size_t i = 0; i < spec.probeSources.size(); ++i)
+            if (spec.probeSources[i].find('/') != std::string::npos)
+                fail(path, "/probe_sources/" + std::to_string(i),
+                     "a file name in autograder/labs/" + spec.lab + "/, without a folder");
+        for (std::size_t i = 0; i < spec.uses.size(); ++i) {
+            const std::string& use = spec.uses[i];
+            std::size_t slash = use.find('/');
+            if (slash == std::string::npos || slash == 0 || slash + 1 == use.size() ||
+                use.find('/', slash + 1) != std::string::npos || use.compare(0, 2, "..") == 0)
+                fail(path, "/uses/" + std::to_string(i),
+                     "'" + use + "' must be <lab>/<file>, e.g. 03_sampling/sampling.cpp");
+        }
         if (j.contains("limits")) {
             const json& limits = j["limits"];
             onlyKeys(path, "/limits", limits, {"seconds", "memory_mib"});

@@ -24,8 +24,15 @@ struct LabSpec {
     int number = 0;  ///< 1 for "01_integrate"
     std::string title;
     std::vector<std::string> studentFiles; ///< the files the student edits, e.g. "integrate.cpp"
-    double seconds = 30.0;                 ///< wall-clock limit of one probe run
-    double memoryMiB = 1024.0;             ///< address-space limit of one probe run
+    /// Earlier labs' files this lab's code calls, as "<lab>/<file>" (e.g.
+    /// "03_sampling/sampling.cpp"). The probe links the reference solution's copy when the
+    /// suite has one, so a bug in an earlier lab costs no points here (see buildProbe).
+    std::vector<std::string> uses;
+    /// Further sources of autograder/labs/<lab>/ compiled into the probe beside probe.cpp (data
+    /// the probe and the judge share, e.g. the probe cases).
+    std::vector<std::string> probeSources;
+    double seconds = 30.0;     ///< wall-clock limit of one probe run
+    double memoryMiB = 1024.0; ///< address-space limit of one probe run
     std::vector<TestSpec> tests;
 };
 

@@ -112,7 +112,37 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
         sources.push_back(copy.string());
         copies.emplace_back(copy.string(), found);
     }
+    std::string usedIncludes;
+    for (const std::string& use : spec.uses) {
+        const std::string usedLab = use.substr(0, use.find('/')),
+                          file = use.substr(use.find('/') + 1);
+        const std::string labName = "lab " + std::to_string(std::stoi(usedLab.substr(0, 2)));
+        fs::path from = root / "solutions" / usedLab / file;
+        std::string whose = "the reference solution's, so your own is graded in " + labName +
+                            " alone and costs no points here";
+        if (!fs::is_regular_file(from, ec)) {
+            from = findStudentFile(submissionDir, usedLab, file);
+            whose = "your own";
+        }
+        if (from.empty()) {
+            from = root / "labs" / usedLab / file;
+            whose = "the copy in labs/" + usedLab + "/, as it is";
+        }
+        fs::path copy = fs::path(workDir) / "uses" / usedLab / file;
+        fs::create_directories(copy.parent_path(), ec);
+        fs::copy_file(from, copy, fs::copy_options::overwrite_existing, ec);
+        if (ec) {
+            build.log = from.string() + ": cannot copy: " + ec.message();
+            return build;
+        }
+        sources.push_back(copy.string());
+        copies.emplace_back(copy.string(), from.string());
+        usedIncludes += " -I" + shellQuote((root / "labs" / usedLab).string());
+        build.reliedOn.push_back(labName + ": " + usedLab + "/" + file + " (" + whose + ")");
+    }
     sources.push_back((root / "autograder" / "labs" / spec.lab / "probe.cpp").string());
+    for (const std::string& extra : spec.probeSources)
+        sources.push_back((root / "autograder" / "labs" / spec.lab / extra).string());
 
     std::string cmd = shellQuote(toolchain::kCompiler) + " -std=c++17 -O2 -DNDEBUG -pthread";
     for (const std::string& d : splitList(toolchain::kDefinitions))
@@ -120,7 +150,7 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
     // The lab's own folder first, so "integrate.h" is the suite's, never a student's copy.
     cmd += " -I" + shellQuote(labDir.string()) + " -I" + shellQuote((root / "labs").string()) +
            " -I" + shellQuote((root / "common").string()) + " -I" +
-           shellQuote((root / "autograder").string());
+           shellQuote((root / "autograder").string()) + usedIncludes;
     const std::vector<std::string> implicit = splitList(toolchain::kImplicitIncludeDirs);
     for (const std::string& inc : splitList(toolchain::kIncludeDirs))
         if (std::find(implicit.begin(), implicit.end(), inc) == implicit.end())

@@ -7,6 +7,7 @@
 #include "lab_spec.h"
 
 #include <string>
+#include <vector>
 
 namespace mc::grade {
 
@@ -15,6 +16,8 @@ struct ProbeBuild {
     std::string binary;  ///< the probe's path when ok
     std::string log;     ///< the compiler's output (its first errors when !ok)
     std::string missing; ///< a student file that was not found, if that is why it failed
+    /// One line per earlier lab's file linked in (LabSpec::uses), saying whose copy it was.
+    std::vector<std::string> reliedOn;
     double seconds = 0.0;
 };
 
@@ -26,6 +29,11 @@ std::string findStudentFile(const std::string& submissionDir, const std::string&
 /// Compile the probe of `spec` from the student files found in `submissionDir` into `workDir`.
 /// The suite's headers always win: each student file is copied alone into workDir first, so an
 /// edited header beside it cannot change the contract.
+///
+/// Each earlier lab's file in spec.uses comes from the first of: the suite's reference solution
+/// (solutions/<lab>/<file>: an instructor's grading, where a bug in lab 3 must not cost points
+/// in lab 4), the submission's own copy (a student release, which has no solutions), the
+/// suite's labs/<lab>/<file>. ProbeBuild::reliedOn says which was used.
 ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
                       const std::string& workDir);
 

@@ -9,5 +9,7 @@ namespace mc::grade {
 
 std::vector<TestDefinition> lab01Tests();
 std::vector<TestDefinition> lab02Tests();
+std::vector<TestDefinition> lab03Tests();
+std::vector<TestDefinition> lab04Tests();
 
 } // namespace mc::grade

@@ -1,0 +1,77 @@
+// Lab 4 probe: runs the student's directLight() at the probe cases of cases.h and hands the
+// estimates over the data channel. It judges nothing; the grader does.
+//
+//   probe direct case=C samples=N reps=R seed=S  -> "estimates" (R × RGB), "seconds" (CPU time)
+// Replicate r draws from mc::Rng(seed, r): independent streams.
+
+#include "area_light.h"
+#include "labs/04_area_light/cases.h"
+#include "labs/probe_args.h"
+#include "mc/scene.h"
+
+#include <vector>
+
+using namespace mc::grade;
+using namespace mc::grade::lab4cases;
+
+namespace {
+
+std::uint32_t addLight(mc::Scene& scene, const LightSpec& l) {
+    switch (l.kind) {
+    case mc::ShapeKind::Quad:
+        return scene.add(mc::Quad{l.a, l.b, l.c}, mc::kNone);
+    case mc::ShapeKind::Triangle:
+        return scene.add(mc::Triangle{l.a, l.b, l.c}, mc::kNone);
+    case mc::ShapeKind::Disc:
+        return scene.add(mc::Disc{l.a, l.b, l.radius}, mc::kNone);
+    case mc::ShapeKind::Sphere:
+        break;
+    }
+    throw std::logic_error("lab 4 probe: no sphere lights in lab 4");
+}
+
+mc::Scene buildScene(const ProbeCase& c) {
+    mc::Scene scene;
+    scene.materials.push_back(mc::Material{"receiver", c.albedo});
+    double reach = 0.0;
+    for (const LightSpec& l : c.lights) {
+        scene.makeLight(addLight(scene, l), l.radiance);
+        reach = std::fmax(reach, glm::length(l.a - c.x));
+    }
+    for (const mc::Quad& q : c.blockers)
+        scene.add(q, 0);
+    scene.add(floorThrough(c.x, c.n, 4.0 * reach), 0);
+    scene.build();
+    return scene;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    return runProbe(argc, argv, [](const ProbeArgs& args, ChannelWriter& out) {
+        const std::string& command = probeCommand(args);
+        if (command != "direct") throw std::runtime_error("probe: unknown command " + command);
+        const std::vector<ProbeCase>& cases = allCases();
+        const std::uint64_t index = probeArg(args, "case");
+        if (index >= cases.size())
+            throw std::runtime_error("probe: no case " + std::to_string(index));
+        const ProbeCase& c = cases[index];
+        const int samples = int(probeArg(args, "samples"));
+        const std::uint64_t seed = probeArg(args, "seed"), reps = probeArg(args, "reps");
+        const mc::Scene scene = buildScene(c);
+        // The receiving point as the renderer would hand it over: its error bound is that of a
+        // computed hit point.
+        const mc::SurfacePoint x{c.x, mc::gamma(7) * mc::absVec(c.x), c.n};
+        std::vector<double> estimates;
+        estimates.reserve(3 * reps);
+        mc::Tracer tracer(scene);
+        const double start = mc::threadCpuSeconds();
+        for (std::uint64_t r = 0; r < reps; ++r) {
+            mc::Rng rng(seed, r);
+            mc::Vec3 e = lab4::directLight(x, c.albedo, samples, tracer, rng);
+            estimates.insert(estimates.end(), {e.x, e.y, e.z});
+        }
+        out.put("seconds", mc::threadCpuSeconds() - start);
+        out.put("estimates", estimates);
+    });
+}
