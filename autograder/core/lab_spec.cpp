@@ -62,9 +62,11 @@ LabSpec loadLabSpec(const std::string& path) {
         spec.uses = j.value("uses", std::vector<std::string>{});
         spec.probeSources = j.value("probe_sources", std::vector<std::string>{});
         for (std::size_t i = 0; i < spec.probeSources.size(); ++i)
-            if (spec.probeSources[i].find('/') != std::string::npos)
+            if (spec.probeSources[i].empty() || spec.probeSources[i][0] == '/' ||
+                spec.probeSources[i].find("..") != std::string::npos)
                 fail(path, "/probe_sources/" + std::to_string(i),
-                     "a file name in autograder/labs/" + spec.lab + "/, without a folder");
+                     "a path from the suite's root without '..', e.g. labs/" + spec.lab +
+                         "/given.cpp");
         for (std::size_t i = 0; i < spec.uses.size(); ++i) {
             const std::string& use = spec.uses[i];
             std::size_t slash = use.find('/');

@@ -28,8 +28,9 @@ struct LabSpec {
     /// "03_sampling/sampling.cpp"). The probe links the reference solution's copy when the
     /// suite has one, so a bug in an earlier lab costs no points here (see buildProbe).
     std::vector<std::string> uses;
-    /// Further sources of autograder/labs/<lab>/ compiled into the probe beside probe.cpp (data
-    /// the probe and the judge share, e.g. the probe cases).
+    /// Further sources compiled into the probe beside probe.cpp, as paths from the suite's root:
+    /// data the probe and the judge share (the probe cases), the lab's given code (its
+    /// integrators).
     std::vector<std::string> probeSources;
     double seconds = 30.0;     ///< wall-clock limit of one probe run
     double memoryMiB = 1024.0; ///< address-space limit of one probe run

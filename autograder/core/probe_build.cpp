@@ -142,11 +142,13 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
     }
     sources.push_back((root / "autograder" / "labs" / spec.lab / "probe.cpp").string());
     for (const std::string& extra : spec.probeSources)
-        sources.push_back((root / "autograder" / "labs" / spec.lab / extra).string());
+        sources.push_back((root / extra).string());
 
     std::string cmd = shellQuote(toolchain::kCompiler) + " -std=c++17 -O2 -DNDEBUG -pthread";
     for (const std::string& d : splitList(toolchain::kDefinitions))
         cmd += " -D" + shellQuote(d);
+    // Where the probe finds the suite's data files (scenes), wherever it runs from.
+    cmd += " -DMCLAB_SUITE_ROOT=" + shellQuote("\"" + root.string() + "\"");
     // The lab's own folder first, so "integrate.h" is the suite's, never a student's copy.
     cmd += " -I" + shellQuote(labDir.string()) + " -I" + shellQuote((root / "labs").string()) +
            " -I" + shellQuote((root / "common").string()) + " -I" +

@@ -16,6 +16,13 @@ inline std::uint64_t probeArg(const ProbeArgs& args, const std::string& key) {
     throw std::runtime_error("probe: missing argument " + key);
 }
 
+/// The value of `key=...` among the probe's arguments, as text. Throws when absent.
+inline std::string probeText(const ProbeArgs& args, const std::string& key) {
+    for (const std::string& a : args.args)
+        if (a.rfind(key + "=", 0) == 0) return a.substr(key.size() + 1);
+    throw std::runtime_error("probe: missing argument " + key);
+}
+
 inline const std::string& probeCommand(const ProbeArgs& args) {
     if (args.args.empty()) throw std::runtime_error("probe: no command");
     return args.args.front();

@@ -3,6 +3,7 @@
 // estimator's exact variance, and stress cases.
 
 #include "core/estimator_checks.h"
+#include "image/image_test.h"
 #include "irradiance.h"
 #include "labs/judges.h"
 #include "mistakes.h"
@@ -263,6 +264,7 @@ std::vector<TestDefinition> lab04Tests() {
              return int(t.params.at("cases").size() * t.params.at("samples").size());
          },
          efficiency},
+        {"images", imageChecks(), gradeImages},
         {"stress", threePerCase(),
          cases("finite and unbiased at every scale and grazing angle",
                "wrong or not finite at an extreme")},
