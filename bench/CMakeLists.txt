@@ -23,3 +23,11 @@ if(EXISTS ${MCLAB_INTEGRATE_SOLUTION} AND EXISTS ${MCLAB_STRATIFY_SOLUTION})
                                                            ${PROJECT_SOURCE_DIR}/labs/02_stratify)
   target_link_libraries(mclab-bench-integrate PRIVATE mc mclab_warnings)
 endif()
+
+# mclab-bench-disc: lab 3's disc samplers, independent and stratified, on the reference solution.
+set(MCLAB_SAMPLING_SOLUTION ${PROJECT_SOURCE_DIR}/solutions/03_sampling/sampling.cpp)
+if(EXISTS ${MCLAB_SAMPLING_SOLUTION})
+  add_executable(mclab-bench-disc bench_disc.cpp ${MCLAB_SAMPLING_SOLUTION})
+  target_include_directories(mclab-bench-disc PRIVATE ${PROJECT_SOURCE_DIR}/labs/03_sampling)
+  target_link_libraries(mclab-bench-disc PRIVATE mc mclab_warnings)
+endif()

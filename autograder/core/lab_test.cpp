@@ -1,5 +1,6 @@
 #include "lab_test.h"
 
+#include "mc/image.h"
 #include "mc/rng.h"
 #include "mc/text_file.h"
 
@@ -87,6 +88,18 @@ void TestContext::attachSvg(TestResult& result, const std::string& name, const s
     std::string error;
     if (mc::writeTextFileAtomically(attachmentsDir_ + "/" + file, svg, &error))
         result.attachments.push_back({title, attachmentsPrefix_ + file});
+}
+
+bool TestContext::attachImage(TestResult& result, const std::string& name, const std::string& title,
+                              const mc::Image& image, double exposure) {
+    if (attachmentsDir_.empty()) return false;
+    std::error_code ec;
+    std::filesystem::create_directories(attachmentsDir_, ec);
+    const std::string file = lab_.lab + "_" + test_.id + "_" + name + ".png";
+    std::string error;
+    if (!mc::writePng(attachmentsDir_ + "/" + file, image, exposure, &error)) return false;
+    result.attachments.push_back({title, attachmentsPrefix_ + file});
+    return true;
 }
 
 std::uint64_t testSeed(std::uint64_t runSeed, const std::string& lab, const std::string& testId) {

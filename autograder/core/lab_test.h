@@ -12,6 +12,10 @@
 #include <string>
 #include <vector>
 
+namespace mc {
+class Image;
+}
+
 namespace mc::grade {
 
 /// Thrown by TestContext::run when the student's code did not hand over a result: it was not
@@ -53,6 +57,11 @@ public:
     /// an HTML report; otherwise do nothing.
     void attachSvg(TestResult& result, const std::string& name, const std::string& title,
                    const std::string& svg);
+    /// Save an image as an 8-bit sRGB PNG (each channel times 2^exposure) for the HTML report and
+    /// list it in `result`, when this run writes an HTML report. False when nothing was written
+    /// (no report, or the image is empty or holds NaN/Inf: replace those before).
+    bool attachImage(TestResult& result, const std::string& name, const std::string& title,
+                     const mc::Image& image, double exposure = 0.0);
     void setAttachments(std::string dir, std::string prefix) {
         attachmentsDir_ = std::move(dir);
         attachmentsPrefix_ = std::move(prefix);
