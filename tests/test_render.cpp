@@ -129,3 +129,18 @@ TEST_CASE("render: NaN and Inf estimates are counted, located, and kept out of t
     CHECK_FALSE(findNonFinite(r.mean).has_value());
     CHECK_FALSE(findNonFinite(r.variance).has_value());
 }
+
+TEST_CASE("render: an integrator's exception reaches the caller, from any thread count",
+          "[render]") {
+    Scene scene = smallScene(true, 32, 16);
+    // Throws at about 1% of the samples, so the other workers are mid-render when it happens
+    // (the chance that no sample throws is below e^-20).
+    Integrator throwsOnce = [](const Ray& ray, Tracer& tracer, Rng& rng) {
+        Hit hit;
+        if (tracer.traceCamera(ray, hit) && rng.uniform() < 0.01)
+            throw std::runtime_error("not implemented");
+        return Vec3(0.5);
+    };
+    for (int threads : {1, 2, 4})
+        CHECK_THROWS_WITH(render(scene, throwsOnce, quiet(8, threads)), "not implemented");
+}

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <mutex>
 #include <thread>
 #include <unistd.h>
@@ -77,10 +78,16 @@ RenderResult render(const Scene& scene, const Integrator& integrator,
     std::mutex firstNonFiniteMutex;
     std::uint64_t firstNonFiniteIndex = ~std::uint64_t(0);
 
-    auto worker = [&](int threadIndex) {
+    // An exception in a worker (a lab's "not implemented", a bad_alloc) stops every worker and
+    // is rethrown on the calling thread, where the caller can catch it.
+    std::exception_ptr failure;
+    std::mutex failureMutex;
+    std::atomic<bool> failed{false};
+
+    auto work = [&](int threadIndex) {
         Tracer tracer(scene);
         std::uint64_t nonFinite = 0;
-        for (;;) {
+        while (!failed.load()) {
             std::size_t t = nextTile.fetch_add(1);
             if (t >= tiles.size()) break;
             const Tile& tile = tiles[t];
@@ -115,6 +122,15 @@ RenderResult render(const Scene& scene, const Integrator& integrator,
         threadRays[std::size_t(threadIndex)] = tracer.stats();
         threadNonFinite[std::size_t(threadIndex)] = nonFinite;
     };
+    auto worker = [&](int threadIndex) {
+        try {
+            work(threadIndex);
+        } catch (...) {
+            std::lock_guard<std::mutex> lock(failureMutex);
+            if (!failure) failure = std::current_exception();
+            failed.store(true);
+        }
+    };
 
     const bool showProgress =
         options.progress == RenderOptions::Progress::Always ||
@@ -129,7 +145,7 @@ RenderResult render(const Scene& scene, const Integrator& integrator,
     for (int i = 0; i < threads; ++i)
         pool.emplace_back(worker, i);
     if (showProgress) {
-        while (tilesDone.load() < tiles.size()) {
+        while (tilesDone.load() < tiles.size() && !failed.load()) {
             drawProgress(tilesDone.load(), tiles.size(), elapsed());
             std::this_thread::sleep_for(std::chrono::milliseconds(200));
         }
@@ -138,6 +154,7 @@ RenderResult render(const Scene& scene, const Integrator& integrator,
     }
     for (std::thread& th : pool)
         th.join();
+    if (failure) std::rethrow_exception(failure);
 
     result.stats.seconds = elapsed();
     result.stats.threads = threads;

@@ -45,7 +45,8 @@ struct RenderResult {
 };
 
 /// Render `scene` through its camera: each pixel sample jitters its position uniformly in the
-/// pixel and calls `integrator`.
+/// pixel and calls `integrator`. An exception thrown by the integrator on any thread stops the
+/// render and is rethrown here (the first one, if several threads throw).
 RenderResult render(const Scene& scene, const Integrator& integrator, const RenderOptions& options);
 
 } // namespace mc
