@@ -37,3 +37,83 @@ if(MCLAB_BUILD_TESTS)
                          PASS_REGULAR_EXPRESSION "is not implemented yet: write it in labs/${lab}/")
   endforeach()
 endif()
+
+# Lab 3 writes pictures and a table of moments, not a convergence plot.
+if(MCLAB_BUILD_TESTS)
+  if(TARGET lab03_sampling_solution)
+    set(lab3Outputs table.txt section.json disc_rejection.png disc_polar.png disc_concentric.png
+                    disc_wrong_right.png grid_polar_concentric.png triangle.png triangle_3d.png)
+    list(TRANSFORM lab3Outputs PREPEND " && test -s out_03_sampling/")
+    string(JOIN "" lab3Checks ${lab3Outputs})
+    add_test(NAME lab03_sampling/driver_writes_outputs
+             COMMAND sh -c "rm -rf out_03_sampling && $<TARGET_FILE:lab03_sampling_solution> --quick --out out_03_sampling${lab3Checks}"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    # The solution's rejection sampler draws from its generator: its draws must be countable.
+    set_tests_properties(lab03_sampling/driver_writes_outputs PROPERTIES
+                         FAIL_REGULAR_EXPRESSION "could not count")
+  endif()
+  add_test(NAME lab03_sampling/skeleton_says_not_implemented
+           COMMAND $<TARGET_FILE:lab03_sampling> --quick
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/skeleton_03_sampling)
+  set_tests_properties(lab03_sampling/skeleton_says_not_implemented PROPERTIES
+                       PASS_REGULAR_EXPRESSION "is not implemented yet: write it in labs/03_sampling/")
+endif()
+
+# A lab that builds on earlier labs' functions. USES lists those labs' files (NN_name/file.cpp):
+# `labNN_name` links the student's copies from labs/, `labNN_name_solution` the solutions'
+# copies from solutions/ (their headers stay in labs/). GIVEN lists the lab's own given sources
+# beside main.cpp. MCLAB_SOURCE_DIR lets the driver find scenes/.
+function(mclab_lab_using number name studentFile)
+  cmake_parse_arguments(ARG "" "" "GIVEN;USES" ${ARGN})
+  set(dir ${CMAKE_CURRENT_SOURCE_DIR}/${number}_${name})
+  set(target lab${number}_${name})
+  set(given "")
+  foreach(file ${ARG_GIVEN})
+    list(APPEND given ${dir}/${file})
+  endforeach()
+  set(includes ${dir})
+  set(studentUses "")
+  set(solutionUses "")
+  set(haveSolutions TRUE)
+  foreach(file ${ARG_USES})
+    list(APPEND studentUses ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+    list(APPEND solutionUses ${PROJECT_SOURCE_DIR}/solutions/${file})
+    get_filename_component(usedDir ${CMAKE_CURRENT_SOURCE_DIR}/${file} DIRECTORY)
+    list(APPEND includes ${usedDir})
+    if(NOT EXISTS ${PROJECT_SOURCE_DIR}/solutions/${file})
+      set(haveSolutions FALSE)
+    endif()
+  endforeach()
+  add_executable(${target} ${dir}/main.cpp ${given} ${dir}/${studentFile} ${studentUses})
+  set(targets ${target})
+  set(solution ${PROJECT_SOURCE_DIR}/solutions/${number}_${name}/${studentFile})
+  if(EXISTS ${solution} AND haveSolutions)
+    add_executable(${target}_solution ${dir}/main.cpp ${given} ${solution} ${solutionUses})
+    list(APPEND targets ${target}_solution)
+  endif()
+  foreach(t ${targets})
+    target_include_directories(${t} PRIVATE ${includes})
+    target_link_libraries(${t} PRIVATE lab_driver mclab_warnings)
+    target_compile_definitions(${t} PRIVATE MCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+endfunction()
+
+mclab_lab_using(04 area_light area_light.cpp GIVEN integrators.cpp
+                USES 02_stratify/stratify.cpp 03_sampling/sampling.cpp)
+
+if(MCLAB_BUILD_TESTS)
+  if(TARGET lab04_area_light_solution)
+    add_test(NAME lab04_area_light/driver_writes_outputs
+             COMMAND ${CMAKE_COMMAND} -E env
+                     sh -c "rm -rf out_04_area_light && $<TARGET_FILE:lab04_area_light_solution> --quick --out out_04_area_light && test -s out_04_area_light/table.txt && test -s out_04_area_light/section.json && test -s out_04_area_light/lab4_quad_light_n0016.png && test -s out_04_area_light/lab4_quad_light_n0016.pfm"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(lab04_area_light/driver_writes_outputs PROPERTIES
+                         FAIL_REGULAR_EXPRESSION "NaN/Inf")
+  endif()
+  add_test(NAME lab04_area_light/skeleton_says_not_implemented
+           COMMAND $<TARGET_FILE:lab04_area_light> --quick
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/skeleton_04_area_light)
+  set_tests_properties(lab04_area_light/skeleton_says_not_implemented PROPERTIES
+                       PASS_REGULAR_EXPRESSION
+                       "lab4::directLight is not implemented yet: write it in labs/04_area_light/")
+endif()

@@ -17,8 +17,15 @@ bool writeDemoSection(const std::string& dir, const DemoSection& section, std::s
     for (const DemoTable& t : section.tables)
         j["tables"].push_back({{"title", t.title}, {"text", t.text}});
     j["figures"] = json::array();
-    for (const DemoFigure& f : section.figures)
-        j["figures"].push_back({{"file", f.file}, {"title", f.title}, {"caption", f.caption}});
+    for (const DemoFigure& f : section.figures) {
+        json figure = {{"file", f.file}, {"title", f.title}, {"caption", f.caption}};
+        if (!f.series.empty()) {
+            figure["series"] = json::array();
+            for (const DemoFrame& frame : f.series)
+                figure["series"].push_back({{"file", frame.file}, {"label", frame.label}});
+        }
+        j["figures"].push_back(figure);
+    }
     return writeTextFileAtomically(dir + "/section.json", j.dump(2) + "\n", error);
 }
 
@@ -37,9 +44,14 @@ bool readDemoSection(const std::string& dir, DemoSection& section, std::string* 
         for (const json& t : j.value("tables", json::array()))
             section.tables.push_back(
                 {t.at("title").get<std::string>(), t.at("text").get<std::string>()});
-        for (const json& f : j.value("figures", json::array()))
-            section.figures.push_back(
-                {f.at("file").get<std::string>(), f.value("title", ""), f.value("caption", "")});
+        for (const json& f : j.value("figures", json::array())) {
+            DemoFigure figure{f.at("file").get<std::string>(), f.value("title", ""),
+                              f.value("caption", "")};
+            for (const json& frame : f.value("series", json::array()))
+                figure.series.push_back(
+                    {frame.at("file").get<std::string>(), frame.value("label", "")});
+            section.figures.push_back(figure);
+        }
     } catch (const json::exception& e) {
         if (error) *error = path + ": " + e.what();
         return false;

@@ -10,10 +10,19 @@
 
 namespace mc {
 
+/// One image of a figure's series, with the label its step shows (e.g. "16 samples").
+struct DemoFrame {
+    std::string file; ///< an image in the section's folder
+    std::string label;
+};
+
 struct DemoFigure {
-    std::string file; ///< an image (PNG or SVG) in the section's folder
+    std::string file; ///< an image (PNG or SVG) in the section's folder; a series' first image
     std::string title;
     std::string caption; ///< plain text
+    /// When not empty, the page shows these images one at a time in `file`'s place, with a
+    /// control to step through them (all of the same size, for a flicker comparison).
+    std::vector<DemoFrame> series = {};
 };
 
 struct DemoTable {

@@ -1,0 +1,328 @@
+// Lab 4 driver (given): renders the lab's scenes with your directLight() at 1 to 256 light
+// samples, and compares sampling the light's area with sampling directions on the hemisphere,
+// at equal sample counts and at equal time.
+//
+//   lab04_area_light [--out DIR] [--seed S] [--quick]
+//
+// Every image uses one camera ray per pixel, through the same jittered position of the pixel in
+// every image (the same seed), so images differ only in how the direct light was estimated.
+// "n samples" is n light samples per light (n directions for the hemisphere strategies) at that
+// one camera hit. Errors are relMSE against a high-sample light-area render of the same scene.
+
+#include "../common/driver.h"
+#include "integrators.h"
+#include "mc/render.h"
+#include "mc/scene_file.h"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <time.h>
+#include <vector>
+
+namespace {
+
+using lab4::Strategy;
+
+const char* const kScenes[] = {"lab4_quad", "lab4_disc", "lab4_triangle", "lab4_lights"};
+// The light sample counts of each scene's series (--quick stops at 64).
+const std::vector<int> kCounts = {1, 4, 16, 64, 256};
+// The light-area render whose time the hemisphere strategies get in the equal-time comparison.
+const int kBudgetSamples = 16;
+
+// CPU seconds of the whole process, all render threads summed: unlike wall time, it does not
+// grow when other programs share the cores, so the equal-time comparison survives a busy machine.
+double processCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// relMSE as tev computes it: the mean over pixels and channels of (x − ref)² / (ref² + 0.01).
+double relMse(const mc::Image& image, const mc::Image& reference) {
+    const std::vector<float>& x = image.data();
+    const std::vector<float>& r = reference.data();
+    double sum = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        sum += mc::sqr(double(x[i]) - r[i]) / (mc::sqr(double(r[i])) + 0.01);
+    return sum / double(x.size());
+}
+
+struct Run {
+    std::string scene, strategy;
+    int samples = 0;
+    double cpuSeconds = 0.0, wallSeconds = 0.0, relMse = 0.0;
+    std::string png;
+};
+
+class Lab4Driver {
+public:
+    explicit Lab4Driver(const lab::DriverOptions& options) : options_(options) {}
+
+    mc::Scene load(const std::string& stem) const {
+        mc::Scene scene =
+            mc::loadScene(std::string(MCLAB_SOURCE_DIR) + "/scenes/" + stem + ".json");
+        if (options_.quick) { // a quarter of the pixels
+            const mc::Camera& c = scene.camera;
+            scene.camera = mc::Camera(c.eye(), c.lookAt(), c.up(), c.fovY(),
+                                      std::max(1, c.width() / 2), std::max(1, c.height() / 2));
+        }
+        return scene;
+    }
+
+    // Render with one camera ray per pixel; warn about any NaN/Inf sample.
+    mc::RenderResult render(const mc::Scene& scene, const mc::Integrator& integrator,
+                            const std::string& what, double* cpuSeconds) {
+        mc::RenderOptions ro;
+        ro.samplesPerPixel = 1;
+        ro.seed = options_.seed;
+        ro.progress = mc::RenderOptions::Progress::Never;
+        // mc::render() runs the integrator on worker threads, where an exception (a TODO's
+        // mc::NotImplemented) would end the program: keep the first one, finish the render
+        // with black, and rethrow it here.
+        std::mutex mutex;
+        std::exception_ptr first;
+        std::atomic<bool> failed{false};
+        mc::Integrator guarded = [&](const mc::Ray& ray, mc::Tracer& tracer, mc::Rng& rng) {
+            if (failed.load(std::memory_order_relaxed)) return mc::Vec3(0.0);
+            try {
+                return integrator(ray, tracer, rng);
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(mutex);
+                if (!first) first = std::current_exception();
+                failed = true;
+                return mc::Vec3(0.0);
+            }
+        };
+        const double start = processCpuSeconds();
+        mc::RenderResult r = mc::render(scene, guarded, ro);
+        *cpuSeconds = processCpuSeconds() - start;
+        if (first) std::rethrow_exception(first);
+        if (r.nonFiniteSamples) {
+            nonFinite_ += r.nonFiniteSamples;
+            std::printf("warning: %s: %llu NaN/Inf samples, the first at pixel (%d, %d); counted "
+                        "as black\n",
+                        what.c_str(), (unsigned long long)r.nonFiniteSamples, r.firstNonFinite.x,
+                        r.firstNonFinite.y);
+        }
+        return r;
+    }
+
+    // Render, write name.png and name.pfm, and measure the error against `reference`.
+    Run renderRun(const mc::Scene& scene, const std::string& stem, Strategy strategy, int samples,
+                  const mc::Image& reference) {
+        Run run;
+        run.scene = stem;
+        run.strategy = lab4::strategyName(strategy);
+        run.samples = samples;
+        const std::string name = stem + "_" + tag(strategy) + "_n" + fourDigits(samples);
+        mc::RenderResult r =
+            render(scene, lab4::makeIntegrator(strategy, samples), name, &run.cpuSeconds);
+        run.wallSeconds = r.stats.seconds;
+        run.relMse = relMse(r.mean, reference);
+        run.png = name + ".png";
+        write(r.mean, name, scene.render.exposure);
+        runs_.push_back(run);
+        std::printf("  %-14s %-18s %5d samples  %7.3f cpu s  relMSE %.3e\n", stem.c_str(),
+                    run.strategy.c_str(), samples, run.cpuSeconds, run.relMse);
+        std::fflush(stdout);
+        return run;
+    }
+
+    // The reference: many light-area samples, with light samples independent of the images'.
+    mc::Image reference(const mc::Scene& scene, const std::string& stem, int samples) {
+        mc::Integrator light = lab4::makeIntegrator(Strategy::LightArea, samples);
+        mc::Integrator independent = [light](const mc::Ray& ray, mc::Tracer& tracer, mc::Rng& rng) {
+            // The same camera ray as the images (drawn before this call), other light samples.
+            std::uint64_t seed = (std::uint64_t(rng.nextUInt32()) << 32) | rng.nextUInt32();
+            mc::Rng own(seed, 0x2545f4914f6cdd1dULL);
+            return light(ray, tracer, own);
+        };
+        double cpu = 0.0;
+        mc::RenderResult r = render(scene, independent, stem + " reference", &cpu);
+        std::printf("  %-14s reference, %d light samples: %.2f cpu s\n", stem.c_str(), samples,
+                    cpu);
+        write(r.mean, stem + "_reference", scene.render.exposure);
+        return r.mean;
+    }
+
+    void write(const mc::Image& image, const std::string& name, double exposure) {
+        std::string error;
+        const std::string base = options_.outDir + "/" + name;
+        if (!mc::writePng(base + ".png", image, exposure, &error) ||
+            !mc::writePfm(base + ".pfm", image, &error))
+            throw std::runtime_error(error);
+    }
+
+    static std::string tag(Strategy s) {
+        return s == Strategy::LightArea           ? "light"
+               : s == Strategy::UniformHemisphere ? "uniform"
+                                                  : "cosine";
+    }
+    static std::string fourDigits(int n) {
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "%04d", n);
+        return buf;
+    }
+
+    const std::vector<Run>& runs() const { return runs_; }
+    std::uint64_t nonFinite() const { return nonFinite_; }
+
+private:
+    lab::DriverOptions options_;
+    std::vector<Run> runs_;
+    std::uint64_t nonFinite_ = 0;
+};
+
+std::string samplesLabel(int n, const char* what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+// The hemisphere strategy's sample count that takes the budget's CPU time, from two timed
+// renders: cost ≈ a + b·n. Rounded to a square (the samples are a k × k jittered set), ≥ 1.
+int equalTimeSamples(const Run& one, const Run& many, double budget) {
+    double perSample = (many.cpuSeconds - one.cpuSeconds) / double(many.samples - one.samples);
+    double fixed = one.cpuSeconds - perSample * one.samples;
+    if (!(perSample > 0.0)) return many.samples;
+    double n = (budget - fixed) / perSample;
+    int k = int(std::lround(std::sqrt(std::fmax(1.0, n))));
+    return std::max(1, k * k);
+}
+
+std::string tableText(const std::vector<Run>& runs) {
+    std::string text;
+    char line[200];
+    std::snprintf(line, sizeof line, "%-14s  %-18s  %7s  %8s  %8s  %10s\n", "scene", "strategy",
+                  "samples", "cpu s", "wall s", "relMSE");
+    text += line;
+    for (const Run& r : runs) {
+        std::snprintf(line, sizeof line, "%-14s  %-18s  %7d  %8.3f  %8.3f  %10.3e\n",
+                      r.scene.c_str(), r.strategy.c_str(), r.samples, r.cpuSeconds, r.wallSeconds,
+                      r.relMse);
+        text += line;
+    }
+    return text;
+}
+
+void run(const lab::DriverOptions& options) {
+    Lab4Driver driver(options);
+    // The reference's own error adds to each image's: at 1024 samples it adds about 1/8 to the
+    // 256-sample image's relMSE (jittered light samples: the error falls as n^-1.5 here).
+    const int referenceSamples = options.quick ? 256 : 1024;
+    std::vector<int> counts = kCounts;
+    if (options.quick) counts.pop_back();
+    mc::DemoSection section{
+        "Lab 4: direct light from area lights",
+        "Direct light on diffuse surfaces from quad, disc and triangle lights, estimated by "
+        "choosing points on each light by area (a k x k jittered set, one shadow ray each). "
+        "Every image has one camera ray per pixel, through the same position in the pixel in "
+        "every image; \"n samples\" means n light samples per light at that camera hit (n "
+        "directions for the hemisphere strategies). relMSE = mean (x - ref)^2 / (ref^2 + 0.01) "
+        "(tev's convention) against a " +
+            std::to_string(referenceSamples) +
+            "-sample light-area render with independent samples; cpu s is CPU time summed over "
+            "the render threads.",
+        {},
+        {}};
+
+    std::vector<Run> budget; // the quad scene's light-area run whose time sets the budget
+    mc::Image quadReference;
+    for (const char* stem : kScenes) {
+        std::printf("%s\n", stem);
+        const mc::Scene scene = driver.load(stem);
+        mc::Image ref = driver.reference(scene, stem, referenceSamples);
+        mc::DemoFigure figure{"", std::string(stem) + ": light area sampling",
+                              scene.name + ".json, one camera ray per pixel, n light samples per "
+                                           "light. Step through n to watch the noise in the "
+                                           "penumbrae fall."};
+        for (int n : counts) {
+            Run r = driver.renderRun(scene, stem, Strategy::LightArea, n, ref);
+            figure.series.push_back({r.png, samplesLabel(n, "sample")});
+            if (std::string(stem) == "lab4_quad" && n == kBudgetSamples) budget.push_back(r);
+        }
+        figure.series.push_back({std::string(stem) + "_reference.png",
+                                 "reference (" + std::to_string(referenceSamples) + ")"});
+        figure.file = figure.series.front().file;
+        section.figures.push_back(figure);
+        if (std::string(stem) == "lab4_quad") quadReference = ref;
+    }
+
+    // Why sampling the light wins: the quad scene with hemisphere directions, at equal sample
+    // counts and at the light-area render's time.
+    std::printf("lab4_quad: hemisphere sampling\n");
+    const mc::Scene quad = driver.load("lab4_quad");
+    const Run& light = budget.front();
+    mc::DemoFigure equalCount{
+        "", "Equal sample count: " + samplesLabel(kBudgetSamples, "sample"),
+        "lab4_quad with " + std::to_string(kBudgetSamples) +
+            " samples per camera hit: points on the light by area, against directions uniform on "
+            "the hemisphere and cosine-weighted. A direction counts only if it happens to hit "
+            "the light; a point on the light always does, unless it is in shadow."};
+    mc::DemoFigure equalTime{"", "", ""};
+    equalCount.series.push_back(
+        {light.png, "light area, " + samplesLabel(light.samples, "sample")});
+    equalTime.series.push_back({light.png, "light area, " + samplesLabel(light.samples, "sample")});
+    std::vector<std::string> equalTimeCounts;
+    for (Strategy s : {Strategy::UniformHemisphere, Strategy::CosineHemisphere}) {
+        Run one = driver.renderRun(quad, "lab4_quad", s, 1, quadReference);
+        Run same = driver.renderRun(quad, "lab4_quad", s, kBudgetSamples, quadReference);
+        equalCount.series.push_back({same.png, std::string(lab4::strategyName(s)) + ", " +
+                                                   samplesLabel(same.samples, "sample")});
+        const int n = equalTimeSamples(one, same, light.cpuSeconds);
+        Run timed =
+            n == same.samples ? same : driver.renderRun(quad, "lab4_quad", s, n, quadReference);
+        equalTime.series.push_back(
+            {timed.png, std::string(lab4::strategyName(s)) + ", " + samplesLabel(n, "sample")});
+        equalTimeCounts.push_back(std::to_string(n) + " " + lab4::strategyName(s));
+    }
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.2f", light.cpuSeconds);
+    equalTime.title = std::string("Equal time: ") + seconds + " cpu s";
+    equalTime.caption = "lab4_quad in the CPU time of the " + std::to_string(light.samples) +
+                        "-sample light-area render: the hemisphere strategies get the sample "
+                        "count a timed run says fits (" +
+                        equalTimeCounts[0] + ", " + equalTimeCounts[1] +
+                        " directions). The relMSE table gives the measured times.";
+    equalCount.file = equalCount.series.front().file;
+    equalTime.file = equalTime.series.front().file;
+    section.figures.push_back(equalCount);
+    section.figures.push_back(equalTime);
+
+    const std::string table = tableText(driver.runs());
+    std::printf("\n%s", table.c_str());
+    lab::writeOutputFile(options.outDir, "table.txt", table);
+    section.tables.push_back({"Strategy, samples, time and relMSE", table});
+    lab::writeSection(options.outDir, section);
+    if (driver.nonFinite())
+        std::printf("warning: %llu NaN/Inf samples in all; a correct directLight() has none\n",
+                    (unsigned long long)driver.nonFinite());
+}
+
+// Lab 4 calls lab 2's and lab 3's functions: name the right file when one is missing.
+void runChecked(const lab::DriverOptions& options) {
+    try {
+        run(options);
+    } catch (const mc::NotImplemented& e) {
+        const std::string& f = e.function();
+        if (f.rfind("lab2::", 0) == 0 || f.rfind("lab3::", 0) == 0) {
+            std::fprintf(stderr, "%s: lab 4 samples with it; write it in %s first.\n", e.what(),
+                         f[3] == '2' ? "labs/02_stratify/stratify.cpp"
+                                     : "labs/03_sampling/sampling.cpp");
+            std::exit(1);
+        }
+        throw;
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    lab::DriverOptions options =
+        lab::parseDriverOptions(argc, argv, "lab04_area_light", "out/04_area_light");
+    return lab::runDriver(options, "labs/04_area_light/area_light.cpp", runChecked);
+}
