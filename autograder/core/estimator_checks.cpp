@@ -69,7 +69,8 @@ std::string diagnoseMeans(const std::vector<int>& ns, const std::vector<Summary>
                 continue;
             }
             anyFinite = true;
-            double se = std::max(observed[k].standardError, 1e-9 * std::max(std::fabs(predicted), 1.0));
+            double se =
+                std::max(observed[k].standardError, 1e-9 * std::max(std::fabs(predicted), 1.0));
             fits = std::isfinite(predicted) && std::fabs(observed[k].mean - predicted) < 6.0 * se;
         }
         if (fits && anyFinite) return m.description;

@@ -1,4 +1,5 @@
 // The report writers: each format is valid whatever the report holds, and says what it should.
+#include "core/heatmap_svg.h"
 #include "gradescope_json.h"
 #include "html_report.h"
 #include "junit_xml.h"
@@ -707,4 +708,48 @@ TEST_CASE("a writer that cannot write says where and why", "[report]") {
     error.clear();
     CHECK_FALSE(writeHtmlReport(path, r, &error));
     CHECK(contains(error, path));
+}
+
+TEST_CASE("heat-map SVG: well-formed, one cell a value, shared scale, no data and bad input",
+          "[report][heatmap]") {
+    HeatMapFigure f;
+    f.title = "disc <sampler> & \"density\"";
+    f.x0 = -1;
+    f.x1 = 1;
+    f.y0 = -1;
+    f.y1 = 1;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    f.maps.push_back({"observed", 3, 2, {0.0, 1.0, 2.0, 3.0, nan, 4.0}});
+    f.maps.push_back({"expected", 3, 2, {1.0, 1.0, 1.0, 1.0, 1.0, 1.0}});
+    f.points = {0.1, 0.2, nan, 0.5, 5.0, -5.0};
+    f.outline = unitCircleOutline(16);
+    const std::string svg = heatMapSvg(f);
+    XmlElement root;
+    std::string why;
+    REQUIRE(XmlChecker(svg).parse(&root, &why));
+    INFO(why);
+    CHECK(root.name == "svg");
+    CHECK_FALSE(contains(lower(svg), "<script"));
+    CHECK_FALSE(contains(svg, "href"));
+    CHECK(contains(svg, "disc &lt;sampler&gt; &amp; &quot;density&quot;"));
+    // 12 cells, 32 colour-scale steps and the background; the NaN cell hatched.
+    CHECK(countOf(svg, "<rect") == 12 + 32 + 1 + 1 + 1); // + pattern tile + points frame
+    CHECK(countOf(svg, "url(#nodata)") == 1);
+    // The largest value (4) is the top of the shared scale: drawn in the ramp's last colour.
+    CHECK(contains(svg, ">4</text>"));
+    CHECK(countOf(svg, "fill=\"#fde725\"") == 1);
+    // Two finite points (the one outside the rectangle drawn at its edge), the NaN one skipped.
+    CHECK(countOf(svg, "<circle") == 2);
+    CHECK(countOf(svg, "<polygon") == 3);
+
+    HeatMapFigure bad = f;
+    bad.maps[0].values.pop_back();
+    CHECK_THROWS_AS(heatMapSvg(bad), std::invalid_argument);
+    bad = f;
+    bad.x1 = bad.x0;
+    CHECK_THROWS_AS(heatMapSvg(bad), std::invalid_argument);
+    const std::string emptySvg = heatMapSvg(HeatMapFigure{});
+    XmlElement emptyRoot;
+    CHECK(XmlChecker(emptySvg).parse(&emptyRoot, &why));
+    INFO(why);
 }
