@@ -31,3 +31,16 @@ if(EXISTS ${MCLAB_SAMPLING_SOLUTION})
   target_include_directories(mclab-bench-disc PRIVATE ${PROJECT_SOURCE_DIR}/labs/03_sampling)
   target_link_libraries(mclab-bench-disc PRIVATE mc mclab_warnings)
 endif()
+
+# mclab-bench-area-light: lab 4's strategies on the reference solutions of labs 2-4.
+set(MCLAB_AREA_LIGHT_SOLUTION ${PROJECT_SOURCE_DIR}/solutions/04_area_light/area_light.cpp)
+if(EXISTS ${MCLAB_AREA_LIGHT_SOLUTION} AND EXISTS ${MCLAB_SAMPLING_SOLUTION})
+  add_executable(mclab-bench-area-light bench_area_light.cpp ${MCLAB_AREA_LIGHT_SOLUTION}
+                 ${MCLAB_SAMPLING_SOLUTION} ${MCLAB_STRATIFY_SOLUTION}
+                 ${PROJECT_SOURCE_DIR}/labs/04_area_light/integrators.cpp)
+  target_include_directories(mclab-bench-area-light PRIVATE
+                             ${PROJECT_SOURCE_DIR}/labs/02_stratify ${PROJECT_SOURCE_DIR}/labs/03_sampling
+                             ${PROJECT_SOURCE_DIR}/labs/04_area_light)
+  target_compile_definitions(mclab-bench-area-light PRIVATE MCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(mclab-bench-area-light PRIVATE mc mclab_warnings)
+endif()

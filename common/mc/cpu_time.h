@@ -1,4 +1,4 @@
-// The calling thread's CPU time, for benchmarks and timing comparisons.
+// CPU time of the calling thread or the process, for benchmarks and timing comparisons.
 #pragma once
 
 #include <time.h>
@@ -10,6 +10,14 @@ namespace mc {
 inline double threadCpuSeconds() {
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+/// CPU seconds used by the whole process, all threads together (CLOCK_PROCESS_CPUTIME_ID): the
+/// cost of a multi-threaded render, whatever else the machine is doing.
+inline double processCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 

@@ -344,4 +344,13 @@ bool readPfm(const std::string& path, Image& image, std::string* error) {
     return true;
 }
 
+double relativeMse(const Image& image, const Image& reference) {
+    const std::vector<float>& x = image.data();
+    const std::vector<float>& r = reference.data();
+    double sum = 0.0;
+    for (std::size_t i = 0; i < x.size() && i < r.size(); ++i)
+        sum += sqr(double(x[i]) - r[i]) / (sqr(double(r[i])) + 0.01);
+    return x.empty() ? 0.0 : sum / double(x.size());
+}
+
 } // namespace mc

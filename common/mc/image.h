@@ -67,6 +67,11 @@ std::uint8_t toSrgb8(double linear);
 /// empty image fails too. Nothing is written on failure.
 bool writePng(const std::string& path, const Image& image, double exposure, std::string* error);
 
+/// The relative mean squared error of `image` against `reference` (same size): the mean over
+/// pixels and channels of (x − ref)² / (ref² + 0.01), tev's convention (pbrt-v4 divides by
+/// (ref + 0.01)² instead). The 0.01 keeps black reference pixels from dominating.
+double relativeMse(const Image& image, const Image& reference);
+
 /// Write a PFM: "PF\n<w> <h>\n-1.0\n", then little-endian 32-bit floats, RGB interleaved, rows
 /// bottom to top as the format requires. Values are stored bit for bit, NaN and Inf included
 /// (PFM is a data format; deciding what a NaN means is the caller's business). An empty image

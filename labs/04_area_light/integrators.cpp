@@ -13,6 +13,8 @@ const char* strategyName(Strategy strategy) {
     switch (strategy) {
     case Strategy::LightArea:
         return "light area";
+    case Strategy::LightAreaIndependent:
+        return "light area, independent";
     case Strategy::UniformHemisphere:
         return "uniform hemisphere";
     case Strategy::CosineHemisphere:
@@ -61,6 +63,12 @@ mc::Vec3 shade(Strategy strategy, int samples, const mc::Ray& cameraRay, mc::Tra
     switch (strategy) {
     case Strategy::LightArea:
         return directLight(x, albedo, samples, tracer, rng);
+    case Strategy::LightAreaIndependent: {
+        mc::Vec3 sum(0.0);
+        for (int i = 0; i < samples; ++i)
+            sum += directLight(x, albedo, 1, tracer, rng);
+        return sum / double(samples);
+    }
     case Strategy::UniformHemisphere:
         return hemisphereEstimate(false, samples, x, albedo, tracer, rng);
     case Strategy::CosineHemisphere:

@@ -8,7 +8,10 @@ namespace lab4 {
 
 /// How the direct light at a camera ray's hit is estimated.
 enum class Strategy {
-    LightArea,         ///< directLight(): points chosen by area on each light, shadow rays
+    LightArea, ///< directLight(): points chosen by area on each light, shadow rays
+    /// directLight() called `samples` times with 1 sample each and averaged: the same points by
+    /// area, but independent instead of stratified (for the benchmark's comparison).
+    LightAreaIndependent,
     UniformHemisphere, ///< directions uniform over the hemisphere (mc/hemisphere.h)
     CosineHemisphere,  ///< directions with density cos θ / π
 };

@@ -11,18 +11,15 @@
 
 #include "../common/driver.h"
 #include "integrators.h"
+#include "mc/cpu_time.h"
 #include "mc/render.h"
 #include "mc/scene_file.h"
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <exception>
-#include <mutex>
 #include <stdexcept>
 #include <string>
-#include <time.h>
 #include <vector>
 
 namespace {
@@ -37,22 +34,6 @@ const int kBudgetSamples = 16;
 
 // CPU seconds of the whole process, all render threads summed: unlike wall time, it does not
 // grow when other programs share the cores, so the equal-time comparison survives a busy machine.
-double processCpuSeconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-// relMSE as tev computes it: the mean over pixels and channels of (x − ref)² / (ref² + 0.01).
-double relMse(const mc::Image& image, const mc::Image& reference) {
-    const std::vector<float>& x = image.data();
-    const std::vector<float>& r = reference.data();
-    double sum = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i)
-        sum += mc::sqr(double(x[i]) - r[i]) / (mc::sqr(double(r[i])) + 0.01);
-    return sum / double(x.size());
-}
-
 struct Run {
     std::string scene, strategy;
     int samples = 0;
@@ -82,27 +63,10 @@ public:
         ro.samplesPerPixel = 1;
         ro.seed = options_.seed;
         ro.progress = mc::RenderOptions::Progress::Never;
-        // mc::render() runs the integrator on worker threads, where an exception (a TODO's
-        // mc::NotImplemented) would end the program: keep the first one, finish the render
-        // with black, and rethrow it here.
-        std::mutex mutex;
-        std::exception_ptr first;
-        std::atomic<bool> failed{false};
-        mc::Integrator guarded = [&](const mc::Ray& ray, mc::Tracer& tracer, mc::Rng& rng) {
-            if (failed.load(std::memory_order_relaxed)) return mc::Vec3(0.0);
-            try {
-                return integrator(ray, tracer, rng);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(mutex);
-                if (!first) first = std::current_exception();
-                failed = true;
-                return mc::Vec3(0.0);
-            }
-        };
-        const double start = processCpuSeconds();
-        mc::RenderResult r = mc::render(scene, guarded, ro);
-        *cpuSeconds = processCpuSeconds() - start;
-        if (first) std::rethrow_exception(first);
+        const double start = mc::processCpuSeconds();
+        // A TODO's mc::NotImplemented on a render thread is rethrown here, for runDriver.
+        mc::RenderResult r = mc::render(scene, integrator, ro);
+        *cpuSeconds = mc::processCpuSeconds() - start;
         if (r.nonFiniteSamples) {
             nonFinite_ += r.nonFiniteSamples;
             std::printf("warning: %s: %llu NaN/Inf samples, the first at pixel (%d, %d); counted "
@@ -124,7 +88,7 @@ public:
         mc::RenderResult r =
             render(scene, lab4::makeIntegrator(strategy, samples), name, &run.cpuSeconds);
         run.wallSeconds = r.stats.seconds;
-        run.relMse = relMse(r.mean, reference);
+        run.relMse = mc::relativeMse(r.mean, reference);
         run.png = name + ".png";
         write(r.mean, name, scene.render.exposure);
         runs_.push_back(run);
@@ -160,9 +124,17 @@ public:
     }
 
     static std::string tag(Strategy s) {
-        return s == Strategy::LightArea           ? "light"
-               : s == Strategy::UniformHemisphere ? "uniform"
-                                                  : "cosine";
+        switch (s) {
+        case Strategy::LightArea:
+            return "light";
+        case Strategy::LightAreaIndependent:
+            return "light_independent";
+        case Strategy::UniformHemisphere:
+            return "uniform";
+        case Strategy::CosineHemisphere:
+            return "cosine";
+        }
+        return "?";
     }
     static std::string fourDigits(int n) {
         char buf[16];

@@ -1,0 +1,146 @@
+// mclab-bench-area-light: error against time for lab 4's direct-light strategies on the quad-light
+// scene: directions uniform over the hemisphere, cosine-weighted directions, and points on the
+// light by area, independent or stratified (the reference solution's directLight()). Prints
+// figures and asserts nothing. See docs/area-light-benchmark.md.
+//
+//   mclab-bench-area-light [--quick] [--out DIR]
+//     --quick    an 80x60 image and a lighter reference (a few seconds; what the demo runs)
+//     --out DIR  where table.txt, relmse_vs_time.svg and section.json go
+//                (default out/04_time_against_error)
+//
+// Every render uses one camera ray per pixel with the same seed, so every image sees the same
+// pixel positions and the error is the light estimate's alone. relMSE (tev's convention) is
+// against a stratified light-area render with many light samples.
+#include "integrators.h"
+#include "mc/cpu_time.h"
+#include "mc/demo_section.h"
+#include "mc/plot.h"
+#include "mc/render.h"
+#include "mc/scene_file.h"
+#include "mc/text_file.h"
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+using lab4::Strategy;
+
+struct Settings {
+    bool quick = false;
+    std::string outDir = "out/04_time_against_error";
+};
+
+struct Point {
+    int samples;
+    double seconds, relMse;
+};
+
+mc::RenderResult renderWith(const mc::Scene& scene, Strategy strategy, int samples,
+                            double* seconds) {
+    mc::RenderOptions options;
+    options.samplesPerPixel = 1;
+    options.seed = 7;
+    options.progress = mc::RenderOptions::Progress::Never;
+    const double start = mc::processCpuSeconds();
+    mc::RenderResult r = mc::render(scene, lab4::makeIntegrator(strategy, samples), options);
+    *seconds = mc::processCpuSeconds() - start;
+    return r;
+}
+
+void write(const std::string& dir, const std::string& name, const std::string& contents) {
+    std::string error;
+    if (!mc::writeTextFileAtomically(dir + "/" + name, contents, &error)) {
+        std::fprintf(stderr, "mclab-bench-area-light: %s\n", error.c_str());
+        std::exit(1);
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Settings settings;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--quick"))
+            settings.quick = true;
+        else if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
+            settings.outDir = argv[++i];
+        else {
+            std::fprintf(stderr, "usage: mclab-bench-area-light [--quick] [--out DIR]\n");
+            return 2;
+        }
+    }
+    mc::Scene scene;
+    const std::string path = std::string(MCLAB_SOURCE_DIR) + "/scenes/lab4_quad.json";
+    try {
+        scene = mc::loadScene(path);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "mclab-bench-area-light: %s\n", e.what());
+        return 1;
+    }
+    const int width = settings.quick ? 80 : 160;
+    const mc::Camera& c = scene.camera;
+    scene.camera = mc::Camera(c.eye(), c.lookAt(), c.up(), c.fovY(), width, width * 3 / 4);
+
+    double seconds = 0.0;
+    const int referenceSamples = settings.quick ? 2048 : 4096;
+    const mc::Image reference =
+        renderWith(scene, Strategy::LightArea, referenceSamples, &seconds).mean;
+    std::printf("reference: light area, %d stratified samples, %.1f cpu s\n", referenceSamples,
+                seconds);
+
+    const std::vector<int> counts =
+        settings.quick ? std::vector<int>{1, 4, 16, 64} : std::vector<int>{1, 4, 16, 64, 256};
+    const Strategy strategies[] = {Strategy::UniformHemisphere, Strategy::CosineHemisphere,
+                                   Strategy::LightAreaIndependent, Strategy::LightArea};
+    const char* colours[] = {"#d62728", "#ff7f0e", "#1f77b4", "#2ca02c"};
+    std::string table;
+    char line[200];
+    std::snprintf(line, sizeof line, "%-26s %8s %10s %12s %14s\n", "strategy", "samples", "cpu s",
+                  "relMSE", "relMSE x time");
+    table += line;
+    mc::LogLogPlot plot{"Lab 4: relMSE against CPU time (quad light, " + std::to_string(width) +
+                            "x" + std::to_string(width * 3 / 4) + ")",
+                        "CPU seconds",
+                        "relMSE",
+                        {}};
+    for (std::size_t s = 0; s < 4; ++s) {
+        mc::PlotSeries series{lab4::strategyName(strategies[s]), {}, {}, colours[s]};
+        for (int n : counts) {
+            mc::RenderResult r = renderWith(scene, strategies[s], n, &seconds);
+            const double error = mc::relativeMse(r.mean, reference);
+            std::snprintf(line, sizeof line, "%-26s %8d %10.3f %12.3e %14.3e\n",
+                          lab4::strategyName(strategies[s]), n, seconds, error, error * seconds);
+            table += line;
+            std::fputs(line, stdout);
+            series.x.push_back(seconds);
+            series.y.push_back(error);
+        }
+        plot.series.push_back(series);
+    }
+
+    std::error_code ec;
+    std::filesystem::create_directories(settings.outDir, ec);
+    write(settings.outDir, "table.txt", table);
+    write(settings.outDir, "relmse_vs_time.svg", mc::toSvg(plot));
+    std::string error;
+    if (!mc::writeDemoSection(
+            settings.outDir,
+            {"Lab 4: time against error",
+             "The same scene by four strategies at 1 to 256 samples per camera ray: error "
+             "against CPU time. Sampling the light beats sampling directions by orders of "
+             "magnitude at equal time, and stratified light samples beat independent ones more "
+             "the more samples there are.",
+             {{"relMSE against time (one camera ray per pixel)", table}},
+             {{"relmse_vs_time.svg", "relMSE against CPU time",
+               "Lower left is better: less error for less time."}}},
+            &error)) {
+        std::fprintf(stderr, "mclab-bench-area-light: %s\n", error.c_str());
+        return 1;
+    }
+    std::printf("wrote %s/{table.txt,relmse_vs_time.svg,section.json}\n", settings.outDir.c_str());
+    return 0;
+}
