@@ -591,3 +591,15 @@ TEST_CASE("writePng refuses empty images, bad exposures and unwritable paths", "
     CHECK_THAT(error, Catch::StartsWith("cannot write \"" + nowhere + "\": cannot create"));
     CHECK(mc::writePng(path, Image(1, 1), 0.0, nullptr)); // a null error pointer is allowed
 }
+
+TEST_CASE("relativeMse is tev's (x - ref)^2 / (ref^2 + 0.01), averaged over pixels and channels",
+          "[image]") {
+    mc::Image ref(2, 1), x(2, 1);
+    ref.set(0, 0, mc::Vec3(1.0, 0.0, 0.5));
+    ref.set(1, 0, mc::Vec3(0.0));
+    x.set(0, 0, mc::Vec3(1.5, 0.1, 0.5));
+    x.set(1, 0, mc::Vec3(0.0));
+    const double expected = (0.25 / 1.01 + 0.01 / 0.01 + 0.0) / 6.0;
+    CHECK(mc::relativeMse(x, ref) == Approx(expected).epsilon(1e-6));
+    CHECK(mc::relativeMse(ref, ref) == 0.0);
+}
