@@ -1,6 +1,8 @@
 # The autograder: statistics, the sandbox runner, reports, each lab's tests, and mclab-grade.
 add_subdirectory(stats)
 add_subdirectory(runner)
+# Image tests and mclab-references (links mcgrade_core, defined below).
+add_subdirectory(image)
 
 # How mclab-grade compiles a submission's probe: the same compiler, definitions and libraries as
 # the suite itself.
@@ -16,25 +18,50 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/probe_toolchain.h
 
 add_library(mcgrade_core STATIC
   core/result.cpp core/lab_spec.cpp core/lab_test.cpp core/probe_build.cpp core/quadrature.cpp
-  core/estimator_checks.cpp core/registry.cpp core/grading.cpp
-  labs/01_integrate/judge.cpp labs/02_stratify/judge.cpp)
+  core/estimator_checks.cpp core/heatmap_svg.cpp core/registry.cpp core/grading.cpp
+  labs/01_integrate/judge.cpp labs/02_stratify/judge.cpp
+  labs/03_sampling/judge.cpp labs/03_sampling/catalogue.cpp
+  labs/04_area_light/judge.cpp labs/04_area_light/cases.cpp labs/04_area_light/irradiance.cpp
+  labs/04_area_light/mistakes.cpp)
 target_include_directories(mcgrade_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(mcgrade_core PUBLIC mcgrade_stats mcgrade_runner mc nlohmann_json::nlohmann_json
                       PRIVATE mclab_warnings)
+# The judges of labs 4-6 call the image tests, which are built on mcgrade_core: a cycle of two
+# static libraries, which CMake links by repeating them.
+target_link_libraries(mcgrade_core PUBLIC mcgrade_image)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.cpp)
   add_subdirectory(report)
+  # --batch: many submissions, each graded by mclab-grade in a child process.
+  add_library(mcgrade_batch STATIC batch/batch.cpp)
+  target_include_directories(mcgrade_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(mcgrade_batch PUBLIC mcgrade_core mcgrade_report mcgrade_runner
+                        PRIVATE mclab_warnings Threads::Threads)
   add_executable(mclab-grade grade_main.cpp)
-  target_link_libraries(mclab-grade PRIVATE mcgrade_core mcgrade_report mclab_warnings)
+  target_link_libraries(mclab-grade PRIVATE mcgrade_core mcgrade_report mcgrade_batch mclab_warnings)
 endif()
 
 if(MCLAB_BUILD_TESTS)
+  # The judges' own exact answers, checked against independent computations.
+  add_executable(mcgrade_judge_tests report/catch_main.cpp labs/04_area_light/test_irradiance.cpp)
+  target_link_libraries(mcgrade_judge_tests PRIVATE mcgrade_core Catch2::Catch2 mclab_warnings)
+  catch_discover_tests(mcgrade_judge_tests)
   add_subdirectory(mistakes)
   # The reference solutions get full marks with a few random seeds (each run fails a correct
   # solution with probability at most 1e-4; a failure prints its seed to reproduce it).
   if(EXISTS ${PROJECT_SOURCE_DIR}/solutions AND TARGET mclab-grade)
     add_test(NAME grade/solutions_full_marks
              COMMAND mclab-grade --submission ${PROJECT_SOURCE_DIR}/solutions --repeat 3 --strict)
+    # Batch grading: a temporary folder holding the solutions, the skeleton, a compile error, an
+    # empty folder and a stray file.
+    add_executable(mcgrade_batch_tests report/catch_main.cpp batch/test_batch.cpp)
+    target_link_libraries(mcgrade_batch_tests PRIVATE mcgrade_batch Catch2::Catch2 mclab_warnings)
+    target_compile_definitions(mcgrade_batch_tests PRIVATE
+                               MCLAB_GRADER="$<TARGET_FILE:mclab-grade>"
+                               MCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_dependencies(mcgrade_batch_tests mclab-grade)
+    include(Catch)
+    catch_discover_tests(mcgrade_batch_tests TEST_PREFIX "batch/" PROPERTIES TIMEOUT 600 LABELS batch)
   endif()
 endif()

@@ -2,15 +2,22 @@
 //
 //   mclab-grade [--submission DIR] [--lab N ...] [--seed S] [--json FILE] [--junit FILE]
 //               [--html FILE] [--time-limit SECONDS] [--strict] [--keep-work] [--no-color]
-//               [--repeat K]
+//               [--repeat K] [--work-dir DIR]
+//   mclab-grade --batch DIR [--out OUTDIR] [--jobs J] [--submission-timeout SECONDS]
+//               [--lab N ...] [--seed S] [--time-limit SECONDS]
 //
 // --time-limit overrides every lab's wall-clock limit per probe run (lab.json "limits").
 // --repeat K grades the same builds with K consecutive seeds and prints, per test, how often it
 // failed: run on the reference solutions, it measures the grader's false-failure rate.
+// --work-dir: where the probes are built (default a fresh temporary folder); removed afterwards
+// unless --keep-work.
+// --batch grades each folder in DIR by running this program once per submission, J at once
+// (batch/batch.h says where the results go).
 //
 // Exit status: 0 when it could grade (whatever the score), 1 with --strict when a test failed,
 // 2 for a usage error or broken grading data.
 
+#include "batch/batch.h"
 #include "core/grading.h"
 #include "report/gradescope_json.h"
 #include "report/html_report.h"
@@ -37,6 +44,10 @@ struct Options {
     std::string json, junit, html;
     bool strict = false, keepWork = false, color = true;
     long repeat = 0;
+    std::string workDir;
+    std::string batch, batchOut; ///< --batch DIR, --out OUTDIR
+    unsigned jobs = 0;
+    double submissionSeconds = 0.0;
 };
 
 [[noreturn]] void usage(const std::string& problem) {
@@ -45,7 +56,9 @@ struct Options {
         "mclab grade: %s\n"
         "usage: ./mclab grade [--submission DIR] [--lab N ...] [--seed S] [--json FILE]\n"
         "                     [--junit FILE] [--html FILE] [--time-limit SECONDS] [--strict]\n"
-        "                     [--keep-work] [--no-color] [--repeat K]\n",
+        "                     [--keep-work] [--no-color] [--repeat K]\n"
+        "       ./mclab grade --batch DIR [--out OUTDIR] [--jobs J] [--submission-timeout S]\n"
+        "                     [--lab N ...] [--seed S] [--time-limit SECONDS]\n",
         problem.c_str());
     std::exit(2);
 }
@@ -74,6 +87,7 @@ double positiveNumber(const std::string& flag, const std::string& v, double max)
 
 Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
     Options o;
+    std::vector<std::string> given; // single-submission options, refused with --batch
     o.grade.submission = (fs::path(suiteRoot()) / "labs").string();
     o.color = isatty(STDOUT_FILENO);
     for (int i = 1; i < argc; ++i) {
@@ -83,8 +97,19 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
                 usage(a + " needs a value");
             return argv[++i];
         };
-        if (a == "--submission")
+        if (a == "--submission") {
             o.grade.submission = value();
+            given.push_back(a);
+        } else if (a == "--batch")
+            o.batch = value();
+        else if (a == "--out")
+            o.batchOut = value();
+        else if (a == "--jobs")
+            o.jobs = unsigned(positiveNumber(a, value(), 1024));
+        else if (a == "--submission-timeout")
+            o.submissionSeconds = positiveNumber(a, value(), 1e6);
+        else if (a == "--work-dir")
+            o.workDir = value();
         else if (a == "--lab") {
             o.grade.labs.push_back(resolveLab(value(), labs));
             while (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0)
@@ -95,13 +120,16 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
             o.seed = std::strtoull(v.c_str(), &end, 10);
             if (*end != '\0') usage("--seed needs a whole number, got '" + v + "'");
             o.seedGiven = true;
-        } else if (a == "--json")
+        } else if (a == "--json") {
             o.json = value();
-        else if (a == "--junit")
+            given.push_back(a);
+        } else if (a == "--junit") {
             o.junit = value();
-        else if (a == "--html")
+            given.push_back(a);
+        } else if (a == "--html") {
             o.html = value();
-        else if (a == "--time-limit")
+            given.push_back(a);
+        } else if (a == "--time-limit")
             o.grade.timeLimit = positiveNumber(a, value(), 1e6);
         else if (a == "--repeat")
             o.repeat = long(positiveNumber(a, value(), 1e7));
@@ -116,6 +144,18 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
     }
     if (o.grade.labs.empty()) o.grade.labs = labs;
     std::error_code ec;
+    if (!o.batch.empty()) {
+        // One submission's options make no sense for a batch: each gets its own results.json.
+        if (o.repeat > 0) given.push_back("--repeat");
+        if (o.keepWork) given.push_back("--keep-work");
+        if (!o.workDir.empty()) given.push_back("--work-dir");
+        if (!given.empty()) usage(given.front() + " does not go with --batch");
+        if (!fs::is_directory(o.batch, ec))
+            usage("the batch folder '" + o.batch + "' does not exist or is not a folder");
+        return o;
+    }
+    if (!o.batchOut.empty() || o.jobs > 0 || o.submissionSeconds > 0)
+        usage("--out, --jobs and --submission-timeout go with --batch DIR");
     if (!fs::is_directory(o.grade.submission, ec))
         usage("the submission folder '" + o.grade.submission + "' does not exist");
     return o;
@@ -171,6 +211,32 @@ long repeatRuns(Grader& grader, const Options& o) {
     return runsWithAFailure;
 }
 
+// --batch: each submission graded by this very program in a child process (see batch.h).
+int gradeBatch(const Options& o) {
+    BatchOptions b;
+    b.dir = o.batch;
+    b.out = o.batchOut;
+    std::error_code ec;
+    b.grader = fs::read_symlink("/proc/self/exe", ec).string();
+    if (ec) {
+        std::fprintf(stderr, "mclab grade: cannot find this program's path: %s\n",
+                     ec.message().c_str());
+        return 2;
+    }
+    b.labs = o.grade.labs;
+    b.jobs = o.jobs;
+    b.submissionSeconds = o.submissionSeconds;
+    b.timeLimit = o.grade.timeLimit;
+    b.seedGiven = o.seedGiven;
+    b.seed = o.seed;
+    try {
+        return runBatch(b);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "mclab grade: %s\n", e.what());
+        return 2;
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -178,9 +244,12 @@ int main(int argc, char** argv) {
     const std::vector<std::string> labs = availableLabs(suiteRoot());
     if (labs.empty()) usage("no labs found under " + suiteRoot() + "/autograder/labs");
     Options options = parse(argc, argv, labs);
+    if (!options.batch.empty()) return gradeBatch(options);
     if (!options.seedGiven)
         options.seed = (std::uint64_t(std::random_device{}()) << 32) ^ std::random_device{}();
-    const fs::path work = fs::temp_directory_path() / ("mclab-grade-" + std::to_string(getpid()));
+    const fs::path work = options.workDir.empty() ? fs::temp_directory_path() /
+                                                        ("mclab-grade-" + std::to_string(getpid()))
+                                                  : fs::path(options.workDir);
     options.grade.workDir = work.string();
     if (!options.html.empty()) {
         // Figures go beside the report, in REPORT_files/.
