@@ -158,6 +158,9 @@ void standardError(TestContext& ctx, TestResult& r) {
             r.diagnosis = "reports the variance s^2 / n, not its square root";
         else if (s2.mean == 0.0)
             r.diagnosis = "the standard error is always 0";
+        else if (std::fabs(ratio - (n - 1.0) / n) < 3.0 * s2.standardError / expected)
+            r.diagnosis = "the sample variance divides by n, not n - 1: s^2 is then biased low by "
+                          "a factor (n - 1) / n";
     }
 }
 
