@@ -50,17 +50,45 @@ struct Options {
     double submissionSeconds = 0.0;
 };
 
+const char* const kUsage =
+    "usage: ./mclab grade [--submission DIR] [--lab N ...] [--seed S] [--json FILE]\n"
+    "                     [--junit FILE] [--html FILE] [--time-limit SECONDS] [--strict]\n"
+    "                     [--keep-work] [--work-dir DIR] [--no-color] [--repeat K]\n"
+    "       ./mclab grade --batch DIR [--out OUTDIR] [--jobs J] [--submission-timeout S]\n"
+    "                     [--lab N ...] [--seed S] [--time-limit SECONDS]\n";
+
 [[noreturn]] void usage(const std::string& problem) {
-    std::fprintf(
-        stderr,
-        "mclab grade: %s\n"
-        "usage: ./mclab grade [--submission DIR] [--lab N ...] [--seed S] [--json FILE]\n"
-        "                     [--junit FILE] [--html FILE] [--time-limit SECONDS] [--strict]\n"
-        "                     [--keep-work] [--no-color] [--repeat K]\n"
-        "       ./mclab grade --batch DIR [--out OUTDIR] [--jobs J] [--submission-timeout S]\n"
-        "                     [--lab N ...] [--seed S] [--time-limit SECONDS]\n",
-        problem.c_str());
+    std::fprintf(stderr, "mclab grade: %s\n%s(--help explains every option)\n", problem.c_str(),
+                 kUsage);
     std::exit(2);
+}
+
+[[noreturn]] void help() {
+    std::printf(
+        "%s\n"
+        "Grades the student's files of each lab (default: every lab, from labs/) and writes a\n"
+        "report. Student code runs in child processes; the grader judges what they hand back.\n\n"
+        "  --submission DIR    the student's files: DIR/<lab>/<file> or DIR/<file> (flat)\n"
+        "  --lab N ...         only these labs (number or folder name, e.g. 3 or 03_sampling)\n"
+        "  --seed S            reproduce a run exactly (every report prints its seed)\n"
+        "  --json FILE         Gradescope results.json\n"
+        "  --junit FILE        JUnit XML\n"
+        "  --html FILE         an HTML report, its figures in a folder beside it\n"
+        "  --time-limit S      wall-clock seconds per probe run, overriding each lab.json\n"
+        "  --strict            exit 1 when any test failed\n"
+        "  --keep-work         keep the probe build folder afterwards (see --work-dir)\n"
+        "  --work-dir DIR      build the probes here instead of a fresh temporary folder\n"
+        "  --no-color          plain terminal output\n"
+        "  --repeat K          grade K consecutive seeds and count each test's failures (on the\n"
+        "                      reference solutions: the grader's false-failure rate)\n"
+        "  --batch DIR         grade every submission folder in DIR, J at once; results and a\n"
+        "                      summary.csv go to --out OUTDIR (default: beside DIR, DIR-results)\n"
+        "  --jobs J            parallel submissions in a batch (default: the number of cores)\n"
+        "  --submission-timeout S   overall limit of one submission in a batch\n\n"
+        "Exit status: 0 when it could grade (whatever the score), 1 with --strict when a test\n"
+        "failed, 2 for a usage error or broken grading data. See docs/autograder.md.\n",
+        kUsage);
+    std::exit(0);
 }
 
 std::string resolveLab(const std::string& arg, const std::vector<std::string>& labs) {
@@ -97,6 +125,7 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
                 usage(a + " needs a value");
             return argv[++i];
         };
+        if (a == "-h" || a == "--help") help();
         if (a == "--submission") {
             o.grade.submission = value();
             given.push_back(a);
