@@ -1,0 +1,512 @@
+// Lab 6's tests: the Phong lobe's distribution (chi-square in a variable that resolves the lobe
+// at every exponent), its Jacobian, its pdf and its extremes; the mirror direction; the BRDF's
+// values and energy; the glossy estimator against the exact answer inside a box of lights; and
+// an image. Every expected value comes from the mathematics (lobe_math.h), never from the
+// reference solution's outputs, so another correct warp (cos θ = u^(1/(n+1))) passes.
+
+#include "core/estimator_checks.h"
+#include "image/image_test.h"
+#include "labs/06_glossy/lobe_math.h"
+#include "labs/judges.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mc::grade {
+
+using namespace lab6;
+
+namespace {
+
+// The catalogue's diagnoses (autograder/mistakes/06_glossy expects these words).
+const char* const kExponentN =
+    "n in place of n+1 in the sampling exponent: cos θ = (1 − u)^(1/n) has the density "
+    "n/(2π)·cos^(n−1)θ, not the pdf's (n+1)/(2π)·cosⁿθ";
+const char* const kPdfN2 = "the pdf with n+2: phongLobePdf() uses the BRDF's (n+2)/(2π) instead "
+                           "of the lobe's (n+1)/(2π)";
+const char* const kAboutNormal =
+    "the lobe about the normal instead of the mirror direction: right at normal incidence, "
+    "wrong at oblique incidence; sample about reflect(wo, x.n)";
+const char* const kCosForgotten = "the cosine of the incident direction forgotten: weight each "
+                                  "direction by phongBrdf·(ωᵢ·n)/pdf";
+const char* const kBelowNegative =
+    "directions below the surface kept, with a negative cosine: ωᵢ·n ≤ 0 must contribute 0";
+const char* const kBelowCounted =
+    "directions below the surface counted (|ωᵢ·n|, or a BRDF that is not 0 there): ωᵢ·n ≤ 0 "
+    "must contribute 0";
+const char* kChannel[3] = {"R", "G", "B"};
+
+std::string arg(const char* key, std::uint64_t v) {
+    return std::string(key) + "=" + std::to_string(v);
+}
+std::string str(std::size_t v) {
+    return std::to_string(v);
+}
+std::string vec(const Vec3& v) {
+    return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")";
+}
+Vec3 at(const std::vector<double>& v, std::size_t i) {
+    return {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+}
+void finish(TestResult& r, const Verdicts& v, const std::string& passed,
+            const std::string& failed) {
+    r.status = v.passed ? Status::Passed : Status::Failed;
+    r.summary = v.passed ? passed : failed;
+}
+
+// Whether the z's of a warp at inputs us (exponent e) are those of cos θ = (1 − u)^(1/n): the
+// catalogued sampling mistake. Only finite values are compared; at least one must differ from
+// the correct warps.
+bool looksLikeExponentN(const std::vector<Vec2>& us, const std::vector<double>& zs, double e) {
+    if (e <= 0.0) return false;
+    std::size_t compared = 0;
+    for (std::size_t i = 0; i < us.size(); ++i) {
+        if (!std::isfinite(zs[i])) continue;
+        const double want = std::pow(1.0 - us[i].x, 1.0 / e),
+                     alt = std::pow(us[i].x, 1.0 / e); // the u^(1/n) variant
+        if (std::fabs(zs[i] - want) > 1e-9 && std::fabs(zs[i] - alt) > 1e-9) return false;
+        ++compared;
+    }
+    return compared > 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+void lobeDistribution(TestContext& ctx, TestResult& r) {
+    const int sCells = ctx.param("s_cells"), phiCells = ctx.param("phi_cells");
+    const std::size_t n = std::size_t(sCells * phiCells * ctx.param("per_cell"));
+    Verdicts v;
+    for (std::size_t k = 0; k < lobeExponents().size(); ++k) {
+        const double e = lobeExponents()[k];
+        ctx.run({"lobe", arg("exponent", k), arg("n", n), arg("seed", ctx.seed())});
+        const std::vector<double>& d = ctx.values("directions", 3 * n);
+        const std::string where = "n = " + num(e) + ": ";
+        const std::string bad = describeNonFinite(d, "directions");
+        if (!bad.empty()) {
+            v.check(false, where + bad, r.details);
+            continue;
+        }
+        // s = cos^(n+1) θ is uniform on [0, 1] for the lobe (its CDF), and so is φ/2π: cells
+        // of equal probability that resolve the lobe at every n.
+        std::vector<double> observed(std::size_t(sCells * phiCells), 0.0);
+        std::size_t offLength = 0, below = 0;
+        std::vector<double> zs(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3 w = at(d, i);
+            zs[i] = w.z;
+            if (!(std::fabs(glm::length(w) - 1.0) <= 1e-9)) ++offLength;
+            if (!(w.z >= 0.0)) {
+                ++below;
+                continue;
+            }
+            const double s = std::exp((e + 1.0) * std::log(std::fmin(w.z, 1.0)));
+            double phi = std::atan2(w.y, w.x);
+            if (phi < 0.0) phi += kTwoPi;
+            const int i1 = std::min(sCells - 1, int(s * sCells)),
+                      i2 = std::min(phiCells - 1, int(phi / kTwoPi * phiCells));
+            observed[std::size_t(i2 * sCells + i1)] += 1.0;
+        }
+        v.check(offLength == 0 && below == 0,
+                where + str(offLength) + " of " + str(n) + " directions not of unit length (to " +
+                    "1e-9), " + str(below) + " below the lobe's plane (z < 0)",
+                r.details);
+        const std::vector<double> expected(observed.size(), double(n - below) / observed.size());
+        const ChiSquareResult chi = chiSquareGoodnessOfFit(observed, expected);
+        const Verdict t = judge(chi, ctx.alpha());
+        v.check(t.pass,
+                where + "chi-square of " + str(n) + " directions in " + str(sCells) + " x " +
+                    str(phiCells) + " cells of equal probability (cos^(n+1) θ by φ): " + t.text,
+                r.details);
+        if (!t.pass && r.diagnosis.empty() &&
+            looksLikeExponentN(uniformInputs(ctx.seed(), k, n), zs, e))
+            r.diagnosis = kExponentN;
+    }
+    finish(r, v, "squareToPhongLobe() has the lobe's density at every exponent",
+           "squareToPhongLobe() does not have the lobe's density");
+}
+
+void lobeJacobian(TestContext& ctx, TestResult& r) {
+    const std::size_t n = std::size_t(ctx.param("n"));
+    const double tolerance = ctx.paramNumber("tolerance");
+    const std::vector<Vec2> us = jacobianInputs(ctx.seed(), n);
+    ctx.run({"jacobian", arg("n", n), arg("seed", ctx.seed())});
+    const std::size_t ne = lobeExponents().size();
+    const std::vector<double>& pts = ctx.values("points", ne * n * 15);
+    const std::vector<double>& pdf = ctx.values("pdf", ne * n);
+    requireFinite(pts, "squareToPhongLobe directions");
+    requireFinite(pdf, "phongLobePdf values");
+    Verdicts v;
+    for (std::size_t k = 0; k < ne; ++k) {
+        const double e = lobeExponents()[k], h = kJacobianStep;
+        double worst = 0.0, low = HUGE_VAL, high = -HUGE_VAL;
+        std::string worstAt;
+        std::vector<double> zs(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            auto P = [&](int s) { return at(pts, (k * n + i) * 5 + std::size_t(s)); };
+            zs[i] = P(0).z;
+            const Vec3 du = (P(1) - P(2)) / (2.0 * h), dv = (P(3) - P(4)) / (2.0 * h);
+            const double ratio = pdf[k * n + i] * glm::length(glm::cross(du, dv));
+            low = std::min(low, ratio);
+            high = std::max(high, ratio);
+            if (!(std::fabs(ratio - 1.0) <= worst)) {
+                worst = std::fabs(ratio - 1.0);
+                worstAt = "u = (" + num(us[i].x) + ", " + num(us[i].y) + "): " + num(ratio);
+            }
+        }
+        const bool ok = worst <= tolerance;
+        v.check(ok,
+                "n = " + num(e) + ": pdf(warp(u)) |det J(u)| at " + str(n) +
+                    " u (central differences, h = " + num(h) +
+                    "): largest |value - 1| = " + num(worst) + " (needs <= " + num(tolerance) +
+                    ")" + (ok ? "" : ", at " + worstAt),
+                r.details);
+        if (ok || !r.diagnosis.empty()) continue;
+        if (std::fabs(high / low - 1.0) < 1e-4 && std::fabs(low - (e + 2.0) / (e + 1.0)) < 1e-4)
+            r.diagnosis = kPdfN2;
+        else if (looksLikeExponentN(us, zs, e))
+            r.diagnosis = kExponentN;
+    }
+    finish(r, v, "pdf(warp(u)) |det J(u)| = 1: the pdf is the warp's density",
+           "pdf(warp(u)) |det J(u)| is not 1: the warp or its pdf is wrong");
+}
+
+void lobePdf(TestContext& ctx, TestResult& r) {
+    const double tolerance = ctx.paramNumber("integral_tolerance");
+    const std::vector<ZNode> nodes = pdfNodes();
+    ctx.run({"pdf"});
+    const std::vector<double>& values = ctx.values("values", lobeExponents().size() * nodes.size());
+    requireFinite(values, "phongLobePdf values");
+    Verdicts v;
+    for (std::size_t k = 0; k < lobeExponents().size(); ++k) {
+        const double e = lobeExponents()[k];
+        double integral = 0.0, worst = 0.0, belowMax = 0.0;
+        std::string worstAt;
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            const double p = values[k * nodes.size() + i], z = nodes[i].z;
+            integral += kTwoPi * nodes[i].weight * p;
+            if (z <= 0.0) {
+                belowMax = std::max(belowMax, std::fabs(p));
+                continue;
+            }
+            const double want = (e + 1.0) * kInv2Pi * std::pow(z, e);
+            const double err = std::fabs(p - want) / std::max(want, 1e-300);
+            if (want > 1e-200 && err > worst) {
+                worst = err;
+                worstAt = "cos θ = " + num(z) + ": " + num(p) + " instead of " + num(want);
+            }
+        }
+        v.check(std::fabs(integral - 1.0) <= tolerance,
+                "n = " + num(e) + ": ∫ pdf dω = " + formatNumber(integral, 10) +
+                    " by Gauss-Legendre on pieces graded toward the axis (needs 1 within " +
+                    num(tolerance) + ")",
+                r.details);
+        v.check(worst <= 1e-9 && belowMax == 0.0,
+                "n = " + num(e) + ": largest relative error against (n+1)/(2π)·cosⁿθ " +
+                    num(worst) + (worstAt.empty() ? "" : " (at " + worstAt + ")") +
+                    "; largest |pdf| below the plane " + num(belowMax) + " (needs 0)",
+                r.details);
+        if (r.diagnosis.empty() && std::fabs(integral - (e + 2.0) / (e + 1.0)) < 1e-6 &&
+            std::fabs(integral - 1.0) > tolerance)
+            r.diagnosis = kPdfN2;
+    }
+    finish(r, v, "phongLobePdf() is the lobe's density and integrates to 1",
+           "phongLobePdf() is not the lobe's density");
+}
+
+void lobeStress(TestContext& ctx, TestResult& r) {
+    const std::vector<Vec2> us = stressInputs();
+    const std::vector<double>& es = stressExponents();
+    ctx.run({"stress"});
+    const std::vector<double>& d = ctx.values("directions", 3 * us.size() * es.size());
+    const std::vector<double>& pdf = ctx.values("pdf", us.size() * es.size());
+    Verdicts v;
+    for (std::size_t k = 0; k < es.size(); ++k) {
+        std::size_t bad = 0;
+        std::string first;
+        std::vector<double> zs;
+        for (std::size_t i = 0; i < us.size(); ++i) {
+            const Vec3 w = at(d, k * us.size() + i);
+            const double p = pdf[k * us.size() + i];
+            zs.push_back(w.z);
+            const bool ok = isFinite(w) && std::fabs(glm::length(w) - 1.0) <= 1e-9 && w.z >= 0.0 &&
+                            std::isfinite(p) && p >= 0.0;
+            if (!ok && bad++ == 0)
+                first = "u = (" + num(us[i].x) + ", " + num(us[i].y) + ") gave " + vec(w) +
+                        ", pdf " + num(p);
+        }
+        v.check(bad == 0,
+                "n = " + num(es[k]) + ": " + str(us.size() - bad) + " of " + str(us.size()) +
+                    " edge-case u give a finite unit direction with z >= 0 and a finite pdf" +
+                    (bad ? " (the first failure: " + first + ")" : ""),
+                r.details);
+        if (bad && r.diagnosis.empty())
+            for (std::size_t j = 0; j < es.size(); ++j) {
+                std::vector<double> zj;
+                for (std::size_t i = 0; i < us.size(); ++i)
+                    zj.push_back(d[3 * (j * us.size() + i) + 2]);
+                if (es[j] >= 1.0 && looksLikeExponentN(us, zj, es[j])) {
+                    r.diagnosis = kExponentN;
+                    break;
+                }
+            }
+    }
+    finish(r, v, "finite, unit length and in the lobe at every extreme",
+           "not finite or off the sphere at an extreme exponent or u");
+}
+
+void reflectTest(TestContext& ctx, TestResult& r) {
+    const std::vector<MirrorInput> in = mirrorInputs();
+    ctx.run({"reflect"});
+    const std::vector<double>& m = ctx.values("mirror", 3 * in.size());
+    std::size_t bad = 0;
+    std::string first;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        const Vec3 want = 2.0 * glm::dot(in[i].wo, in[i].n) * in[i].n - in[i].wo, got = at(m, i);
+        const bool ok =
+            isFinite(got) && glm::length(got - want) <= 1e-12 && glm::dot(got, in[i].n) >= -1e-15;
+        if (!ok && bad++ == 0)
+            first = "wo = " + vec(in[i].wo) + ", n = " + vec(in[i].n) +
+                    " (wo·n = " + num(glm::dot(in[i].wo, in[i].n)) + "): got " + vec(got) +
+                    ", expected " + vec(want);
+    }
+    Verdicts v;
+    v.check(bad == 0,
+            str(in.size() - bad) + " of " + str(in.size()) +
+                " mirror directions within 1e-12 of 2(wo·n)n − wo, on the normal's side (wo·n "
+                "from 1 down to 1e-12)" +
+                (bad ? "; the first wrong: " + first : ""),
+            r.details);
+    finish(r, v, "reflect() is the mirror direction", "reflect() is not the mirror direction");
+}
+
+void brdfTest(TestContext& ctx, TestResult& r) {
+    const std::vector<BrdfInput> in = brdfInputs();
+    ctx.run({"brdf"});
+    const std::vector<double>& f = ctx.values("values", 3 * in.size());
+    std::size_t bad = 0, belowWrong = 0, belowInputs = 0;
+    std::string first;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        const double lobe = phongLobeValue(in[i].exponent, in[i].n, in[i].wo, in[i].wi);
+        const Vec3 want = in[i].specular * lobe, got = at(f, i);
+        const double scale = std::max(maxComponent(want), 1e-300);
+        const bool below = glm::dot(in[i].wi, in[i].n) <= 0.0 || glm::dot(in[i].wo, in[i].n) <= 0.0;
+        const bool ok = isFinite(got) && maxComponent(absVec(got - want)) <= 1e-8 * scale;
+        belowInputs += below;
+        if (!ok && below) ++belowWrong;
+        if (!ok && bad++ == 0)
+            first = "n = " + num(in[i].exponent) + ", ωᵢ·n = " + num(glm::dot(in[i].wi, in[i].n)) +
+                    ", wo·n = " + num(glm::dot(in[i].wo, in[i].n)) + ": got " + vec(got) +
+                    ", expected " + vec(want);
+    }
+    Verdicts v;
+    v.check(bad == 0,
+            str(in.size() - bad) + " of " + str(in.size()) +
+                " values within a relative 1e-8 of k_s·(n+2)/(2π)·cosⁿα (n = 0 to 1e4; near the "
+                "mirror direction, anywhere above, below the surface)" +
+                (bad ? "; the first wrong: " + first : ""),
+            r.details);
+    finish(r, v, "phongBrdf() is the normalized Phong lobe", "phongBrdf() is wrong");
+    if (belowWrong > 0 && belowWrong == bad) {
+        r.diagnosis = kBelowCounted;
+        r.details.push_back("diagnosis: wrong only where ωᵢ or wo lies below the surface (" +
+                            str(belowWrong) + " of " + str(belowInputs) + " such inputs)");
+    }
+}
+
+void energyTest(TestContext& ctx, TestResult& r) {
+    const std::vector<double>& angles = energyAngles();
+    const std::vector<double>& es = energyExponents();
+    ctx.run({"energy"});
+    const std::vector<double>& albedo = ctx.values("albedo", angles.size() * es.size());
+    requireFinite(albedo, "albedo sums of phongBrdf");
+    Verdicts v;
+    double highest = 0.0;
+    for (std::size_t i = 0; i < angles.size(); ++i)
+        for (std::size_t k = 0; k < es.size(); ++k) {
+            const double a = albedo[i * es.size() + k],
+                         want = i == 0 ? 1.0 : phongAlbedo(angles[i], es[k]);
+            highest = std::max(highest, a);
+            v.check(a <= 1.0 + 1e-6 && std::fabs(a - want) <= 1e-6,
+                    "mirror direction " + num(angles[i] * 180.0 / kPi) + "° from the normal, n = " +
+                        num(es[k]) + ": ∫ f cos θᵢ dω = " + formatNumber(a, 8) + " for k_s = 1 (" +
+                        (i == 0 ? std::string("exactly 1 at normal incidence")
+                                : "exact " + formatNumber(want, 8)) +
+                        ", within 1e-6; never above 1)",
+                    r.details);
+        }
+    finish(r, v, "the BRDF reflects at most what it receives, and all of it at normal incidence",
+           "the BRDF's energy is wrong (more out than in, or the wrong albedo)");
+    if (!v.passed && highest > 1.0 + 1e-6)
+        r.details.push_back("the lobe reflects up to " + num(highest) +
+                            " times what it receives: its normalization must be (n+2)/(2π)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// The glossy estimator in the furnace
+
+struct FurnaceRun {
+    const FurnaceCase* c = nullptr;
+    Vec3 exact;
+    Summary channel[3];
+    double minimum = 0.0;
+    std::string nonFinite;
+};
+
+// L·k_s·(n+2)/(n+1)·∫ g dω over the lobe about the mirror direction: the mean of an estimator
+// that weights each lobe sample by k_s·(n+2)/(n+1)·h(cos θᵢ) (g = pdf·h).
+Vec3 lobeMean(const FurnaceCase& c, const std::function<double(double, double)>& g, bool above) {
+    const double e = c.exponent;
+    return c.radiance * c.specular * ((e + 2.0) / (e + 1.0) * lobeIntegral(c.thetaR, e, g, above));
+}
+
+Vec3 exactMean(const FurnaceCase& c) {
+    return c.radiance * c.specular * (c.thetaR == 0.0 ? 1.0 : phongAlbedo(c.thetaR, c.exponent));
+}
+
+bool fits(const FurnaceRun& run, const Vec3& predicted) {
+    for (int k = 0; k < 3; ++k) {
+        const Summary& s = run.channel[k];
+        const double tol = 6.0 * s.standardError + 1e-3 * std::fabs(predicted[k]) + 1e-300;
+        if (!(std::fabs(s.mean - predicted[k]) <= tol)) return false;
+    }
+    return true;
+}
+
+std::string diagnoseFurnace(const std::vector<FurnaceRun>& runs) {
+    for (const FurnaceRun& r : runs)
+        if (r.nonFinite.empty() && r.minimum < 0.0) return kBelowNegative;
+    struct Candidate {
+        const char* description;
+        std::function<Vec3(const FurnaceCase&)> mean;
+    };
+    const std::vector<Candidate> candidates = {
+        {kPdfN2,
+         [](const FurnaceCase& c) {
+             return exactMean(c) * ((c.exponent + 1.0) / (c.exponent + 2.0));
+         }},
+        {kExponentN,
+         [](const FurnaceCase& c) {
+             const double e = c.exponent;
+             return lobeMean(
+                 c,
+                 [e](double cosI, double cosA) {
+                     return cosI > 0.0 ? e * kInv2Pi * std::pow(cosA, e - 1.0) * cosI : 0.0;
+                 },
+                 true);
+         }},
+        {kCosForgotten,
+         [](const FurnaceCase& c) {
+             const double e = c.exponent;
+             return lobeMean(
+                 c,
+                 [e](double cosI, double cosA) {
+                     return cosI > 0.0 ? (e + 1.0) * kInv2Pi * std::pow(cosA, e) : 0.0;
+                 },
+                 true);
+         }},
+        {kBelowCounted,
+         [](const FurnaceCase& c) {
+             const double e = c.exponent;
+             return lobeMean(
+                 c,
+                 [e](double cosI, double cosA) {
+                     return (e + 1.0) * kInv2Pi * std::pow(cosA, e) * std::fabs(cosI);
+                 },
+                 false);
+         }},
+    };
+    std::vector<const FurnaceRun*> usable;
+    for (const FurnaceRun& r : runs)
+        if (r.nonFinite.empty()) usable.push_back(&r);
+    for (const Candidate& m : candidates) {
+        bool all = !usable.empty(), distinguishes = false;
+        for (const FurnaceRun* r : usable) {
+            const Vec3 predicted = m.mean(*r->c);
+            all = all && fits(*r, predicted);
+            distinguishes = distinguishes || !fits(*r, r->exact);
+        }
+        if (all && distinguishes) return m.description;
+    }
+    bool normalRight = false, obliqueWrong = false, normalWrong = false;
+    for (const FurnaceRun* r : usable) {
+        const bool ok = fits(*r, r->exact);
+        if (r->c->thetaR == 0.0) {
+            normalRight = normalRight || ok;
+            normalWrong = normalWrong || !ok;
+        } else {
+            obliqueWrong = obliqueWrong || !ok;
+        }
+    }
+    if (normalRight && !normalWrong && obliqueWrong) return kAboutNormal;
+    return "";
+}
+
+void furnaceTest(TestContext& ctx, TestResult& r) {
+    const std::vector<std::string> names =
+        ctx.spec().params.at("cases").get<std::vector<std::string>>();
+    const int samples = ctx.param("samples"), reps = ctx.param("reps");
+    Verdicts v;
+    std::vector<FurnaceRun> runs;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        std::size_t index = furnaceCases().size();
+        for (std::size_t k = 0; k < furnaceCases().size(); ++k)
+            if (furnaceCases()[k].name == names[i]) index = k;
+        if (index == furnaceCases().size())
+            throw std::invalid_argument("06_glossy/lab.json: no furnace case '" + names[i] + "'");
+        FurnaceRun run;
+        run.c = &furnaceCases()[index];
+        run.exact = exactMean(*run.c);
+        ctx.run({"furnace", arg("case", index), arg("samples", std::uint64_t(samples)),
+                 arg("reps", std::uint64_t(reps)), arg("seed", (ctx.seed() + i) % (1ULL << 62))});
+        const std::vector<double>& e = ctx.values("estimates", 3 * std::size_t(reps));
+        run.nonFinite = describeNonFinite(e, "estimates");
+        std::vector<double> channel[3];
+        for (std::size_t j = 0; j < e.size(); ++j)
+            channel[j % 3].push_back(e[j]);
+        for (int k = 0; k < 3; ++k)
+            run.channel[k] = summarize(channel[k]);
+        run.minimum = *std::min_element(e.begin(), e.end());
+        const std::string where = names[i] + " (mirror " + num(run.c->thetaR * 180.0 / kPi) +
+                                  "° from the normal, n = " + num(run.c->exponent) + ", " +
+                                  std::to_string(samples) + " samples, " + std::to_string(reps) +
+                                  " runs): ";
+        if (!run.nonFinite.empty()) {
+            v.check(false, where + run.nonFinite, r.details);
+        } else {
+            for (int k = 0; k < 3; ++k) {
+                const Verdict t = judge(tTest(run.channel[k], run.exact[k]), ctx.alpha());
+                v.check(t.pass,
+                        where + kChannel[k] + " " + describeMean(run.channel[k], run.exact[k]) +
+                            ", " + t.text,
+                        r.details);
+            }
+        }
+        runs.push_back(run);
+    }
+    finish(r, v, "glossyReflection() is unbiased: L·k_s·albedo inside a box of lights",
+           "glossyReflection() is biased inside a box of lights");
+    if (!v.passed) r.diagnosis = diagnoseFurnace(runs);
+}
+
+CheckCount perExponent(int perOne) {
+    return [perOne](const TestSpec&) { return perOne * int(lobeExponents().size()); };
+}
+
+} // namespace
+
+std::vector<TestDefinition> lab06Tests() {
+    return {
+        {"lobe_distribution", perExponent(1), lobeDistribution},
+        {"lobe_jacobian", fixedChecks(0), lobeJacobian},
+        {"lobe_pdf", fixedChecks(0), lobePdf},
+        {"lobe_stress", fixedChecks(0), lobeStress},
+        {"reflect", fixedChecks(0), reflectTest},
+        {"brdf", fixedChecks(0), brdfTest},
+        {"brdf_energy", fixedChecks(0), energyTest},
+        {"glossy_furnace", [](const TestSpec& t) { return 3 * int(t.params.at("cases").size()); },
+         furnaceTest},
+        {"images", imageChecks(), gradeImages},
+    };
+}
+
+} // namespace mc::grade

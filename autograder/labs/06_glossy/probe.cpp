@@ -1,0 +1,183 @@
+// Lab 6 probe: evaluates the student's Phong lobe, pdf, mirror direction, BRDF and glossy
+// estimator at the inputs of lobe_math.h and hands the numbers over the data channel. It judges
+// nothing; the grader does.
+//
+//   probe lobe exponent=K n=N seed=S  -> "directions": squareToPhongLobe at uniformInputs(S, K, N)
+//                                        with exponent lobeExponents()[K]
+//   probe jacobian n=N seed=S         -> "points": for each lobe exponent, the lobe at the 5
+//                                        stencil points of each jacobianInputs(S, N); "pdf": the
+//                                        pdf at each centre's image
+//   probe pdf                         -> "values": phongLobePdf at pdfNodes() for each lobe
+//                                        exponent (azimuths from a fixed sequence)
+//   probe stress                      -> "directions", "pdf": at stressInputs() × stressExponents()
+//   probe reflect                     -> "mirror": reflect() at mirrorInputs()
+//   probe brdf                        -> "values": phongBrdf (RGB) at brdfInputs()
+//   probe energy                      -> "albedo": Σ weight·phongBrdf·cos θᵢ over the lobe nodes
+//                                        (k_s = 1, n = +z) for energyAngles() × energyExponents()
+//   probe furnace case=C samples=N reps=R seed=S -> "estimates": R × RGB glossyReflection()
+//                                        inside the furnace box; replicate r uses Rng(S, r)
+//   probe render scene=NAME samples=N width=W spp=S seed=X -> the scene's image (image_test.h)
+
+#include "glossy.h"
+#include "image/probe_image.h"
+#include "integrators.h"
+#include "labs/06_glossy/lobe_math.h"
+#include "labs/probe_args.h"
+#include "mc/render.h"
+#include "mc/scene_file.h"
+
+#include <algorithm>
+#include <cctype>
+#include <vector>
+
+using namespace mc::grade;
+using namespace mc::grade::lab6;
+
+namespace {
+
+void append(std::vector<double>& out, const mc::Vec3& v) {
+    out.insert(out.end(), {v.x, v.y, v.z});
+}
+
+double exponentArg(const ProbeArgs& args) {
+    const std::uint64_t k = probeArg(args, "exponent");
+    if (k >= lobeExponents().size()) throw std::runtime_error("probe: no such exponent index");
+    return lobeExponents()[k];
+}
+
+// The furnace: six quad lights facing into a cube about the origin, overlapping at the edges.
+mc::Scene furnaceScene(const FurnaceCase& c) {
+    mc::Scene scene;
+    const double h = kFurnaceHalfSide, e = 1.02 * h;
+    for (int axis = 0; axis < 3; ++axis)
+        for (double side : {-1.0, 1.0}) {
+            mc::Vec3 centre(0.0), u(0.0), v(0.0);
+            centre[axis] = side * h;
+            u[(axis + 1) % 3] = 2.0 * e;
+            v[(axis + 2) % 3] = 2.0 * e;
+            // Front side (u × v) must face the inside, −side along the axis.
+            if (glm::dot(glm::cross(u, v), centre) > 0.0) std::swap(u, v);
+            const mc::Quad q{centre - 0.5 * (u + v), u, v};
+            scene.makeLight(scene.add(q, mc::kNone), c.radiance);
+        }
+    scene.build();
+    return scene;
+}
+
+void render(const ProbeArgs& args, ChannelWriter& out) {
+    const std::string name = probeText(args, "scene");
+    for (char ch : name)
+        if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'))
+            throw std::runtime_error("probe: bad scene name " + name);
+    mc::Scene scene = mc::loadScene(std::string(MCLAB_SUITE_ROOT) + "/scenes/" + name + ".json");
+    const mc::Camera& c = scene.camera;
+    const int width = int(probeArg(args, "width"));
+    const int height = std::max(1, int(std::lround(double(width) * c.height() / c.width())));
+    scene.camera = mc::Camera(c.eye(), c.lookAt(), c.up(), c.fovY(), width, height);
+    mc::RenderOptions options;
+    options.samplesPerPixel = int(probeArg(args, "spp"));
+    options.seed = probeArg(args, "seed");
+    options.threads = 1; // the grader's limits are per process
+    options.progress = mc::RenderOptions::Progress::Never;
+    putRenderedImage(
+        out, mc::render(scene, ::lab6::makeIntegrator(int(probeArg(args, "samples"))), options));
+}
+
+void furnace(const ProbeArgs& args, ChannelWriter& out) {
+    const std::uint64_t index = probeArg(args, "case");
+    if (index >= furnaceCases().size()) throw std::runtime_error("probe: no such furnace case");
+    const FurnaceCase& c = furnaceCases()[index];
+    const mc::Scene scene = furnaceScene(c);
+    mc::Material m;
+    m.diffuse = mc::Vec3(0.0);
+    m.specular = c.specular;
+    m.exponent = c.exponent;
+    const mc::SurfacePoint x{mc::Vec3(0.0), mc::Vec3(0.0), c.normal};
+    const mc::Vec3 wo = c.wo();
+    const int samples = int(probeArg(args, "samples"));
+    const std::uint64_t reps = probeArg(args, "reps"), seed = probeArg(args, "seed");
+    mc::Tracer tracer(scene);
+    std::vector<double> estimates;
+    estimates.reserve(3 * reps);
+    for (std::uint64_t r = 0; r < reps; ++r) {
+        mc::Rng rng(seed, r);
+        append(estimates, ::lab6::glossyReflection(x, wo, m, samples, 1, tracer, rng));
+    }
+    out.put("estimates", estimates);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    return runProbe(argc, argv, [](const ProbeArgs& args, ChannelWriter& out) {
+        const std::string& command = probeCommand(args);
+        std::vector<double> a, b;
+        if (command == "render") return render(args, out);
+        if (command == "furnace") return furnace(args, out);
+        if (command == "lobe") {
+            const double e = exponentArg(args);
+            const std::uint64_t k = probeArg(args, "exponent");
+            for (const mc::Vec2& u : uniformInputs(probeArg(args, "seed"), k, probeArg(args, "n")))
+                append(a, ::lab6::squareToPhongLobe(u, e));
+            out.put("directions", a);
+        } else if (command == "jacobian") {
+            const std::vector<mc::Vec2> us =
+                jacobianInputs(probeArg(args, "seed"), probeArg(args, "n"));
+            for (double e : lobeExponents())
+                for (const mc::Vec2& u : us) {
+                    for (const mc::Vec2& s : jacobianStencil(u))
+                        append(a, ::lab6::squareToPhongLobe(s, e));
+                    b.push_back(::lab6::phongLobePdf(::lab6::squareToPhongLobe(u, e), e));
+                }
+            out.put("points", a);
+            out.put("pdf", b);
+        } else if (command == "pdf") {
+            const std::vector<ZNode> nodes = pdfNodes();
+            for (double e : lobeExponents())
+                for (std::size_t i = 0; i < nodes.size(); ++i)
+                    a.push_back(::lab6::phongLobePdf(
+                        directionAt(nodes[i].z, 2.39996322972865332 * double(i)), e));
+            out.put("values", a);
+        } else if (command == "stress") {
+            for (double e : stressExponents())
+                for (const mc::Vec2& u : stressInputs()) {
+                    const mc::Vec3 w = ::lab6::squareToPhongLobe(u, e);
+                    append(a, w);
+                    b.push_back(::lab6::phongLobePdf(w, e));
+                }
+            out.put("directions", a);
+            out.put("pdf", b);
+        } else if (command == "reflect") {
+            for (const MirrorInput& in : mirrorInputs())
+                append(a, ::lab6::reflect(in.wo, in.n));
+            out.put("mirror", a);
+        } else if (command == "brdf") {
+            for (const BrdfInput& in : brdfInputs()) {
+                mc::Material m;
+                m.diffuse = mc::Vec3(0.0);
+                m.specular = in.specular;
+                m.exponent = in.exponent;
+                append(a, ::lab6::phongBrdf(m, in.n, in.wo, in.wi));
+            }
+            out.put("values", a);
+        } else if (command == "energy") {
+            const mc::Vec3 n(0, 0, 1);
+            for (double theta : energyAngles())
+                for (double e : energyExponents()) {
+                    mc::Material m;
+                    m.diffuse = mc::Vec3(0.0);
+                    m.specular = mc::Vec3(1.0);
+                    m.exponent = e;
+                    const mc::Vec3 wo(-std::sin(theta), 0.0, std::cos(theta));
+                    double sum = 0.0;
+                    forEachLobeNode(theta, e, [&](const mc::Vec3& wi, double weight) {
+                        if (wi.z > 0.0) sum += weight * ::lab6::phongBrdf(m, n, wo, wi).x * wi.z;
+                    });
+                    a.push_back(sum);
+                }
+            out.put("albedo", a);
+        } else {
+            throw std::runtime_error("probe: unknown command " + command);
+        }
+    });
+}

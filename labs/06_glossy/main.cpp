@@ -1,0 +1,334 @@
+// Lab 6 driver (given): renders the lecture's glossy spheres (Phong exponents 1 to 10⁴) with your
+// glossyReflection() at 1 to 256 samples, and measures, at one glossy point, how the error of
+// sampling the Phong lobe falls with time against sampling the cosine-weighted hemisphere.
+//
+//   lab06_glossy [--out DIR] [--seed S] [--quick]
+//
+// Every image uses one camera ray per pixel, through the same jittered position of the pixel in
+// every image; "n samples" is n directions of the lobe (and n light samples for the diffuse
+// part) at that one camera hit. Outputs: lab6_spheres_nNNNN.{png,pfm}, table.txt,
+// benchmark.txt, benchmark.svg (relMSE against CPU seconds, log-log) and section.json.
+
+#include "../common/driver.h"
+#include "area_light.h"
+#include "glossy.h"
+#include "integrators.h"
+#include "mc/cpu_time.h"
+#include "mc/frame.h"
+#include "mc/hemisphere.h"
+#include "mc/plot.h"
+#include "mc/scene_file.h"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* const kScene = "lab6_spheres";
+
+std::string fourDigits(int n) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%04d", n);
+    return buf;
+}
+
+std::string shortNumber(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+
+std::string samplesLabel(int n) {
+    return std::to_string(n) + (n == 1 ? " sample" : " samples");
+}
+
+void writeImage(const lab::DriverOptions& options, const mc::Image& image, const std::string& name,
+                double exposure) {
+    std::string error;
+    const std::string base = options.outDir + "/" + name;
+    if (!mc::writePng(base + ".png", image, exposure, &error) ||
+        !mc::writePfm(base + ".pfm", image, &error))
+        throw std::runtime_error(error);
+}
+
+// One render at one camera ray per pixel; an exception from the integrator (a TODO's
+// mc::NotImplemented) is rethrown here; NaN/Inf samples are reported.
+mc::RenderResult render(const mc::Scene& scene, int samples, std::uint64_t seed, double* cpu,
+                        std::uint64_t* nonFinite) {
+    mc::RenderOptions ro;
+    ro.samplesPerPixel = 1;
+    ro.seed = seed;
+    ro.progress = mc::RenderOptions::Progress::Never;
+    const double start = mc::processCpuSeconds();
+    mc::RenderResult r = mc::render(scene, lab6::makeIntegrator(samples), ro);
+    *cpu = mc::processCpuSeconds() - start;
+    if (r.nonFiniteSamples) {
+        *nonFinite += r.nonFiniteSamples;
+        std::printf("warning: %d samples: %llu NaN/Inf pixel samples, the first at pixel (%d, %d); "
+                    "counted as black\n",
+                    samples, (unsigned long long)r.nonFiniteSamples, r.firstNonFinite.x,
+                    r.firstNonFinite.y);
+    }
+    return r;
+}
+
+// relMSE as tev computes it: the mean over pixels and channels of (x − ref)² / (ref² + 0.01).
+double relMse(const mc::Image& image, const mc::Image& reference) {
+    const std::vector<float>& x = image.data();
+    const std::vector<float>& r = reference.data();
+    double sum = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        sum += mc::sqr(double(x[i]) - r[i]) / (mc::sqr(double(r[i])) + 0.01);
+    return sum / double(x.size());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Time against error at one glossy point: the floor point below the middle sphere's front,
+// looking at the light through its mirror direction, made glossy with exponent n.
+
+struct BenchPoint {
+    mc::SurfacePoint x;
+    mc::Vec3 wo;
+};
+
+BenchPoint benchPoint(const mc::Scene& scene) {
+    // The floor point whose mirror direction from the camera meets the light's centre
+    // (0, 3.4, 1.6).
+    const mc::Vec3 p(0.0, 0.0, 4.87), eye = scene.camera.eye();
+    BenchPoint b;
+    b.x = {p, mc::gamma(7) * mc::absVec(p), mc::Vec3(0, 1, 0)};
+    b.wo = glm::normalize(eye - p);
+    return b;
+}
+
+// The glossy reflection at b with `samples` directions of the cosine-weighted hemisphere: the
+// same integrand as glossyReflection(), f·Lᵢ·cos θ / (cos θ / π).
+mc::Vec3 cosineEstimate(const BenchPoint& b, const mc::Material& m, int samples, mc::Tracer& tracer,
+                        mc::Rng& rng) {
+    const mc::Scene& scene = tracer.scene();
+    const mc::Frame frame(b.x.n);
+    mc::Vec3 sum(0.0);
+    for (int i = 0; i < samples; ++i) {
+        const double u1 = rng.uniform(), u2 = rng.uniform();
+        const mc::Vec3 local = mc::squareToCosineHemisphere({u1, u2});
+        const mc::Vec3 wi = frame.toWorld(local);
+        mc::Hit hit;
+        if (!tracer.trace(mc::spawnRay(b.x.p, b.x.pError, b.x.n, wi), hit)) continue;
+        mc::Vec3 li(0.0);
+        if (scene.lightOf(hit.primitive)) li += scene.emitted(hit.primitive, hit.surface, -wi);
+        const mc::Vec3 albedo = scene.materialOf(hit.primitive).diffuse;
+        if (mc::maxComponent(albedo) > 0.0) {
+            mc::SurfacePoint y = hit.surface;
+            if (glm::dot(y.n, wi) > 0.0) y.n = -y.n;
+            li += lab4::directLight(y, albedo, 1, tracer, rng);
+        }
+        sum += lab6::phongBrdf(m, b.x.n, b.wo, wi) * li * mc::kPi;
+    }
+    return sum / double(samples);
+}
+
+struct BenchRow {
+    std::string strategy;
+    double exponent = 0.0;
+    int samples = 0;
+    double secondsPerEstimate = 0.0, relMse = 0.0;
+};
+
+std::vector<BenchRow> benchmark(const mc::Scene& scene, const lab::DriverOptions& options) {
+    const BenchPoint b = benchPoint(scene);
+    const std::vector<double> exponents = {1, 10, 100, 1000};
+    const std::vector<int> counts =
+        options.quick ? std::vector<int>{1, 4, 16} : std::vector<int>{1, 4, 16, 64, 256};
+    const int runs = options.quick ? 100 : 400;
+    const int referenceSamples = options.quick ? 20000 : 400000;
+    mc::Tracer tracer(scene);
+    std::vector<BenchRow> rows;
+    for (double n : exponents) {
+        mc::Material m;
+        m.diffuse = mc::Vec3(0.0);
+        m.specular = mc::Vec3(0.8);
+        m.exponent = n;
+        mc::Rng refRng(options.seed ^ 0x9e3779b97f4a7c15ULL, std::uint64_t(n) + 1);
+        const double ref = mc::luminance(
+            lab6::glossyReflection(b.x, b.wo, m, referenceSamples, 1, tracer, refRng));
+        for (int strategy = 0; strategy < 2; ++strategy) {
+            for (int samples : counts) {
+                double squared = 0.0;
+                const double start = mc::threadCpuSeconds();
+                for (int r = 0; r < runs; ++r) {
+                    mc::Rng rng(options.seed, std::uint64_t(r) * 7919 + std::uint64_t(samples));
+                    const mc::Vec3 e = strategy == 0 ? lab6::glossyReflection(b.x, b.wo, m, samples,
+                                                                              1, tracer, rng)
+                                                     : cosineEstimate(b, m, samples, tracer, rng);
+                    squared += mc::sqr(mc::luminance(e) - ref);
+                }
+                BenchRow row;
+                row.strategy = strategy == 0 ? "Phong lobe" : "cosine hemisphere";
+                row.exponent = n;
+                row.samples = samples;
+                row.secondsPerEstimate = (mc::threadCpuSeconds() - start) / runs;
+                row.relMse = squared / runs / mc::sqr(ref);
+                rows.push_back(row);
+            }
+        }
+        std::printf("  benchmark n = %g: reference %.5g (%d lobe samples)\n", n, ref,
+                    referenceSamples);
+    }
+    return rows;
+}
+
+std::string benchmarkTable(const std::vector<BenchRow>& rows) {
+    std::string text;
+    char line[200];
+    std::snprintf(line, sizeof line, "%-18s  %8s  %7s  %12s  %10s\n", "strategy", "exponent",
+                  "samples", "s/estimate", "relMSE");
+    text += line;
+    for (const BenchRow& r : rows) {
+        std::snprintf(line, sizeof line, "%-18s  %8g  %7d  %12.3e  %10.3e\n", r.strategy.c_str(),
+                      r.exponent, r.samples, r.secondsPerEstimate, r.relMse);
+        text += line;
+    }
+    return text;
+}
+
+mc::LogLogPlot benchmarkPlot(const std::vector<BenchRow>& rows) {
+    mc::LogLogPlot plot;
+    plot.title = "Glossy reflection at one point: relMSE against CPU time";
+    plot.xLabel = "CPU seconds per estimate";
+    plot.yLabel = "relMSE";
+    const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728"};
+    int k = -1;
+    double last = -1.0;
+    for (const BenchRow& r : rows) {
+        if (r.exponent != last) {
+            last = r.exponent;
+            ++k;
+        }
+        const bool lobe = r.strategy == "Phong lobe";
+        const std::string label = r.strategy + ", n = " + shortNumber(r.exponent);
+        if (plot.series.empty() || plot.series.back().label != label) {
+            mc::PlotSeries s;
+            s.label = label;
+            s.color = colours[k % 4];
+            s.dashed = !lobe;
+            plot.series.push_back(s);
+        }
+        plot.series.back().x.push_back(r.secondsPerEstimate);
+        plot.series.back().y.push_back(r.relMse);
+    }
+    return plot;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+void run(const lab::DriverOptions& options) {
+    mc::Scene scene = mc::loadScene(std::string(MCLAB_SOURCE_DIR) + "/scenes/" + kScene + ".json");
+    if (options.quick) {
+        const mc::Camera& c = scene.camera;
+        scene.camera =
+            mc::Camera(c.eye(), c.lookAt(), c.up(), c.fovY(), c.width() / 2, c.height() / 2);
+    }
+    const std::vector<int> counts =
+        options.quick ? std::vector<int>{1, 16} : std::vector<int>{1, 4, 16, 64, 256};
+    std::uint64_t nonFinite = 0;
+    std::vector<mc::RenderResult> results;
+    std::vector<double> seconds;
+    mc::DemoFigure series{"",
+                          "The glossy spheres, 1 to " + std::to_string(counts.back()) + " samples",
+                          "lab6_spheres.json: Phong exponents 1, 10, 100, 1000 and 10000 from "
+                          "left to right, one camera ray per pixel, n directions of the lobe "
+                          "and n light samples at its hit. Step through n: the lecture's 1 "
+                          "sample is noisy, its 256 samples clean."};
+    for (int n : counts) {
+        double cpu = 0.0;
+        results.push_back(render(scene, n, options.seed, &cpu, &nonFinite));
+        seconds.push_back(cpu);
+        const std::string name = std::string(kScene) + "_n" + fourDigits(n);
+        writeImage(options, results.back().mean, name, scene.render.exposure);
+        series.series.push_back({name + ".png", samplesLabel(n)});
+        std::printf("  %s: %d samples, %.2f cpu s\n", kScene, n, cpu);
+        std::fflush(stdout);
+    }
+    series.file = series.series.front().file;
+
+    // The renders' error against the last (most samples), whose own error is small beside theirs.
+    std::string table;
+    char line[160];
+    std::snprintf(line, sizeof line, "%-14s  %7s  %8s  %10s\n", "scene", "samples", "cpu s",
+                  "relMSE");
+    table += line;
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+        const bool last = i + 1 == counts.size();
+        std::snprintf(line, sizeof line, "%-14s  %7d  %8.2f  %10s\n", kScene, counts[i], seconds[i],
+                      last ? "(reference)"
+                           : shortNumber(relMse(results[i].mean, results.back().mean)).c_str());
+        table += line;
+    }
+    std::printf("\n%s", table.c_str());
+    lab::writeOutputFile(options.outDir, "table.txt", table);
+
+    std::printf("benchmark: one glossy floor point, Phong lobe against cosine hemisphere\n");
+    const std::vector<BenchRow> rows = benchmark(scene, options);
+    const std::string bench = benchmarkTable(rows);
+    std::printf("\n%s", bench.c_str());
+    lab::writeOutputFile(options.outDir, "benchmark.txt", bench);
+    std::string error;
+    if (!mc::writeSvg(options.outDir + "/benchmark.svg", benchmarkPlot(rows), &error))
+        throw std::runtime_error(error);
+
+    mc::DemoSection section{
+        "Lab 6: glossy reflection with the normalized Phong lobe",
+        "Glossy spheres with the normalized Phong BRDF f = k_s (n+2)/(2 pi) cos^n(alpha), lit by "
+        "a quad light: the diffuse part by lab 4's light-area sampling, the glossy part by "
+        "sampling directions of the Phong lobe (density (n+1)/(2 pi) cos^n) about the mirror "
+        "direction and tracing each to the light or the diffuse surface it meets. The relMSE "
+        "column is against the " +
+            samplesLabel(counts.back()) +
+            " render (mean (x - ref)^2 / (ref^2 + 0.01)); cpu s is CPU time summed over threads.",
+        {{"Samples, time and relMSE", table},
+         {"Phong lobe against cosine-hemisphere sampling, one glossy point", bench}},
+        {series,
+         {"benchmark.svg", "Time against error: Phong lobe against cosine hemisphere",
+          "The glossy reflection at one floor point made glossy (k_s = 0.8), seen from the "
+          "camera, whose mirror direction meets the light; relMSE of the luminance over many "
+          "runs against CPU seconds per estimate, for exponents 1 to 1000. Solid: lobe "
+          "sampling; dashed: cosine-weighted hemisphere sampling. The higher the exponent, the "
+          "more the lobe's samples win."}}};
+    lab::writeSection(options.outDir, section);
+    if (nonFinite)
+        std::printf("warning: %llu NaN/Inf samples in all; a correct glossyReflection() has "
+                    "none\n",
+                    (unsigned long long)nonFinite);
+}
+
+// Lab 6 calls lab 2's, 3's and 4's functions: name the right file when one is missing.
+void runChecked(const lab::DriverOptions& options) {
+    try {
+        run(options);
+    } catch (const mc::NotImplemented& e) {
+        const std::string& f = e.function();
+        if (f.rfind("lab2::", 0) == 0 || f.rfind("lab3::", 0) == 0 || f.rfind("lab4::", 0) == 0) {
+            const char* file = f[3] == '2'   ? "labs/02_stratify/stratify.cpp"
+                               : f[3] == '3' ? "labs/03_sampling/sampling.cpp"
+                                             : "labs/04_area_light/area_light.cpp";
+            std::fprintf(stderr, "%s: lab 6 uses it; write it in %s first.\n", e.what(), file);
+            std::exit(1);
+        }
+        throw;
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    lab::DriverOptions options =
+        lab::parseDriverOptions(argc, argv, "lab06_glossy", "out/06_glossy");
+    return lab::runDriver(options, "labs/06_glossy/glossy.cpp", runChecked);
+}
