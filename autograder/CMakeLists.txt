@@ -22,7 +22,9 @@ add_library(mcgrade_core STATIC
   labs/01_integrate/judge.cpp labs/02_stratify/judge.cpp
   labs/03_sampling/judge.cpp labs/03_sampling/catalogue.cpp
   labs/04_area_light/judge.cpp labs/04_area_light/cases.cpp labs/04_area_light/irradiance.cpp
-  labs/04_area_light/mistakes.cpp)
+  labs/04_area_light/mistakes.cpp
+  labs/05_sphere_light/judge.cpp labs/05_sphere_light/cases.cpp labs/05_sphere_light/exact.cpp
+  labs/06_glossy/judge.cpp)
 target_include_directories(mcgrade_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(mcgrade_core PUBLIC mcgrade_stats mcgrade_runner mc nlohmann_json::nlohmann_json
@@ -44,10 +46,14 @@ endif()
 
 if(MCLAB_BUILD_TESTS)
   # The judges' own exact answers, checked against independent computations.
-  add_executable(mcgrade_judge_tests report/catch_main.cpp labs/04_area_light/test_irradiance.cpp)
+  add_executable(mcgrade_judge_tests report/catch_main.cpp labs/04_area_light/test_irradiance.cpp
+               labs/05_sphere_light/test_exact.cpp
+               labs/06_glossy/test_lobe_math.cpp)
   target_link_libraries(mcgrade_judge_tests PRIVATE mcgrade_core Catch2::Catch2 mclab_warnings)
   catch_discover_tests(mcgrade_judge_tests)
-  add_subdirectory(mistakes)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mistakes/CMakeLists.txt) # not in a student release
+    add_subdirectory(mistakes)
+  endif()
   # The reference solutions get full marks with a few random seeds (each run fails a correct
   # solution with probability at most 1e-4; a failure prints its seed to reproduce it).
   if(EXISTS ${PROJECT_SOURCE_DIR}/solutions AND TARGET mclab-grade)

@@ -117,3 +117,39 @@ if(MCLAB_BUILD_TESTS)
                        PASS_REGULAR_EXPRESSION
                        "lab4::directLight is not implemented yet: write it in labs/04_area_light/")
 endif()
+
+mclab_lab_using(05 sphere_light sphere_light.cpp GIVEN integrators.cpp)
+
+if(MCLAB_BUILD_TESTS)
+  if(TARGET lab05_sphere_light_solution)
+    add_test(NAME lab05_sphere_light/driver_writes_outputs
+             COMMAND sh -c "rm -rf out_05_sphere_light && $<TARGET_FILE:lab05_sphere_light_solution> --quick --out out_05_sphere_light && test -s out_05_sphere_light/table.txt && test -s out_05_sphere_light/section.json && test -s out_05_sphere_light/lab5_small_time_error.svg && test -s out_05_sphere_light/lab5_small_cone_n0016.png && test -s out_05_sphere_light/lab5_small_cone_n0016.pfm"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(lab05_sphere_light/driver_writes_outputs PROPERTIES
+                         FAIL_REGULAR_EXPRESSION "NaN/Inf")
+  endif()
+  add_test(NAME lab05_sphere_light/skeleton_says_not_implemented
+           COMMAND $<TARGET_FILE:lab05_sphere_light> --quick
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/skeleton_05_sphere_light)
+  set_tests_properties(lab05_sphere_light/skeleton_says_not_implemented PROPERTIES
+                       PASS_REGULAR_EXPRESSION
+                       "lab5::[A-Za-z]+ is not implemented yet: write it in labs/05_sphere_light/")
+endif()
+
+mclab_lab_using(06 glossy glossy.cpp GIVEN integrators.cpp
+                USES 02_stratify/stratify.cpp 03_sampling/sampling.cpp 04_area_light/area_light.cpp)
+
+if(MCLAB_BUILD_TESTS)
+  if(TARGET lab06_glossy_solution)
+    add_test(NAME lab06_glossy/driver_writes_outputs
+             COMMAND sh -c "rm -rf out_06_glossy && $<TARGET_FILE:lab06_glossy_solution> --quick --out out_06_glossy && test -s out_06_glossy/table.txt && test -s out_06_glossy/benchmark.svg && test -s out_06_glossy/section.json && test -s out_06_glossy/lab6_spheres_n0001.png && test -s out_06_glossy/lab6_spheres_n0016.pfm"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(lab06_glossy/driver_writes_outputs PROPERTIES
+                         FAIL_REGULAR_EXPRESSION "NaN/Inf")
+  endif()
+  add_test(NAME lab06_glossy/skeleton_says_not_implemented
+           COMMAND $<TARGET_FILE:lab06_glossy> --quick
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/skeleton_06_glossy)
+  set_tests_properties(lab06_glossy/skeleton_says_not_implemented PROPERTIES
+                       PASS_REGULAR_EXPRESSION "lab[46]::[A-Za-z]+ is not implemented yet")
+endif()

@@ -13,6 +13,10 @@ const std::vector<TestDefinition>& labTests(const std::string& lab) {
     if (lab == "03_sampling") return lab03;
     static const std::vector<TestDefinition> lab04 = lab04Tests();
     if (lab == "04_area_light") return lab04;
+    static const std::vector<TestDefinition> lab05 = lab05Tests();
+    if (lab == "05_sphere_light") return lab05;
+    static const std::vector<TestDefinition> lab06 = lab06Tests();
+    if (lab == "06_glossy") return lab06;
     return none;
 }
 

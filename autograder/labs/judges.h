@@ -11,5 +11,7 @@ std::vector<TestDefinition> lab01Tests();
 std::vector<TestDefinition> lab02Tests();
 std::vector<TestDefinition> lab03Tests();
 std::vector<TestDefinition> lab04Tests();
+std::vector<TestDefinition> lab05Tests();
+std::vector<TestDefinition> lab06Tests();
 
 } // namespace mc::grade

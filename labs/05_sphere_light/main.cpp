@@ -1,0 +1,299 @@
+// Lab 5 driver (given): renders the three lab 5 scenes (one sphere light of radius 0.05, 0.3
+// and 1) with each of your three estimators, at equal sample counts and at equal time, and
+// measures each image's error against a high-sample render of the explicit (cone) estimator.
+//
+//   lab05_sphere_light [--out DIR] [--seed S] [--quick]
+//
+// Every image uses one camera ray per pixel, through the same jittered position of the pixel in
+// every image (the same seed), so images differ only in how the direct light was estimated.
+// "n samples" is n directions (naive, cone) or points (area) per light at that one camera hit.
+// Writes NAME.png and NAME.pfm per image, table.txt (strategy, samples, seconds, relMSE),
+// SCENE_time_error.svg (relMSE against CPU seconds, log-log) and section.json.
+
+#include "../common/driver.h"
+#include "integrators.h"
+#include "mc/cpu_time.h"
+#include "mc/plot.h"
+#include "mc/render.h"
+#include "mc/scene_file.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+using lab5::Strategy;
+
+const char* const kScenes[] = {"lab5_small", "lab5_medium", "lab5_large"};
+const Strategy kStrategies[] = {Strategy::Cone, Strategy::Area, Strategy::Naive};
+const char* const kColours[] = {"#2ca02c", "#1f77b4", "#d62728"};
+// The sample counts of each strategy's series (--quick stops at 16).
+const std::vector<int> kCounts = {1, 4, 16, 64, 256};
+// The equal-count comparison, and the cone render whose CPU time is the equal-time budget.
+const int kBudgetSamples = 16;
+
+struct Run {
+    std::string scene, strategy;
+    int samples = 0;
+    double cpuSeconds = 0.0, wallSeconds = 0.0, relMse = 0.0;
+    std::string png;
+};
+
+class Lab5Driver {
+public:
+    explicit Lab5Driver(const lab::DriverOptions& options) : options_(options) {}
+
+    mc::Scene load(const std::string& stem) const {
+        mc::Scene scene =
+            mc::loadScene(std::string(MCLAB_SOURCE_DIR) + "/scenes/" + stem + ".json");
+        if (options_.quick) { // a quarter of the pixels
+            const mc::Camera& c = scene.camera;
+            scene.camera = mc::Camera(c.eye(), c.lookAt(), c.up(), c.fovY(),
+                                      std::max(1, c.width() / 2), std::max(1, c.height() / 2));
+        }
+        return scene;
+    }
+
+    // Render with one camera ray per pixel; warn about any NaN/Inf sample. CPU seconds of the
+    // whole process (all render threads): unlike wall time, it does not grow when other
+    // programs share the cores, so the equal-time comparison survives a busy machine.
+    mc::RenderResult render(const mc::Scene& scene, const mc::Integrator& integrator,
+                            const std::string& what, double* cpuSeconds) {
+        mc::RenderOptions ro;
+        ro.samplesPerPixel = 1;
+        ro.seed = options_.seed;
+        ro.progress = mc::RenderOptions::Progress::Never;
+        // Keep the first exception (a TODO's mc::NotImplemented), finish with black, rethrow.
+        std::mutex mutex;
+        std::exception_ptr first;
+        std::atomic<bool> failed{false};
+        mc::Integrator guarded = [&](const mc::Ray& ray, mc::Tracer& tracer, mc::Rng& rng) {
+            if (failed.load(std::memory_order_relaxed)) return mc::Vec3(0.0);
+            try {
+                return integrator(ray, tracer, rng);
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(mutex);
+                if (!first) first = std::current_exception();
+                failed = true;
+                return mc::Vec3(0.0);
+            }
+        };
+        const double start = mc::processCpuSeconds();
+        mc::RenderResult r = mc::render(scene, guarded, ro);
+        *cpuSeconds = mc::processCpuSeconds() - start;
+        if (first) std::rethrow_exception(first);
+        if (r.nonFiniteSamples) {
+            nonFinite_ += r.nonFiniteSamples;
+            std::printf("warning: %s: %llu NaN/Inf samples, the first at pixel (%d, %d); counted "
+                        "as black\n",
+                        what.c_str(), (unsigned long long)r.nonFiniteSamples, r.firstNonFinite.x,
+                        r.firstNonFinite.y);
+        }
+        return r;
+    }
+
+    // Render, write name.png and name.pfm, and measure the error against `reference`.
+    Run renderRun(const mc::Scene& scene, const std::string& stem, Strategy strategy, int samples,
+                  const mc::Image& reference) {
+        Run run;
+        run.scene = stem;
+        run.strategy = lab5::strategyName(strategy);
+        run.samples = samples;
+        const std::string name =
+            stem + "_" + lab5::strategyTag(strategy) + "_n" + fourDigits(samples);
+        mc::RenderResult r =
+            render(scene, lab5::makeIntegrator(strategy, samples), name, &run.cpuSeconds);
+        run.wallSeconds = r.stats.seconds;
+        run.relMse = mc::relativeMse(r.mean, reference);
+        run.png = name + ".png";
+        write(r.mean, name, scene.render.exposure);
+        runs_.push_back(run);
+        std::printf("  %-12s %-17s %5d samples  %7.3f cpu s  relMSE %.3e\n", stem.c_str(),
+                    run.strategy.c_str(), samples, run.cpuSeconds, run.relMse);
+        std::fflush(stdout);
+        return run;
+    }
+
+    // The reference: many cone samples, independent of the images' samples.
+    mc::Image reference(const mc::Scene& scene, const std::string& stem, int samples) {
+        mc::Integrator cone = lab5::makeIntegrator(Strategy::Cone, samples);
+        mc::Integrator independent = [cone](const mc::Ray& ray, mc::Tracer& tracer, mc::Rng& rng) {
+            // The same camera ray as the images (drawn before this call), other light samples.
+            std::uint64_t seed = (std::uint64_t(rng.nextUInt32()) << 32) | rng.nextUInt32();
+            mc::Rng own(seed, 0x2545f4914f6cdd1dULL);
+            return cone(ray, tracer, own);
+        };
+        double cpu = 0.0;
+        mc::RenderResult r = render(scene, independent, stem + " reference", &cpu);
+        std::printf("  %-12s reference, %d cone samples: %.2f cpu s\n", stem.c_str(), samples, cpu);
+        write(r.mean, stem + "_reference", scene.render.exposure);
+        return r.mean;
+    }
+
+    void write(const mc::Image& image, const std::string& name, double exposure) {
+        std::string error;
+        const std::string base = options_.outDir + "/" + name;
+        if (!mc::writePng(base + ".png", image, exposure, &error) ||
+            !mc::writePfm(base + ".pfm", image, &error))
+            throw std::runtime_error(error);
+    }
+
+    static std::string fourDigits(int n) {
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "%04d", n);
+        return buf;
+    }
+
+    const std::vector<Run>& runs() const { return runs_; }
+    std::uint64_t nonFinite() const { return nonFinite_; }
+
+private:
+    lab::DriverOptions options_;
+    std::vector<Run> runs_;
+    std::uint64_t nonFinite_ = 0;
+};
+
+std::string samplesLabel(int n) {
+    return std::to_string(n) + (n == 1 ? " sample" : " samples");
+}
+
+// The sample count whose render takes `budget` CPU seconds, from two timed renders of the same
+// strategy: cost ≈ a + b·n. At least 1.
+int equalTimeSamples(const Run& one, const Run& many, double budget) {
+    const double perSample =
+        (many.cpuSeconds - one.cpuSeconds) / double(many.samples - one.samples);
+    if (!(perSample > 0.0)) return many.samples; // too fast to time: keep the count
+    const double fixed = one.cpuSeconds - perSample * one.samples;
+    return std::max(1, int(std::lround((budget - fixed) / perSample)));
+}
+
+std::string tableText(const std::vector<Run>& runs) {
+    std::string text;
+    char line[200];
+    std::snprintf(line, sizeof line, "%-12s  %-17s  %7s  %8s  %8s  %10s\n", "scene", "strategy",
+                  "samples", "cpu s", "wall s", "relMSE");
+    text += line;
+    for (const Run& r : runs) {
+        std::snprintf(line, sizeof line, "%-12s  %-17s  %7d  %8.3f  %8.3f  %10.3e\n",
+                      r.scene.c_str(), r.strategy.c_str(), r.samples, r.cpuSeconds, r.wallSeconds,
+                      r.relMse);
+        text += line;
+    }
+    return text;
+}
+
+// relMSE against CPU seconds, one line per strategy, for the scene's series.
+void writeTimeErrorPlot(const std::string& dir, const std::string& stem,
+                        const std::vector<Run>& runs, const std::vector<int>& counts) {
+    mc::LogLogPlot plot{
+        stem + ": relMSE against CPU time", "CPU seconds", "relMSE (tev's convention)", {}};
+    for (int s = 0; s < 3; ++s) {
+        mc::PlotSeries series{lab5::strategyName(kStrategies[s]), {}, {}, kColours[s]};
+        for (const Run& r : runs)
+            if (r.scene == stem && r.strategy == series.label &&
+                std::find(counts.begin(), counts.end(), r.samples) != counts.end()) {
+                series.x.push_back(r.cpuSeconds);
+                series.y.push_back(r.relMse);
+            }
+        plot.series.push_back(series);
+    }
+    std::string error;
+    if (!mc::writeSvg(dir + "/" + stem + "_time_error.svg", plot, &error))
+        throw std::runtime_error(error);
+}
+
+void run(const lab::DriverOptions& options) {
+    Lab5Driver driver(options);
+    // The reference's own relMSE adds to each image's: at 2048 samples it is 1/8 of the
+    // 256-sample cone image's (independent samples: relMSE falls as 1/n).
+    const int referenceSamples = options.quick ? 256 : 2048;
+    std::vector<int> counts = kCounts;
+    if (options.quick) counts.resize(3);
+    mc::DemoSection section{
+        "Lab 5: direct light from a sphere light, three ways",
+        "Direct light from one sphere light on diffuse spheres and a floor, at three light "
+        "sizes with the same power, estimated three ways: naive (directions uniform on the "
+        "hemisphere; only those that hit the light count), area (points uniform on the "
+        "sphere's surface, converted to solid angle, one shadow ray each) and explicit "
+        "(directions uniform in the cone the sphere subtends). Every image has one camera ray "
+        "per pixel, through the same position in the pixel in every image. relMSE = mean (x - "
+        "ref)^2 / (ref^2 + 0.01) (tev's convention) against a " +
+            std::to_string(referenceSamples) +
+            "-sample cone render with independent samples; cpu s is CPU time summed over the "
+            "render threads. The equal-time images give the naive and area strategies the "
+            "sample count that a timed run says fits in the CPU time of the " +
+            std::to_string(kBudgetSamples) + "-sample cone render.",
+        {},
+        {}};
+
+    for (const char* stem : kScenes) {
+        std::printf("%s\n", stem);
+        const mc::Scene scene = driver.load(stem);
+        const mc::Image ref = driver.reference(scene, stem, referenceSamples);
+        Run atBudget[3], atOne[3];
+        for (int s = 0; s < 3; ++s)
+            for (int n : counts) {
+                Run r = driver.renderRun(scene, stem, kStrategies[s], n, ref);
+                if (n == 1) atOne[s] = r;
+                if (n == kBudgetSamples) atBudget[s] = r;
+            }
+        const double budget = atBudget[0].cpuSeconds;
+        mc::DemoFigure equalCount{"", std::string(stem) + ": equal sample count",
+                                  scene.name + ".json, " + samplesLabel(kBudgetSamples) +
+                                      " per camera hit with each strategy, and the reference."};
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.2f", budget);
+        mc::DemoFigure equalTime{"", std::string(stem) + ": equal time, " + seconds + " cpu s",
+                                 scene.name + ".json in the CPU time of the " +
+                                     samplesLabel(kBudgetSamples) +
+                                     " cone render; the table gives each render's measured time."};
+        for (int s = 0; s < 3; ++s) {
+            const std::string name = lab5::strategyName(kStrategies[s]);
+            equalCount.series.push_back(
+                {atBudget[s].png, name + ", " + samplesLabel(atBudget[s].samples)});
+            Run timed = atBudget[s];
+            if (s > 0) {
+                const int n = equalTimeSamples(atOne[s], atBudget[s], budget);
+                if (n != atBudget[s].samples)
+                    timed = driver.renderRun(scene, stem, kStrategies[s], n, ref);
+            }
+            equalTime.series.push_back({timed.png, name + ", " + samplesLabel(timed.samples)});
+        }
+        equalCount.series.push_back({std::string(stem) + "_reference.png",
+                                     "reference (" + std::to_string(referenceSamples) + ")"});
+        equalCount.file = equalCount.series.front().file;
+        equalTime.file = equalTime.series.front().file;
+        section.figures.push_back(equalCount);
+        section.figures.push_back(equalTime);
+        writeTimeErrorPlot(options.outDir, stem, driver.runs(), counts);
+        section.figures.push_back(
+            {std::string(stem) + "_time_error.svg", std::string(stem) + ": error against time",
+             "relMSE against CPU seconds for 1 to " + std::to_string(counts.back()) +
+                 " samples per camera hit, log-log: a lower line is a better strategy at "
+                 "every budget."});
+    }
+
+    const std::string table = tableText(driver.runs());
+    std::printf("\n%s", table.c_str());
+    lab::writeOutputFile(options.outDir, "table.txt", table);
+    section.tables.push_back({"Strategy, samples, time and relMSE", table});
+    lab::writeSection(options.outDir, section);
+    if (driver.nonFinite())
+        std::printf("warning: %llu NaN/Inf samples in all; correct estimators have none\n",
+                    (unsigned long long)driver.nonFinite());
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    lab::DriverOptions options =
+        lab::parseDriverOptions(argc, argv, "lab05_sphere_light", "out/05_sphere_light");
+    return lab::runDriver(options, "labs/05_sphere_light/sphere_light.cpp", run);
+}
