@@ -17,6 +17,20 @@ function(mclab_lab number name studentFile)
   endif()
 endfunction()
 
+# The student's own program (built from labs/): it either runs to the end and writes its demo
+# section (the lab is done), or stops with the message naming the function still to write (the
+# skeleton). A crash, or a failure with any other message, fails. So the test passes on the
+# skeleton as handed out and on a finished lab alike.
+function(mclab_student_program_test lab)
+  if(NOT MCLAB_BUILD_TESTS)
+    return()
+  endif()
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/student_${lab})
+  add_test(NAME lab${lab}/student_program_runs
+           COMMAND sh -c "rm -rf '${out}'; log=$($<TARGET_FILE:lab${lab}> --quick --out '${out}' 2>&1); rc=$?; printf '%s\\n' \"$log\"; if [ $rc -eq 0 ]; then test -s '${out}/section.json'; else printf '%s' \"$log\" | grep -q 'is not implemented yet'; fi")
+endfunction()
+
+
 mclab_lab(01 integrate integrate.cpp)
 mclab_lab(02 stratify stratify.cpp)
 mclab_lab(03 sampling sampling.cpp)
@@ -31,10 +45,7 @@ if(MCLAB_BUILD_TESTS)
                        sh -c "rm -rf out_${lab} && $<TARGET_FILE:lab${lab}_solution> --quick --out out_${lab} && test -s out_${lab}/table.txt && test -s out_${lab}/convergence.svg && test -s out_${lab}/section.json"
                WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     endif()
-    add_test(NAME lab${lab}/skeleton_says_not_implemented
-             COMMAND $<TARGET_FILE:lab${lab}> --quick --out ${CMAKE_CURRENT_BINARY_DIR}/skeleton_${lab})
-    set_tests_properties(lab${lab}/skeleton_says_not_implemented PROPERTIES
-                         PASS_REGULAR_EXPRESSION "is not implemented yet: write it in labs/${lab}/")
+    mclab_student_program_test(${lab})
   endforeach()
 endif()
 
@@ -52,11 +63,7 @@ if(MCLAB_BUILD_TESTS)
     set_tests_properties(lab03_sampling/driver_writes_outputs PROPERTIES
                          FAIL_REGULAR_EXPRESSION "could not count")
   endif()
-  add_test(NAME lab03_sampling/skeleton_says_not_implemented
-           COMMAND $<TARGET_FILE:lab03_sampling> --quick
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/skeleton_03_sampling)
-  set_tests_properties(lab03_sampling/skeleton_says_not_implemented PROPERTIES
-                       PASS_REGULAR_EXPRESSION "is not implemented yet: write it in labs/03_sampling/")
+  mclab_student_program_test(03_sampling)
 endif()
 
 # A lab that builds on earlier labs' functions. USES lists those labs' files (NN_name/file.cpp):
@@ -110,12 +117,7 @@ if(MCLAB_BUILD_TESTS)
     set_tests_properties(lab04_area_light/driver_writes_outputs PROPERTIES
                          FAIL_REGULAR_EXPRESSION "NaN/Inf")
   endif()
-  add_test(NAME lab04_area_light/skeleton_says_not_implemented
-           COMMAND $<TARGET_FILE:lab04_area_light> --quick
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/skeleton_04_area_light)
-  set_tests_properties(lab04_area_light/skeleton_says_not_implemented PROPERTIES
-                       PASS_REGULAR_EXPRESSION
-                       "lab4::directLight is not implemented yet: write it in labs/04_area_light/")
+  mclab_student_program_test(04_area_light)
 endif()
 
 mclab_lab_using(05 sphere_light sphere_light.cpp GIVEN integrators.cpp)
@@ -128,12 +130,7 @@ if(MCLAB_BUILD_TESTS)
     set_tests_properties(lab05_sphere_light/driver_writes_outputs PROPERTIES
                          FAIL_REGULAR_EXPRESSION "NaN/Inf")
   endif()
-  add_test(NAME lab05_sphere_light/skeleton_says_not_implemented
-           COMMAND $<TARGET_FILE:lab05_sphere_light> --quick
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/skeleton_05_sphere_light)
-  set_tests_properties(lab05_sphere_light/skeleton_says_not_implemented PROPERTIES
-                       PASS_REGULAR_EXPRESSION
-                       "lab5::[A-Za-z]+ is not implemented yet: write it in labs/05_sphere_light/")
+  mclab_student_program_test(05_sphere_light)
 endif()
 
 mclab_lab_using(06 glossy glossy.cpp GIVEN integrators.cpp
@@ -147,9 +144,5 @@ if(MCLAB_BUILD_TESTS)
     set_tests_properties(lab06_glossy/driver_writes_outputs PROPERTIES
                          FAIL_REGULAR_EXPRESSION "NaN/Inf")
   endif()
-  add_test(NAME lab06_glossy/skeleton_says_not_implemented
-           COMMAND $<TARGET_FILE:lab06_glossy> --quick
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/skeleton_06_glossy)
-  set_tests_properties(lab06_glossy/skeleton_says_not_implemented PROPERTIES
-                       PASS_REGULAR_EXPRESSION "lab[46]::[A-Za-z]+ is not implemented yet")
+  mclab_student_program_test(06_glossy)
 endif()

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# gradescope_test.sh SRC BUILD WORK: build the Gradescope zip of SRC, unpack it into a simulated
+# /autograder (WORK/<case>/autograder/{source,submission,results}) and run its run_autograder on:
+#   full      the solutions of labs 1-2, flat as Gradescope uploads them: full marks for those
+#             labs, every test of every lab listed once with lab.json's visibility, hidden ones
+#             hidden
+#   broken    an integrate.cpp that does not compile, and stratify.cpp in a subfolder: lab 1
+#             scores 0 with the compiler's message, lab 2 full marks, still a whole results.json
+#   nograder  no grader built: a valid results.json with score 0 and the reason
+# BUILD's mclab-grade and tools stand in for the build setup.sh makes (the same CMake build).
+# Runs without root; as root it still switches to no user, as the zip names a user that does not
+# exist here.
+set -euo pipefail
+SRC=$1 BUILD=$2 WORK=$3
+TOOL=$BUILD/tools/mclab-gradescope-results
+fail() {
+  printf 'FAIL: %s\n' "$*" >&2
+  exit 1
+}
+step() { printf '\n== %s (%s s)\n' "$*" "$SECONDS"; }
+
+rm -rf "$WORK"
+mkdir -p "$WORK"
+WORK=$(cd "$WORK" && pwd -P)
+
+step "building the zip"
+bash "$SRC/tools/make-gradescope.sh" --user mclab-test-no-such-user "$WORK/autograder.zip"
+
+# A fresh /autograder for case $1, the zip unpacked into its source/ with CMake (no unzip).
+layout() {
+  local root=$WORK/$1/autograder
+  mkdir -p "$root/source" "$root/submission" "$root/results"
+  (cd "$root/source" && cmake -E tar xf "$WORK/autograder.zip")
+  printf '%s\n' "$root"
+}
+run() {
+  local root=$1 build=$2
+  MCLAB_GS_ROOT=$root MCLAB_GS_BUILD=$build bash "$root/source/run_autograder" >"$root/../run.log" 2>&1 ||
+    { cat "$root/../run.log"; fail "run_autograder exited non-zero"; }
+  [ -f "$root/results/results.json" ] || { cat "$root/../run.log"; fail "no results.json"; }
+}
+
+step "the zip's layout"
+ROOT=$(layout full)
+S=$ROOT/source
+for f in setup.sh run_autograder; do
+  [ -x "$S/$f" ] || fail "$f is not an executable at the zip's root"
+  bash -n "$S/$f" || fail "$f is not valid bash"
+done
+[ -f "$S/solutions/01_integrate/integrate.cpp" ] || fail "the zip has no solutions"
+[ ! -e "$S/autograder/mistakes" ] || fail "the zip has the mistakes catalogue"
+cmp -s "$S/autograder/labs/01_integrate/lab.json" "$SRC/autograder/labs/01_integrate/lab.json" ||
+  fail "the zip's lab.json is not the instructor's (hidden tests must be in it)"
+expected=$(bash -c '. "$1" && printf "%s\n" "$DEPS"' _ "$SRC/mclab" | cut -d'|' -f2 | tr '\n' ' ' | sed 's/ *$//')
+grep -qx "MCLAB_GS_PACKAGES=\"$expected\"" "$S/gradescope.conf" || fail "setup.sh's packages are not ./mclab's: $expected"
+
+step "full marks for the solutions of labs 1-2, uploaded flat"
+cp "$SRC/solutions/01_integrate/integrate.cpp" "$SRC/solutions/02_stratify/stratify.cpp" "$ROOT/submission/"
+run "$ROOT" "$BUILD"
+grep -q "without a user switch" "$ROOT/../run.log" || fail "run_autograder did not say it skipped the user switch"
+"$TOOL" check "$ROOT/results/results.json" --suite "$S" --full-marks 01_integrate 02_stratify ||
+  { cat "$ROOT/../run.log"; fail "the solutions did not get full marks of labs 1-2"; }
+grep -q '"visibility": "hidden"' "$ROOT/results/results.json" || fail "no test is marked hidden"
+
+step "a submission that does not compile"
+ROOT=$(layout broken)
+printf 'this is not C++\n' >"$ROOT/submission/integrate.cpp"
+mkdir -p "$ROOT/submission/my work"
+cp "$SRC/solutions/02_stratify/stratify.cpp" "$ROOT/submission/my work/"
+run "$ROOT" "$BUILD"
+"$TOOL" check "$ROOT/results/results.json" --suite "$ROOT/source" --full-marks 02_stratify \
+  --output-contains "did not build" || fail "the broken submission's results.json is wrong"
+
+step "no grader built"
+ROOT=$(layout nograder)
+cp "$SRC/solutions/01_integrate/integrate.cpp" "$ROOT/submission/"
+run "$ROOT" "$WORK/no-such-build"
+"$TOOL" check "$ROOT/results/results.json" --score 0 --output-contains "did not build the grader" ||
+  fail "no valid fallback results.json without a grader"
+
+step "passed"
