@@ -6,7 +6,9 @@
 //
 // expect.json:
 //   "description"  what the submission does (for people)
-//   "fails"        test ids that must fail with score 0; [] means every test must pass
+//   "fails"        test ids that must fail with score 0; [] means every test must pass. An id
+//                  names that test in every graded lab that has one; "04_area_light/images"
+//                  names one lab's
 //   "diagnosis"    a substring every failing test's output must contain ("" for none)
 //   "passes"       optional: test ids that must pass with full marks (default: all but "fails"
 //                  when "fails" is empty, else none)
@@ -158,7 +160,7 @@ int main(int argc, char** argv) {
         for (const json& t : spec.at("tests")) {
             const std::string id = t.at("id"), name = t.at("name");
             byName[name] = {lab, id};
-            nameOf[id] = name;
+            nameOf[lab + "/" + id] = name;
         }
     }
     if (expect.contains("time_limit")) {
@@ -220,7 +222,7 @@ int main(int argc, char** argv) {
                                    "\"");
                 continue;
             }
-            const std::string& id = it->second.id;
+            const std::string id = it->second.lab + "/" + it->second.id;
             if (found.count(id)) problems.push_back("test " + id + " appears twice");
             found[id] = &t;
             const double score = t["score"], maxScore = t["max_score"];
@@ -234,7 +236,7 @@ int main(int argc, char** argv) {
             sum += score;
         }
         for (const auto& [name, info] : byName)
-            if (!found.count(info.id))
+            if (!found.count(info.lab + "/" + info.id))
                 problems.push_back("test " + info.lab + "/" + info.id +
                                    " is missing from results.json");
         if (!results.contains("score") || !results["score"].is_number() ||
@@ -243,9 +245,24 @@ int main(int argc, char** argv) {
                                std::to_string(sum) + ")");
     }
 
-    // What expect.json asks for.
-    const std::vector<std::string> fails = strings(expect, "fails");
-    std::vector<std::string> passes = strings(expect, "passes");
+    // What expect.json asks for, as "<lab>/<id>" keys.
+    auto qualified = [&](const std::vector<std::string>& entries) {
+        std::vector<std::string> keys;
+        for (const std::string& entry : entries) {
+            bool any = false;
+            for (const auto& [key, name] : nameOf) {
+                const std::string id = key.substr(key.find('/') + 1);
+                if (key == entry || id == entry) {
+                    keys.push_back(key);
+                    any = true;
+                }
+            }
+            if (!any) die("expect.json names test '" + entry + "', which no graded lab defines");
+        }
+        return keys;
+    };
+    const std::vector<std::string> fails = qualified(strings(expect, "fails"));
+    std::vector<std::string> passes = qualified(strings(expect, "passes"));
     if (fails.empty() && !expect.contains("passes"))
         for (const auto& [id, name] : nameOf)
             passes.push_back(id);
@@ -259,8 +276,6 @@ int main(int argc, char** argv) {
             std::printf("\n--- output of %s ---\n%s", id.c_str(), output(id).c_str());
     };
     for (const std::string& id : fails) {
-        if (!nameOf.count(id))
-            die("expect.json names test '" + id + "', which no graded lab defines");
         if (!found.count(id)) continue;
         const json& t = *found.at(id);
         if (t["status"] != "failed" || t["score"].get<double>() != 0.0) {
@@ -274,8 +289,6 @@ int main(int argc, char** argv) {
         }
     }
     for (const std::string& id : passes) {
-        if (!nameOf.count(id))
-            die("expect.json names test '" + id + "', which no graded lab defines");
         if (!found.count(id)) continue;
         const json& t = *found.at(id);
         if (t["status"] != "passed" || t["score"] != t["max_score"]) {
