@@ -70,6 +70,7 @@ const char* const kUsage =
         "report. Student code runs in child processes; the grader judges what they hand back.\n\n"
         "  --submission DIR    the student's files: DIR/<lab>/<file> or DIR/<file> (flat)\n"
         "  --lab N ...         only these labs (number or folder name, e.g. 3 or 03_sampling)\n"
+        "  --test ID[,ID...]   only these tests (judged with the full run's per-check alpha)\n"
         "  --seed S            reproduce a run exactly (every report prints its seed)\n"
         "  --json FILE         Gradescope results.json\n"
         "  --junit FILE        JUnit XML\n"
@@ -126,6 +127,16 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
             return argv[++i];
         };
         if (a == "-h" || a == "--help") help();
+        if (a == "--test") {
+            std::string list = value();
+            for (std::size_t at = 0; at <= list.size();) {
+                std::size_t comma = std::min(list.find(',', at), list.size());
+                if (comma > at) o.grade.onlyTests.push_back(list.substr(at, comma - at));
+                at = comma + 1;
+            }
+            given.push_back("--test");
+            continue;
+        }
         if (a == "--submission") {
             o.grade.submission = value();
             given.push_back(a);

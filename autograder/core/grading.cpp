@@ -56,6 +56,19 @@ Grader::Grader(const GradeOptions& options) : options_(options) {
         labs_.push_back(std::move(lab));
     }
     perCheckAlpha_ = sidakPerTestAlpha(options.familyAlpha, std::size_t(std::max(1, totalChecks_)));
+    // Leave out the tests not asked for only now, after they have been counted in α.
+    if (!options.onlyTests.empty()) {
+        for (Lab& lab : labs_) {
+            std::vector<TestSpec>& tests = lab.spec.tests;
+            tests.erase(std::remove_if(tests.begin(), tests.end(),
+                                       [&](const TestSpec& t) {
+                                           return std::find(options.onlyTests.begin(),
+                                                            options.onlyTests.end(),
+                                                            t.id) == options.onlyTests.end();
+                                       }),
+                        tests.end());
+        }
+    }
     for (Lab& lab : labs_) {
         std::fprintf(stderr, "building %s from %s ...\n", lab.spec.lab.c_str(),
                      options.submission.c_str());

@@ -20,6 +20,10 @@ struct GradeOptions {
     std::vector<std::string> labs; ///< lab folder names to grade, in order
     double timeLimit = 0.0;        ///< seconds per probe run; 0: each lab's own limit
     double familyAlpha = 1e-4;     ///< family-wise false-failure probability of one run
+    /// Run only these test ids (empty: every test). The per-check α is still that of the full
+    /// run, so a test judges exactly as it does in a full grade; the others are left out of the
+    /// report. For the catalogue of mistakes, whose entries only need the tests they must fail.
+    std::vector<std::string> onlyTests;
     std::string workDir;           ///< where probes are built (removed by the caller)
     /// Where tests save figures for the HTML report ("" for none), and the same folder as the
     /// report's links name it (relative to the report).

@@ -24,6 +24,7 @@
 // graded lab present once, a finite score no larger than max_score, 0 for a failed test, and a
 // total that is the sum.
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -152,6 +153,19 @@ int main(int argc, char** argv) {
             : caseDir;
     std::vector<std::string> gradeArgs{grader,   "--submission", submission,
                                        "--seed", seed,           "--no-color"};
+    // A catalogued mistake only needs the tests it must fail: grade just those (mclab-grade
+    // judges them with the full run's α, so the verdicts are those of a full grade). Entries
+    // that check whole runs (correct alternatives, hostile submissions) grade everything.
+    std::vector<std::string> onlyTests = strings(expect, "fails");
+    for (const char* whole : {"passes", "run_output", "output_contains", "max_output_bytes"})
+        if (expect.contains(whole)) onlyTests.clear();
+    std::string testList;
+    for (const std::string& t : onlyTests)
+        testList += (testList.empty() ? "" : ",") + t.substr(t.find('/') + 1);
+    if (!testList.empty()) {
+        gradeArgs.push_back("--test");
+        gradeArgs.push_back(testList);
+    }
     for (std::string& lab : labs) {
         lab = labFolder(root, lab);
         gradeArgs.push_back("--lab");
@@ -159,6 +173,12 @@ int main(int argc, char** argv) {
         const json spec = readJson(root / "autograder" / "labs" / lab / "lab.json");
         for (const json& t : spec.at("tests")) {
             const std::string id = t.at("id"), name = t.at("name");
+            const bool graded =
+                onlyTests.empty() ||
+                std::any_of(onlyTests.begin(), onlyTests.end(), [&](const std::string& only) {
+                    return only == id || only == lab + "/" + id;
+                });
+            if (!graded) continue;
             byName[name] = {lab, id};
             nameOf[lab + "/" + id] = name;
         }
