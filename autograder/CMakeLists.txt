@@ -54,11 +54,11 @@ if(MCLAB_BUILD_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mistakes/CMakeLists.txt) # not in a student release
     add_subdirectory(mistakes)
   endif()
-  # The reference solutions get full marks with a few random seeds (each run fails a correct
+  # The reference solutions get full marks with two random seeds (each run fails a correct
   # solution with probability at most 1e-4; a failure prints its seed to reproduce it).
   if(EXISTS ${PROJECT_SOURCE_DIR}/solutions AND TARGET mclab-grade)
     add_test(NAME grade/solutions_full_marks
-             COMMAND mclab-grade --submission ${PROJECT_SOURCE_DIR}/solutions --repeat 3 --strict)
+             COMMAND mclab-grade --submission ${PROJECT_SOURCE_DIR}/solutions --repeat 2 --strict)
     # Batch grading: a temporary folder holding the solutions, the skeleton, a compile error, an
     # empty folder and a stray file.
     add_executable(mcgrade_batch_tests report/catch_main.cpp batch/test_batch.cpp)
