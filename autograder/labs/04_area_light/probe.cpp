@@ -8,16 +8,14 @@
 // Replicate r draws from mc::Rng(seed, r): independent streams.
 
 #include "area_light.h"
-#include "image/probe_image.h"
 #include "integrators.h"
 #include "labs/04_area_light/cases.h"
 #include "labs/probe_args.h"
+#include "labs/probe_render.h"
 #include "mc/render.h"
 #include "mc/scene.h"
-#include "mc/scene_file.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <vector>
 
@@ -55,26 +53,9 @@ mc::Scene buildScene(const ProbeCase& c) {
     return scene;
 }
 
-// One of the repository's lab 4 scenes, resized: the grader's images are small.
 void render(const ProbeArgs& args, ChannelWriter& out) {
-    const std::string name = probeText(args, "scene");
-    for (char ch : name)
-        if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'))
-            throw std::runtime_error("probe: bad scene name " + name);
-    mc::Scene scene = mc::loadScene(std::string(MCLAB_SUITE_ROOT) + "/scenes/" + name + ".json");
-    const mc::Camera& c = scene.camera;
-    const int width = int(probeArg(args, "width"));
-    const int height = std::max(1, int(std::lround(double(width) * c.height() / c.width())));
-    scene.camera = mc::Camera(c.eye(), c.lookAt(), c.up(), c.fovY(), width, height);
-    mc::RenderOptions options;
-    options.samplesPerPixel = int(probeArg(args, "spp"));
-    options.seed = probeArg(args, "seed");
-    options.threads = 1; // the grader's limits are per process; one core is what it promises
-    options.progress = mc::RenderOptions::Progress::Never;
     const int lightSamples = int(probeArg(args, "light_samples"));
-    putRenderedImage(
-        out,
-        mc::render(scene, lab4::makeIntegrator(lab4::Strategy::LightArea, lightSamples), options));
+    renderSceneForGrading(args, out, lab4::makeIntegrator(lab4::Strategy::LightArea, lightSamples));
 }
 
 } // namespace

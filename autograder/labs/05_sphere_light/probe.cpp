@@ -9,17 +9,15 @@
 //   probe render scene=NAME strategy=TAG samples=N width=W spp=S seed=X
 //       -> the image of scenes/NAME.json at W pixels wide through the lab's given integrator
 
-#include "image/probe_image.h"
 #include "integrators.h"
 #include "labs/05_sphere_light/cases.h"
 #include "labs/probe_args.h"
+#include "labs/probe_render.h"
 #include "mc/render.h"
 #include "mc/scene.h"
-#include "mc/scene_file.h"
 #include "sphere_light.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <vector>
 
@@ -106,24 +104,8 @@ void cone(const ProbeArgs& args, ChannelWriter& out) {
 }
 
 void render(const ProbeArgs& args, ChannelWriter& out) {
-    const std::string name = probeText(args, "scene");
-    for (char ch : name)
-        if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'))
-            throw std::runtime_error("probe: bad scene name " + name);
-    mc::Scene scene = mc::loadScene(std::string(MCLAB_SUITE_ROOT) + "/scenes/" + name + ".json");
-    const mc::Camera& c = scene.camera;
-    const int width = int(probeArg(args, "width"));
-    const int height = std::max(1, int(std::lround(double(width) * c.height() / c.width())));
-    scene.camera = mc::Camera(c.eye(), c.lookAt(), c.up(), c.fovY(), width, height);
-    mc::RenderOptions options;
-    options.samplesPerPixel = int(probeArg(args, "spp"));
-    options.seed = probeArg(args, "seed");
-    options.threads = 1; // the grader's limits are per process; one core is what it promises
-    options.progress = mc::RenderOptions::Progress::Never;
-    putRenderedImage(
-        out,
-        mc::render(scene, lab5::makeIntegrator(strategyOf(args), int(probeArg(args, "samples"))),
-                   options));
+    renderSceneForGrading(args, out,
+                          lab5::makeIntegrator(strategyOf(args), int(probeArg(args, "samples"))));
 }
 
 } // namespace

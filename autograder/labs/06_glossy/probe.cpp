@@ -19,15 +19,13 @@
 //   probe render scene=NAME samples=N width=W spp=S seed=X -> the scene's image (image_test.h)
 
 #include "glossy.h"
-#include "image/probe_image.h"
 #include "integrators.h"
 #include "labs/06_glossy/lobe_math.h"
 #include "labs/probe_args.h"
+#include "labs/probe_render.h"
 #include "mc/render.h"
-#include "mc/scene_file.h"
 
 #include <algorithm>
-#include <cctype>
 #include <vector>
 
 using namespace mc::grade;
@@ -65,22 +63,7 @@ mc::Scene furnaceScene(const FurnaceCase& c) {
 }
 
 void render(const ProbeArgs& args, ChannelWriter& out) {
-    const std::string name = probeText(args, "scene");
-    for (char ch : name)
-        if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'))
-            throw std::runtime_error("probe: bad scene name " + name);
-    mc::Scene scene = mc::loadScene(std::string(MCLAB_SUITE_ROOT) + "/scenes/" + name + ".json");
-    const mc::Camera& c = scene.camera;
-    const int width = int(probeArg(args, "width"));
-    const int height = std::max(1, int(std::lround(double(width) * c.height() / c.width())));
-    scene.camera = mc::Camera(c.eye(), c.lookAt(), c.up(), c.fovY(), width, height);
-    mc::RenderOptions options;
-    options.samplesPerPixel = int(probeArg(args, "spp"));
-    options.seed = probeArg(args, "seed");
-    options.threads = 1; // the grader's limits are per process
-    options.progress = mc::RenderOptions::Progress::Never;
-    putRenderedImage(
-        out, mc::render(scene, ::lab6::makeIntegrator(int(probeArg(args, "samples"))), options));
+    renderSceneForGrading(args, out, ::lab6::makeIntegrator(int(probeArg(args, "samples"))));
 }
 
 void furnace(const ProbeArgs& args, ChannelWriter& out) {
