@@ -63,9 +63,12 @@ cmake -S "$TREE" -B "$WORK/configure-check" -G Ninja -DCMAKE_BUILD_TYPE=Release 
   { tail -n 30 "$WORK/configure-check.log"; fail "the release does not configure"; }
 
 step "building it (grader, demo, lab programs) and writing the demo page with ./mclab demo"
-# Configured ahead of ./mclab (which then keeps this configuration): the same compiler, and no
-# Catch2 tests or benchmarks, which the student builds but this test does not need.
+# Configured ahead of ./mclab (which then keeps this configuration): the same compiler, no Catch2
+# tests or benchmarks, which the student builds but this test does not need, and -O1, which
+# compiles faster: every lab here is a skeleton that stops at once, and probes are compiled by
+# the grader with its own flags.
 cmake -S "$TREE" -B "$TREE/build/release" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
   -DCMAKE_CXX_COMPILER="$CXX" -DMCLAB_BUILD_TESTS=OFF -DMCLAB_BUILD_BENCH=OFF >/dev/null
 (cd "$WORK" && bash "$TREE/mclab" demo --out demo) >"$WORK/demo.log" 2>&1 ||
   { tail -n 40 "$WORK/demo.log"; fail "./mclab demo failed in the release"; }
