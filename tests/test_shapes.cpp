@@ -865,3 +865,16 @@ TEST_CASE("spawnRayBetween two surface points hits neither end, and a blocker be
         }
     }
 }
+
+TEST_CASE("squareFacing: centred, of the given side, front side along the normal", "[quad]") {
+    for (const mc::Vec3& n : {mc::Vec3(0, 0, 1), mc::Vec3(0, 0, -1),
+                              glm::normalize(mc::Vec3(0.3, -0.2, 1)), mc::Vec3(1, 0, 0)}) {
+        const mc::Vec3 c(1, -2, 3);
+        const mc::Quad q = mc::squareFacing(c, n, 4.0);
+        CHECK(glm::length(q.normal() - n) < 1e-12);
+        CHECK(glm::length(q.pointAt(0.5, 0.5) - c) < 1e-12);
+        CHECK(glm::length(q.edge1) == Approx(4.0));
+        CHECK(glm::length(q.edge2) == Approx(4.0));
+        CHECK(std::fabs(glm::dot(q.edge1, q.edge2)) < 1e-12);
+    }
+}

@@ -16,13 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string isoNow() {
-    std::time_t t = std::time(nullptr);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-    return buf;
-}
-
 const TestDefinition& definition(const std::string& lab, const std::string& id) {
     const auto& tests = labTests(lab);
     auto it = std::find_if(tests.begin(), tests.end(),
@@ -104,7 +97,7 @@ GradeReport Grader::run(std::uint64_t seed,
     report.totalChecks = totalChecks_;
     report.perCheckAlpha = perCheckAlpha_;
     report.submission = fs::absolute(options_.submission).lexically_normal().string();
-    report.startedAt = isoNow();
+    report.startedAt = isoTimeNow();
     for (Lab& lab : labs_) {
         const LabSpec& spec = lab.spec;
         LabSummary summary{spec.lab, spec.title, lab.build.ok, lab.build.ok ? "" : lab.build.log,

@@ -1,6 +1,15 @@
 #include "result.h"
 
+#include <ctime>
+
 namespace mc::grade {
+
+std::string isoTimeNow() {
+    std::time_t t = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+    return buf;
+}
 
 const char* visibilityName(Visibility v) {
     switch (v) {

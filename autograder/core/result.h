@@ -16,6 +16,9 @@ const char* visibilityName(Visibility v); // Gradescope's spelling: "visible", "
 enum class Status { Passed, Failed, NotImplemented, Error };
 const char* statusName(Status s); // "passed", "failed", "not implemented", "error"
 
+/// The current UTC time as ISO 8601, e.g. "2026-12-14T03:50:00Z", for reports and metadata.
+std::string isoTimeNow();
+
 /// A figure a test attaches for the HTML report (a PNG or SVG file beside the report).
 struct Attachment {
     std::string title;

@@ -19,13 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string isoNow() {
-    std::time_t t = std::time(nullptr);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-    return buf;
-}
-
 std::uint64_t imageSeed(std::uint64_t seed, const std::string& lab, const std::string& name) {
     std::uint64_t h = 1469598103934665603ULL; // FNV-1a over the names
     for (char c : lab + "/" + name)
@@ -137,7 +130,7 @@ ReferenceGenerationResult generateReferences(const ReferenceGenerationOptions& o
             ref.seed = seed;
             ref.args = e.args;
             ref.producedBy = producedBy;
-            ref.created = isoNow();
+            ref.created = isoTimeNow();
             writeReference(store, ref);
             result.written.push_back(lab + "/" + e.name);
             log(lab + "/" + e.name + ": wrote " + referenceBasePath(store, lab, e.name) +

@@ -1,5 +1,7 @@
 #include "mc/quad.h"
 
+#include "mc/frame.h"
+
 namespace mc {
 
 namespace {
@@ -57,6 +59,11 @@ SurfacePoint Quad::surfaceAt(const Ray& /*ray*/, const ShapeHit& hit) const {
     sp.pError = gamma(4) * (absVec(corner) + absVec(a) + absVec(b));
     sp.n = normal();
     return sp;
+}
+
+Quad squareFacing(const Vec3& center, const Vec3& normal, double side) {
+    const Frame f(normal);
+    return Quad{center - 0.5 * side * (f.s + f.t), side * f.s, side * f.t};
 }
 
 } // namespace mc

@@ -33,4 +33,8 @@ private:
     bool intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const;
 };
 
+/// The side × side square centred at `center` whose front side faces unit vector `normal`
+/// (edges from mc::Frame(normal), so edge1 × edge2 points along `normal`). side > 0.
+Quad squareFacing(const Vec3& center, const Vec3& normal, double side);
+
 } // namespace mc

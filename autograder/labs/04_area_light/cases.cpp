@@ -220,10 +220,4 @@ int caseIndex(const std::string& name) {
     return indexIn(allCases(), name);
 }
 
-Quad floorThrough(const Vec3& x, const Vec3& n, double side) {
-    Frame f(n);
-    // s × t = n, so the floor's front side faces the same way as the receiver.
-    return Quad{x - 0.5 * side * (f.s + f.t), side * f.s, side * f.t};
-}
-
 } // namespace mc::grade::lab4cases

@@ -44,7 +44,4 @@ int caseIndex(const std::string& name);
 /// The case scaled by `s` about the origin (lights, blockers, x).
 ProbeCase scaled(ProbeCase c, double s, const std::string& name);
 
-/// The floor quad through x perpendicular to n, with side `side`.
-Quad floorThrough(const Vec3& x, const Vec3& n, double side);
-
 } // namespace mc::grade::lab4cases

@@ -48,7 +48,7 @@ mc::Scene buildScene(const ProbeCase& c) {
     }
     for (const mc::Quad& q : c.blockers)
         scene.add(q, 0);
-    scene.add(floorThrough(c.x, c.n, 4.0 * reach), 0);
+    scene.add(mc::squareFacing(c.x, c.n, 4.0 * reach), 0);
     scene.build();
     return scene;
 }

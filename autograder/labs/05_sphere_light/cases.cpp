@@ -121,11 +121,6 @@ int caseIndex(const std::string& name) {
     return indexIn(allCases(), name);
 }
 
-Quad floorThrough(const Vec3& x, const Vec3& n, double side) {
-    Frame f(n);
-    return Quad{x - 0.5 * side * (f.s + f.t), side * f.s, side * f.t};
-}
-
 const std::vector<double>& coneCosines() {
     // The last: the cone of a sphere with R/d = 1e-3, 1 − cos θmax ≈ 5e-7.
     static const std::vector<double> c = {-1.0, 0.0, 0.6, 0.99, 1.0 - 5.000001250000625e-7};

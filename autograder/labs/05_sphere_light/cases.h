@@ -54,9 +54,6 @@ int caseIndex(const std::string& name);
 extern const std::vector<double> kGridSizes;
 extern const std::vector<double> kGridElevations;
 
-/// The floor quad through x perpendicular to n, with side `side`, its front side along n.
-Quad floorThrough(const Vec3& x, const Vec3& n, double side);
-
 /// cosThetaMax values at which squareToCone is checked for its distribution and conePdf for
 /// integrating to 1 (the last ones are cones of tiny spheres).
 const std::vector<double>& coneCosines();
