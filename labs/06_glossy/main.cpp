@@ -79,16 +79,6 @@ mc::RenderResult render(const mc::Scene& scene, int samples, std::uint64_t seed,
     return r;
 }
 
-// relMSE as tev computes it: the mean over pixels and channels of (x − ref)² / (ref² + 0.01).
-double relMse(const mc::Image& image, const mc::Image& reference) {
-    const std::vector<float>& x = image.data();
-    const std::vector<float>& r = reference.data();
-    double sum = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i)
-        sum += mc::sqr(double(x[i]) - r[i]) / (mc::sqr(double(r[i])) + 0.01);
-    return sum / double(x.size());
-}
-
 // ---------------------------------------------------------------------------------------------
 // Time against error at one glossy point: the floor point below the middle sphere's front,
 // looking at the light through its mirror direction, made glossy with exponent n.
@@ -268,7 +258,7 @@ void run(const lab::DriverOptions& options) {
         const bool last = i + 1 == counts.size();
         std::snprintf(line, sizeof line, "%-14s  %7d  %8.2f  %10s\n", kScene, counts[i], seconds[i],
                       last ? "(reference)"
-                           : shortNumber(relMse(results[i].mean, results.back().mean)).c_str());
+                           : shortNumber(mc::relativeMse(results[i].mean, results.back().mean)).c_str());
         table += line;
     }
     std::printf("\n%s", table.c_str());
