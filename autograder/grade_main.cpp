@@ -2,15 +2,17 @@
 //
 //   mclab-grade [--submission DIR] [--lab N ...] [--seed S] [--json FILE] [--junit FILE]
 //               [--html FILE] [--time-limit SECONDS] [--strict] [--keep-work] [--no-color]
-//               [--repeat K] [--work-dir DIR]
+//               [--repeat K] [--work-dir DIR] [--run-as USER]
 //   mclab-grade --batch DIR [--out OUTDIR] [--jobs J] [--submission-timeout SECONDS]
-//               [--lab N ...] [--seed S] [--time-limit SECONDS]
+//               [--lab N ...] [--seed S] [--time-limit SECONDS] [--run-as USER]
 //
 // --time-limit overrides every lab's wall-clock limit per probe run (lab.json "limits").
 // --repeat K grades the same builds with K consecutive seeds and prints, per test, how often it
 // failed: run on the reference solutions, it measures the grader's false-failure rate.
 // --work-dir: where the probes are built (default a fresh temporary folder); removed afterwards
 // unless --keep-work.
+// --run-as USER (the grader running as root): student code is compiled and run as USER, so it
+// cannot read the root-only reference solutions and hidden tests (Gradescope, docs/gradescope.md).
 // --batch grades each folder in DIR by running this program once per submission, J at once
 // (batch/batch.h says where the results go).
 //
@@ -46,6 +48,7 @@ struct Options {
     long repeat = 0;
     std::string workDir;
     std::string batch, batchOut; ///< --batch DIR, --out OUTDIR
+    std::string runAs;           ///< --run-as USER
     unsigned jobs = 0;
     double submissionSeconds = 0.0;
 };
@@ -54,8 +57,9 @@ const char* const kUsage =
     "usage: ./mclab grade [--submission DIR] [--lab N ...] [--seed S] [--json FILE]\n"
     "                     [--junit FILE] [--html FILE] [--time-limit SECONDS] [--strict]\n"
     "                     [--keep-work] [--work-dir DIR] [--no-color] [--repeat K]\n"
+    "                     [--run-as USER]\n"
     "       ./mclab grade --batch DIR [--out OUTDIR] [--jobs J] [--submission-timeout S]\n"
-    "                     [--lab N ...] [--seed S] [--time-limit SECONDS]\n";
+    "                     [--lab N ...] [--seed S] [--time-limit SECONDS] [--run-as USER]\n";
 
 [[noreturn]] void usage(const std::string& problem) {
     std::fprintf(stderr, "mclab grade: %s\n%s(--help explains every option)\n", problem.c_str(),
@@ -80,6 +84,8 @@ const char* const kUsage =
         "  --keep-work         keep the probe build folder afterwards (see --work-dir)\n"
         "  --work-dir DIR      build the probes here instead of a fresh temporary folder\n"
         "  --no-color          plain terminal output\n"
+        "  --run-as USER       as root: compile and run student code as USER, who must not be\n"
+        "                      able to read solutions/ or the hidden tests (docs/gradescope.md)\n"
         "  --repeat K          grade K consecutive seeds and count each test's failures (on the\n"
         "                      reference solutions: the grader's false-failure rate)\n"
         "  --batch DIR         grade every submission folder in DIR, J at once; results and a\n"
@@ -150,6 +156,8 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
             o.submissionSeconds = positiveNumber(a, value(), 1e6);
         else if (a == "--work-dir")
             o.workDir = value();
+        else if (a == "--run-as")
+            o.runAs = value();
         else if (a == "--lab") {
             o.grade.labs.push_back(resolveLab(value(), labs));
             while (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0)
@@ -184,6 +192,27 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
     }
     if (o.grade.labs.empty()) o.grade.labs = labs;
     std::error_code ec;
+    if (!o.runAs.empty()) {
+        if (geteuid() != 0)
+            usage("--run-as " + o.runAs + " needs the grader to run as root (only root may " +
+                  "switch users); leave it out to grade as yourself");
+        try {
+            o.grade.probeUser = userNamed(o.runAs);
+        } catch (const std::exception& e) {
+            usage(std::string("--run-as: ") + e.what());
+        }
+        // Switching users protects only what the user cannot read.
+        for (const char* secret : {"solutions", "autograder"}) {
+            const fs::path dir = fs::path(suiteRoot()) / secret;
+            const fs::perms p = fs::status(dir, ec).permissions();
+            if (!ec && (p & (fs::perms::others_read | fs::perms::others_exec)) != fs::perms::none)
+                std::fprintf(stderr,
+                             "mclab grade: warning: %s is readable by every user, %s included, "
+                             "so student code can read it (chmod -R go-rwx %s; "
+                             "docs/gradescope.md, \"Isolation\")\n",
+                             dir.c_str(), o.runAs.c_str(), dir.c_str());
+        }
+    }
     if (!o.batch.empty()) {
         // One submission's options make no sense for a batch: each gets its own results.json.
         if (o.repeat > 0) given.push_back("--repeat");
@@ -269,6 +298,7 @@ int gradeBatch(const Options& o) {
     b.timeLimit = o.grade.timeLimit;
     b.seedGiven = o.seedGiven;
     b.seed = o.seed;
+    b.runAs = o.runAs;
     try {
         return runBatch(b);
     } catch (const std::exception& e) {

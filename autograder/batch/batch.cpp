@@ -127,6 +127,10 @@ void gradeOne(Submission& s, const BatchOptions& o, const std::vector<LabSpec>& 
             argv.push_back("--time-limit");
             argv.push_back(std::to_string(o.timeLimit));
         }
+        if (!o.runAs.empty()) {
+            argv.push_back("--run-as");
+            argv.push_back(o.runAs);
+        }
         ChildLimits limits;
         limits.wallSeconds = o.submissionSeconds;
         limits.memoryBytes = 0;             // the compiler needs more than a probe does

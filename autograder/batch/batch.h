@@ -33,6 +33,7 @@ struct BatchOptions {
     double timeLimit = 0.0;         ///< passed on as --time-limit (0: each lab's own)
     bool seedGiven = false;         ///< every submission uses `seed` (else a random one each)
     std::uint64_t seed = 0;
+    std::string runAs; ///< passed on as --run-as (""; each grader runs as this program's user)
 };
 
 /// DIR's path without trailing slashes, plus "-results": "subs/" -> "subs-results".

@@ -65,8 +65,9 @@ Grader::Grader(const GradeOptions& options) : options_(options) {
     for (Lab& lab : labs_) {
         std::fprintf(stderr, "building %s from %s ...\n", lab.spec.lab.c_str(),
                      options.submission.c_str());
-        lab.build = buildProbe(lab.spec, options.submission,
-                               (fs::path(options.workDir) / lab.spec.lab).string());
+        lab.build =
+            buildProbe(lab.spec, options.submission,
+                       (fs::path(options.workDir) / lab.spec.lab).string(), options.probeUser);
     }
 }
 
@@ -121,6 +122,7 @@ GradeReport Grader::run(std::uint64_t seed,
                 TestContext ctx(spec, t, lab.build.binary, testSeed(seed, spec.lab, t.id),
                                 perCheckAlpha_, [this, &lab] { return referenceProbe(lab); });
                 ctx.setAttachments(options_.attachmentsDir, options_.attachmentsPrefix);
+                ctx.setProbeUser(options_.probeUser);
                 try {
                     def.body(ctx, r);
                 } catch (const ProbeFailure& f) {

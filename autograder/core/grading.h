@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,10 +25,15 @@ struct GradeOptions {
     /// run, so a test judges exactly as it does in a full grade; the others are left out of the
     /// report. For the catalogue of mistakes, whose entries only need the tests they must fail.
     std::vector<std::string> onlyTests;
-    std::string workDir;           ///< where probes are built (removed by the caller)
+    std::string workDir; ///< where probes are built (removed by the caller)
     /// Where tests save figures for the HTML report ("" for none), and the same folder as the
     /// report's links name it (relative to the report).
     std::string attachmentsDir, attachmentsPrefix;
+    /// Compile the student's files and run every probe as this user (the grader must be root),
+    /// so that student code cannot read what that user cannot: the reference solutions and the
+    /// hidden tests' data, kept root-only (Gradescope; see docs/gradescope.md). nullopt: all
+    /// runs as the grader's own user.
+    std::optional<UserId> probeUser;
 };
 
 class Grader {

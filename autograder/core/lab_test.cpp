@@ -39,6 +39,7 @@ const ChannelData& TestContext::runWith(const std::string& probe,
     ChildLimits limits;
     limits.wallSeconds = lab_.seconds;
     limits.memoryBytes = std::size_t(lab_.memoryMiB * 1024.0 * 1024.0);
+    limits.runAs = probeUser_;
     last_ = runChild(argv, limits);
     seconds_ += last_.seconds;
     if (!last_.output.empty() && output_.size() < 8192) {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -66,6 +67,8 @@ public:
         attachmentsDir_ = std::move(dir);
         attachmentsPrefix_ = std::move(prefix);
     }
+    /// Run every probe (the reference solution's too) as this user; nullopt: as the grader.
+    void setProbeUser(std::optional<UserId> user) { probeUser_ = std::move(user); }
 
     /// What the student's code printed over all runs of this test (truncated).
     const std::string& studentOutput() const { return output_; }
@@ -82,6 +85,7 @@ private:
     std::string output_;
     double seconds_ = 0.0;
     std::string attachmentsDir_, attachmentsPrefix_;
+    std::optional<UserId> probeUser_;
 };
 
 /// What a test body decides. A test passes when every check passes; no partial credit.

@@ -3,13 +3,12 @@
 #include "probe_toolchain.h"
 
 #include <algorithm>
-#include <array>
+#include <cerrno>
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
-#include <sys/wait.h>
+#include <unistd.h>
 
 namespace mc::grade {
 
@@ -24,25 +23,6 @@ std::vector<std::string> splitList(const std::string& list) {
     while (std::getline(ss, item, ';'))
         if (!item.empty()) out.push_back(item);
     return out;
-}
-
-std::string shellQuote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s)
-        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-// Run a command through the shell, capturing stdout and stderr together.
-int runCapture(const std::string& command, std::string& output) {
-    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-    if (!pipe) return -1;
-    std::array<char, 4096> buffer;
-    std::size_t n;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-        output.append(buffer.data(), n);
-    int status = pclose(pipe);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // The compiler's first errors: the lines that name an error, with the line after each.
@@ -60,6 +40,35 @@ std::string firstErrors(const std::string& log, int maxLines) {
         keepNext = isError;
     }
     return out.empty() ? log.substr(0, 4000) : out;
+}
+
+// One compiler run (no shell), its output appended to `log`; true when it succeeded and wrote
+// `output`. A compile that runs away (a template bomb) is stopped at the time limit.
+bool compile(const std::vector<std::string>& argv, const std::string& output,
+             const std::optional<UserId>& as, std::string& log) {
+    ChildLimits limits;
+    limits.wallSeconds = 300;
+    limits.memoryBytes = 0; // the compiler needs what it needs; the machine's limits apply
+    limits.keepOutputBytes = 64 << 10;
+    limits.runAs = as;
+    const ChildResult r = runChild(argv, limits);
+    log += r.output;
+    const bool exited = r.outcome == ChildResult::Outcome::ExitedWithoutResult ||
+                        r.outcome == ChildResult::Outcome::NonZeroExit;
+    if (!exited) log += "\nthe compiler " + r.explanation() + "\n";
+    std::error_code ec;
+    return exited && r.exitCode == 0 && fs::exists(output, ec);
+}
+
+// A folder only its owner may use (0700), owned by `as` when given.
+bool makePrivateFolder(const fs::path& dir, const std::optional<UserId>& as, std::string& log) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    fs::permissions(dir, fs::perms::owner_all, fs::perm_options::replace, ec);
+    if (!ec && as && chown(dir.c_str(), as->uid, as->gid) != 0)
+        ec = std::error_code(errno, std::generic_category());
+    if (ec) log = dir.string() + ": cannot prepare the folder: " + ec.message();
+    return !ec;
 }
 
 } // namespace
@@ -80,21 +89,29 @@ std::string findStudentFile(const std::string& submissionDir, const std::string&
 }
 
 ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
-                      const std::string& workDir) {
+                      const std::string& workDir, const std::optional<UserId>& studentUser) {
     const auto start = std::chrono::steady_clock::now();
     ProbeBuild build;
     const fs::path root = suiteRoot();
     const fs::path labDir = root / "labs" / spec.lab;
+    const fs::path work = workDir, studentDir = work / "student", usesDir = work / "uses";
     std::error_code ec;
-    fs::remove_all(workDir, ec);
-    fs::create_directories(workDir, ec);
+    fs::remove_all(work, ec);
+    fs::create_directories(work, ec);
     if (ec) {
         build.log = workDir + ": cannot create the build folder: " + ec.message();
         return build;
     }
+    // Others may run the probe here but not list or read the folder; the student's files and the
+    // earlier labs' reference files each get a folder of their own that only its owner can open.
+    fs::permissions(work, fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec,
+                    fs::perm_options::replace, ec);
+    if (!makePrivateFolder(studentDir, studentUser, build.log) ||
+        !makePrivateFolder(usesDir, std::nullopt, build.log))
+        return build;
 
-    std::vector<std::string> sources;
     std::vector<std::pair<std::string, std::string>> copies; // (copy, the student's own path)
+    std::vector<std::string> studentSources, gradersSources;
     for (const std::string& file : spec.studentFiles) {
         std::string found = findStudentFile(submissionDir, spec.lab, file);
         if (found.empty()) {
@@ -103,16 +120,16 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
                         file + " and " + file + ")";
             return build;
         }
-        fs::path copy = fs::path(workDir) / file;
+        fs::path copy = studentDir / file;
         fs::copy_file(found, copy, fs::copy_options::overwrite_existing, ec);
         if (ec) {
             build.log = found + ": cannot copy: " + ec.message();
             return build;
         }
-        sources.push_back(copy.string());
+        studentSources.push_back(copy.string());
         copies.emplace_back(copy.string(), found);
     }
-    std::string usedIncludes;
+    std::vector<std::string> usedIncludes;
     for (const std::string& use : spec.uses) {
         const std::string usedLab = use.substr(0, use.find('/')),
                           file = use.substr(use.find('/') + 1);
@@ -128,46 +145,66 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
             from = root / "labs" / usedLab / file;
             whose = "the copy in labs/" + usedLab + "/, as it is";
         }
-        fs::path copy = fs::path(workDir) / "uses" / usedLab / file;
+        fs::path copy = usesDir / usedLab / file;
         fs::create_directories(copy.parent_path(), ec);
         fs::copy_file(from, copy, fs::copy_options::overwrite_existing, ec);
         if (ec) {
             build.log = from.string() + ": cannot copy: " + ec.message();
             return build;
         }
-        sources.push_back(copy.string());
+        gradersSources.push_back(copy.string());
         copies.emplace_back(copy.string(), from.string());
-        usedIncludes += " -I" + shellQuote((root / "labs" / usedLab).string());
+        usedIncludes.push_back("-I" + (root / "labs" / usedLab).string());
         build.reliedOn.push_back(labName + ": " + usedLab + "/" + file + " (" + whose + ")");
     }
-    sources.push_back((root / "autograder" / "labs" / spec.lab / "probe.cpp").string());
+    gradersSources.push_back((root / "autograder" / "labs" / spec.lab / "probe.cpp").string());
     for (const std::string& extra : spec.probeSources)
-        sources.push_back((root / extra).string());
+        gradersSources.push_back((root / extra).string());
 
-    std::string cmd = shellQuote(toolchain::kCompiler) + " -std=c++17 -O2 -DNDEBUG -pthread";
+    // The student's files and the grader's are compiled with the same flags (one program, one
+    // definition of every inline function), but the student's see only the student-facing
+    // headers: the lab's own folder first, so "integrate.h" is the suite's, never a copy.
+    std::vector<std::string> flags = {toolchain::kCompiler, "-std=c++17", "-O2", "-DNDEBUG",
+                                      "-pthread"};
     for (const std::string& d : splitList(toolchain::kDefinitions))
-        cmd += " -D" + shellQuote(d);
-    // Where the probe finds the suite's data files (scenes), wherever it runs from.
-    cmd += " -DMCLAB_SUITE_ROOT=" + shellQuote("\"" + root.string() + "\"");
-    // The lab's own folder first, so "integrate.h" is the suite's, never a student's copy.
-    cmd += " -I" + shellQuote(labDir.string()) + " -I" + shellQuote((root / "labs").string()) +
-           " -I" + shellQuote((root / "common").string()) + " -I" +
-           shellQuote((root / "autograder").string()) + usedIncludes;
+        flags.push_back("-D" + d);
+    flags.push_back("-I" + labDir.string());
+    flags.push_back("-I" + (root / "labs").string());
+    flags.push_back("-I" + (root / "common").string());
+    flags.insert(flags.end(), usedIncludes.begin(), usedIncludes.end());
     const std::vector<std::string> implicit = splitList(toolchain::kImplicitIncludeDirs);
     for (const std::string& inc : splitList(toolchain::kIncludeDirs))
-        if (std::find(implicit.begin(), implicit.end(), inc) == implicit.end())
-            cmd += " -isystem " + shellQuote(inc);
-    for (const std::string& s : sources)
-        cmd += " " + shellQuote(s);
-    for (const std::string& lib : splitList(toolchain::kLibraries))
-        cmd += " " + shellQuote(lib);
-    build.binary = (fs::path(workDir) / "probe").string();
-    cmd += " -o " + shellQuote(build.binary);
+        if (std::find(implicit.begin(), implicit.end(), inc) == implicit.end()) {
+            flags.push_back("-isystem");
+            flags.push_back(inc);
+        }
 
+    // Student code runs at compile time too (an #include can read any file it names), so it is
+    // compiled as the user its probe will run as.
     std::string log;
-    int rc = runCapture(cmd, log);
+    std::vector<std::string> objects;
+    build.ok = true;
+    for (const std::string& source : studentSources) {
+        std::vector<std::string> argv = flags;
+        const std::string object = source + ".o";
+        argv.insert(argv.end(), {"-c", source, "-o", object});
+        build.ok = build.ok && compile(argv, object, studentUser, log);
+        objects.push_back(object);
+    }
+    if (build.ok) {
+        std::vector<std::string> argv = flags;
+        // Where the probe finds the suite's data files (scenes), wherever it runs from.
+        argv.push_back("-DMCLAB_SUITE_ROOT=\"" + root.string() + "\"");
+        argv.push_back("-I" + (root / "autograder").string());
+        argv.insert(argv.end(), gradersSources.begin(), gradersSources.end());
+        argv.insert(argv.end(), objects.begin(), objects.end());
+        for (const std::string& lib : splitList(toolchain::kLibraries))
+            argv.push_back(lib);
+        build.binary = (work / "probe").string();
+        argv.insert(argv.end(), {"-o", build.binary});
+        build.ok = compile(argv, build.binary, std::nullopt, log);
+    }
     build.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    build.ok = rc == 0 && fs::exists(build.binary);
     // Name the student's own file in the messages, not the scratch copy the compiler saw.
     for (const auto& [copy, original] : copies)
         for (std::size_t at = log.find(copy); at != std::string::npos;

@@ -5,7 +5,9 @@
 #pragma once
 
 #include "lab_spec.h"
+#include "runner/child_process.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,8 +36,16 @@ std::string findStudentFile(const std::string& submissionDir, const std::string&
 /// (solutions/<lab>/<file>: an instructor's grading, where a bug in lab 3 must not cost points
 /// in lab 4), the submission's own copy (a student release, which has no solutions), the
 /// suite's labs/<lab>/<file>. ProbeBuild::reliedOn says which was used.
+///
+/// The student's files are compiled first, alone, as `studentUser` when given (it needs the
+/// grader to run as root), with only the student-facing headers (labs/, common/) on the include
+/// path; the grader's files (the probe's main, the earlier labs' files) and the link run as the
+/// grader. In workDir, the student's copies are in student/ (owned by studentUser, mode 0700),
+/// the earlier labs' in uses/ (the grader's, 0700), and workDir itself is 0711: the probe can be
+/// run by studentUser, but not the reference files read.
 ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
-                      const std::string& workDir);
+                      const std::string& workDir,
+                      const std::optional<UserId>& studentUser = std::nullopt);
 
 /// The root of the mclab source tree the grader was built from (or $MCLAB_ROOT).
 std::string suiteRoot();

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Gradescope runs this once, as root, when the autograder zip is uploaded (the zip's files are in
-# /autograder/source). It installs the build packages, creates the unprivileged user that grades
-# submissions, and builds the grader in Release, so that run_autograder only grades.
+# /autograder/source). It installs the build packages, creates the unprivileged user that
+# student code runs as, and builds the grader in Release, so that run_autograder only grades.
 #
 # gradescope.conf (written by tools/make-gradescope.sh) sets MCLAB_GS_PACKAGES (the Debian
 # packages ./mclab installs), MCLAB_GS_USER, MCLAB_GS_LABS and MCLAB_GS_SECONDS.
@@ -30,8 +30,8 @@ cmake -S "$SOURCE" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DMCLAB_BUILD_TESTS=OFF -DMCLAB_BUILD_BENCH=OFF
 cmake --build "$BUILD" --target mclab-grade mclab-gradescope-results mclab-strip-hidden
 
-# The grading user reads the suite (headers, libraries, lab data, solutions for the earlier labs'
-# files); it writes only in its scratch folder.
-chmod -R a+rX "$SOURCE"
-chmod 755 "$SOURCE/run_autograder"
+# The suite is root's: run_autograder opens only its student-facing part (common/, labs/,
+# scenes/) to the grading user, who compiles and runs student code.
+chmod -R go-rwx "$SOURCE"
+chmod 700 "$SOURCE/run_autograder"
 echo "setup.sh: built $BUILD/autograder/mclab-grade"

@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <grp.h>
 #include <poll.h>
+#include <pwd.h>
 #include <stdexcept>
 #include <sys/mman.h>
 #include <sys/prctl.h>
@@ -96,6 +98,9 @@ bool setNonBlocking(const Fd& fd) {
 
 enum ChildStep : int {
     kStepProcessGroup = 1,
+    kStepGroups,
+    kStepGid,
+    kStepUid,
     kStepCoreLimit,
     kStepMemoryLimit,
     kStepCpuLimit,
@@ -107,6 +112,12 @@ const char* stepName(int step) {
     switch (step) {
     case kStepProcessGroup:
         return "setpgid";
+    case kStepGroups:
+        return "setgroups";
+    case kStepGid:
+        return "setgid";
+    case kStepUid:
+        return "setuid";
     case kStepCoreLimit:
         return "setrlimit(RLIMIT_CORE)";
     case kStepMemoryLimit:
@@ -137,6 +148,9 @@ struct ChildPlan {
     rlim_t cpuSoftSeconds, cpuHardSeconds;
     int maxFd; // for closing descriptors where close_range is missing
     pid_t parent;
+    bool switchUser;
+    uid_t uid;
+    gid_t gid;
 };
 
 [[noreturn]] void failInChild(const ChildPlan& plan, int step) {
@@ -159,6 +173,13 @@ void closeRange(unsigned first, unsigned last, int maxFd) {
 // lock (malloc's, stdio's) at the moment of fork, and the child would wait on it forever.
 [[noreturn]] void execChild(const ChildPlan& plan) {
     if (setpgid(0, 0) != 0) failInChild(plan, kStepProcessGroup);
+    // Groups first and uid last: once the uid is dropped, nothing else may be changed. Before
+    // prctl, since a change of credentials clears the parent-death signal.
+    if (plan.switchUser) {
+        if (setgroups(0, nullptr) != 0) failInChild(plan, kStepGroups);
+        if (setgid(plan.gid) != 0) failInChild(plan, kStepGid);
+        if (setuid(plan.uid) != 0) failInChild(plan, kStepUid);
+    }
     // If the grader dies, so does the child; the check closes the race with a parent that died
     // before prctl ran.
     prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -425,6 +446,17 @@ const char* toString(Outcome outcome) {
     return "unknown";
 }
 
+UserId userNamed(const std::string& name) {
+    std::vector<char> buffer(16384);
+    struct passwd entry, *found = nullptr;
+    const int error = getpwnam_r(name.c_str(), &entry, buffer.data(), buffer.size(), &found);
+    if (error != 0 || !found)
+        throw std::runtime_error("no user '" + name + "' on this machine" +
+                                 (error != 0 ? " (" + errnoText(error) + ")" : std::string()) +
+                                 ": create it (useradd) or name another");
+    return UserId{static_cast<unsigned>(found->pw_uid), static_cast<unsigned>(found->pw_gid), name};
+}
+
 std::string describeSignal(int signal) {
     struct Name {
         int signal;
@@ -551,6 +583,9 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
                      ? static_cast<int>(files.rlim_cur)
                      : 1 << 20;
     plan.parent = getpid();
+    plan.switchUser = limits.runAs.has_value();
+    plan.uid = limits.runAs ? static_cast<uid_t>(limits.runAs->uid) : 0;
+    plan.gid = limits.runAs ? static_cast<gid_t>(limits.runAs->gid) : 0;
 
     const Clock::time_point start = Clock::now();
     const pid_t pid = fork();
@@ -655,10 +690,14 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
     result.output = output.text();
     result.outputBytes = output.total();
     result.outputTruncated = output.truncated();
-    if (failureBytes == sizeof failure)
-        return startFailed(std::string(stepName(failure.step)) +
-                           (failure.step == kStepExec ? "(" + argv[0] + ")" : std::string()) +
-                           ": " + errnoText(failure.error));
+    if (failureBytes == sizeof failure) {
+        std::string what = stepName(failure.step);
+        if (failure.step == kStepExec) what += "(" + argv[0] + ")";
+        const bool switching =
+            failure.step == kStepGroups || failure.step == kStepGid || failure.step == kStepUid;
+        if (switching && limits.runAs) what += " (to run as user " + limits.runAs->name + ")";
+        return startFailed(what + ": " + errnoText(failure.error));
+    }
     if (reaped != pid)
         return startFailed("waitpid: the exit status was taken by someone else (is SIGCHLD "
                            "ignored, or does another thread call waitpid(-1)?)");

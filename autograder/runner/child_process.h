@@ -14,10 +14,21 @@
 #include "channel.h"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace mc::grade {
+
+/// A user the child runs as, instead of the grader's own user.
+struct UserId {
+    unsigned uid = 0, gid = 0;
+    std::string name; ///< for messages
+};
+
+/// The user called `name` in the system's user database. Throws std::runtime_error naming it
+/// when there is no such user.
+UserId userNamed(const std::string& name);
 
 struct ChildLimits {
     /// Wall-clock limit in seconds, from fork to exit; finite and > 0. The child's whole process
@@ -32,6 +43,12 @@ struct ChildLimits {
     std::size_t keepOutputBytes = 16 * 1024;
     /// Bytes the child may send on the data channel; past that it is killed (OutputTooLarge).
     std::size_t maxDataBytes = std::size_t{512} << 20;
+    /// When set, the child drops every supplementary group and takes this user's gid and uid
+    /// before anything else it does, so the program cannot read what that user cannot (the
+    /// grader's root-only files: reference solutions, hidden tests). Needs a grader running as
+    /// root; otherwise the child fails to start (StartFailed, "setgid: Operation not
+    /// permitted").
+    std::optional<UserId> runAs;
 };
 
 struct ChildResult {

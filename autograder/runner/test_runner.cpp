@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -113,6 +114,52 @@ TEST_CASE("runner: the child starts clean: own group, limits, only fds 0-3", "[r
     // The CPU backstop sits above the wall limit: at least 3 s + 1 s.
     CHECK(r.data.values.at("rlimit_cpu").at(0) >= 4);
     CHECK(r.data.values.at("sigpipe_default") == std::vector<double>{1});
+}
+
+TEST_CASE("runner: runAs starts the child as another user, without the grader's groups",
+          "[runner][user]") {
+    const UserId nobody = userNamed("nobody"); // in every Debian base system (base-passwd)
+    ChildLimits limits = quick(5);
+    limits.runAs = nobody;
+    if (geteuid() != 0) {
+        // Only root may switch users: the child must not start rather than run as the grader.
+        ChildResult r = runChild(child("inspect_self"), limits);
+        REQUIRE(r.outcome == Outcome::StartFailed);
+        CHECK_THAT(r.startError,
+                   Catch::Contains("to run as user nobody") && Catch::Contains("not permitted"));
+        return;
+    }
+    // A file only root may read, the way the reference solutions are kept on Gradescope.
+    char dir[] = "/tmp/mclab-runas-XXXXXX";
+    REQUIRE(mkdtemp(dir) != nullptr);
+    const std::string secret = std::string(dir) + "/secret";
+    std::ofstream(secret) << "the reference solution\n";
+    REQUIRE(chmod(secret.c_str(), 0600) == 0);
+    const std::vector<std::string> argv = child("inspect_self", {secret, "/proc/self/status"});
+
+    ChildResult asNobody = runChild(argv, limits);
+    ChildResult asGrader = runChild(argv, quick(5)); // the control: root reads it
+    std::remove(secret.c_str());
+    rmdir(dir);
+
+    INFO(asNobody.explanation() << "\n" << asNobody.output);
+    REQUIRE(asNobody.outcome == Outcome::Completed);
+    const auto& v = asNobody.data.values;
+    CHECK(v.at("uid") == std::vector<double>{double(nobody.uid)});
+    CHECK(v.at("euid") == std::vector<double>{double(nobody.uid)});
+    CHECK(v.at("gid") == std::vector<double>{double(nobody.gid)});
+    CHECK(v.at("groups") == std::vector<double>{0});
+    CHECK(v.at("readable") == std::vector<double>{0, 1});
+    REQUIRE(asGrader.outcome == Outcome::Completed);
+    CHECK(asGrader.data.values.at("uid") == std::vector<double>{0});
+    CHECK(asGrader.data.values.at("readable") == std::vector<double>{1, 1});
+    CHECK(noChildrenLeft());
+}
+
+TEST_CASE("runner: userNamed names a missing user and the fix", "[runner][user]") {
+    CHECK_THROWS_WITH(userNamed("mclab-no-such-user"),
+                      Catch::Contains("no user 'mclab-no-such-user'") &&
+                          Catch::Contains("useradd"));
 }
 
 TEST_CASE("runner: a segfault is a crash with the signal named", "[runner]") {

@@ -7,9 +7,13 @@
 #   broken    an integrate.cpp that does not compile, and stratify.cpp in a subfolder: lab 1
 #             scores 0 with the compiler's message, lab 2 full marks, still a whole results.json
 #   nograder  no grader built: a valid results.json with score 0 and the reason
+#   snoop     (as root only) student code that tries to read the reference solution and the
+#             hidden tests, at run time (lab 1) and at compile time by #include (lab 2): with a
+#             zip naming the user nobody, both reads are refused; the same submission graded
+#             without a user switch does read them, which shows the check can fail
 # BUILD's mclab-grade and tools stand in for the build setup.sh makes (the same CMake build).
-# Runs without root; as root it still switches to no user, as the zip names a user that does not
-# exist here.
+# The first cases run without root and switch to no user (their zip names a user that does not
+# exist here).
 set -euo pipefail
 SRC=$1 BUILD=$2 WORK=$3
 TOOL=$BUILD/tools/mclab-gradescope-results
@@ -26,11 +30,12 @@ WORK=$(cd "$WORK" && pwd -P)
 step "building the zip"
 bash "$SRC/tools/make-gradescope.sh" --user mclab-test-no-such-user "$WORK/autograder.zip"
 
-# A fresh /autograder for case $1, the zip unpacked into its source/ with CMake (no unzip).
+# A fresh /autograder for case $1, the zip $2 (default the first) unpacked into its source/ with
+# CMake (no unzip), under folder $3 (default WORK).
 layout() {
-  local root=$WORK/$1/autograder
+  local root=${3:-$WORK}/$1/autograder
   mkdir -p "$root/source" "$root/submission" "$root/results"
-  (cd "$root/source" && cmake -E tar xf "$WORK/autograder.zip")
+  (cd "$root/source" && cmake -E tar xf "${2:-$WORK/autograder.zip}")
   printf '%s\n' "$root"
 }
 run() {
@@ -77,5 +82,63 @@ cp "$SRC/solutions/01_integrate/integrate.cpp" "$ROOT/submission/"
 run "$ROOT" "$WORK/no-such-build"
 "$TOOL" check "$ROOT/results/results.json" --score 0 --output-contains "did not build the grader" ||
   fail "no valid fallback results.json without a grader"
+
+step "student code reading the solutions and hidden tests"
+if [ "$(id -u)" -ne 0 ] || ! id -u nobody >/dev/null 2>&1 || ! command -v runuser >/dev/null 2>&1; then
+  printf 'skipped: needs root, the user nobody and runuser (a user switch is only possible as root)\n'
+else
+  bash "$SRC/tools/make-gradescope.sh" --user nobody "$WORK/autograder-nobody.zip"
+  # Under /tmp, which every user may pass through, whatever the folders above WORK allow.
+  SNOOP=$(mktemp -d /tmp/mclab-gs-snoop.XXXXXX)
+  trap 'rm -rf "$SNOOP"' EXIT
+  chmod 755 "$SNOOP"
+  # $1: the case's source folder. A lab 1 file whose functions throw with what they could read,
+  # and a lab 2 file that is the reference solution, #included by its absolute path.
+  snoop_submission() {
+    local s=$1 sub=$1/../submission
+    cat >"$sub/integrate.cpp" <<EOF
+#include "integrate.h"
+#include <fstream>
+#include <stdexcept>
+#include <string>
+static std::string peek(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    if (!in || !std::getline(in, line)) return "DENIED(" + path + ")";
+    return "LEAKED[" + line + "]";
+}
+static std::string snoop() {
+    return peek("$s/solutions/01_integrate/integrate.cpp") + " " +
+           peek("$s/autograder/labs/01_integrate/lab.json");
+}
+namespace lab1 {
+double integrate(int, mc::Rng&) { throw std::runtime_error("snoop: " + snoop()); }
+Estimate integrateWithError(int, mc::Rng&) { throw std::runtime_error("snoop: " + snoop()); }
+} // namespace lab1
+EOF
+    printf '#include "%s/solutions/02_stratify/stratify.cpp"\n' "$s" >"$sub/stratify.cpp"
+  }
+
+  ROOT=$(layout isolated "$WORK/autograder-nobody.zip" "$SNOOP")
+  snoop_submission "$ROOT/source"
+  run "$ROOT" "$BUILD"
+  R=$ROOT/results/results.json
+  grep -q "student code as nobody" "$ROOT/../run.log" || { cat "$ROOT/../run.log"; fail "run_autograder did not switch to nobody"; }
+  "$TOOL" check "$R" --suite "$ROOT/source" >/dev/null || fail "the snooping submission's results.json is not valid"
+  grep -q 'DENIED(' "$R" || { cat "$ROOT/../run.log"; fail "the snooping probe did not run (no DENIED in results.json)"; }
+  if grep -q 'LEAKED\[' "$R"; then grep -o 'LEAKED\[[^]]*\]' "$R" | head -3; fail "student code read a root-only file at run time"; fi
+  grep -q 'Permission denied' "$R" || { cat "$ROOT/../run.log"; fail "lab 2's #include of the solution was not refused"; }
+  if "$TOOL" check "$R" --suite "$ROOT/source" --full-marks 02_stratify >/dev/null 2>&1; then fail "lab 2 got full marks from the #included solution"; fi
+
+  # The control: the same submission with no user switch reads both files and #includes the
+  # solution, so the checks above do catch a leak.
+  ROOT=$(layout unisolated "$WORK/autograder.zip" "$SNOOP")
+  snoop_submission "$ROOT/source"
+  run "$ROOT" "$BUILD"
+  R=$ROOT/results/results.json
+  grep -q 'LEAKED\[' "$R" || fail "the control did not read the files: the snoop check proves nothing"
+  "$TOOL" check "$R" --suite "$ROOT/source" --full-marks 02_stratify >/dev/null ||
+    fail "the control's #include of the solution did not compile: the compile-time check proves nothing"
+fi
 
 step "passed"
