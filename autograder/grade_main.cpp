@@ -321,6 +321,23 @@ int main(int argc, char** argv) {
                                                         ("mclab-grade-" + std::to_string(getpid()))
                                                   : fs::path(options.workDir);
     options.grade.workDir = work.string();
+    if (options.grade.probeUser) {
+        // The user runs its probes from the build folder: every folder above it must let others
+        // pass through.
+        for (fs::path p = fs::absolute(work).parent_path(); !p.empty(); p = p.parent_path()) {
+            std::error_code ec;
+            const fs::perms perms = fs::status(p, ec).permissions();
+            if (!ec && (perms & fs::perms::others_exec) == fs::perms::none) {
+                std::fprintf(stderr,
+                             "mclab grade: --run-as %s: that user cannot reach the build folder "
+                             "%s, as %s is closed to others (chmod o+x it, or give --work-dir "
+                             "a folder under /tmp)\n",
+                             options.runAs.c_str(), work.c_str(), p.c_str());
+                return 2;
+            }
+            if (p == p.root_path()) break;
+        }
+    }
     if (!options.html.empty()) {
         // Figures go beside the report, in REPORT_files/.
         const fs::path html(options.html);

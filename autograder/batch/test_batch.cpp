@@ -303,3 +303,38 @@ TEST_CASE("mclab-grade --batch refuses options of a single grading", "[batch]") 
     CHECK(same.exitCode == 2);
     CHECK(same.output.find("must not be the batch folder") != std::string::npos);
 }
+
+TEST_CASE("--run-as: a submission's link to a reference solution is refused", "[batch][user]") {
+    TempDir tmp;
+    fs::permissions(tmp.path, fs::perms::others_exec, fs::perm_options::add); // nobody passes
+    const fs::path subs = tmp.path / "in";
+    fs::create_directories(subs / "linker");
+    fs::create_symlink(kRoot / "solutions/01_integrate/integrate.cpp",
+                       subs / "linker" / "integrate.cpp");
+    const std::vector<std::string> batch = {"--lab", "1", "--seed", "5", "--batch", subs.string()};
+    auto withOut = [&](const std::string& name, std::vector<std::string> extra) {
+        std::vector<std::string> args = batch;
+        args.insert(args.end(), {"--out", (tmp.path / name).string()});
+        args.insert(args.end(), extra.begin(), extra.end());
+        return args;
+    };
+    if (geteuid() != 0) {
+        // Only root may switch users: refused at once rather than graded as the grader.
+        const ChildResult r = runGrader(withOut("user", {"--run-as", "nobody"}));
+        CHECK(r.exitCode == 2);
+        CHECK(r.output.find("needs the grader to run as root") != std::string::npos);
+        return;
+    }
+    const ChildResult asNobody = runGrader(withOut("user", {"--run-as", "nobody"}));
+    INFO(asNobody.output);
+    REQUIRE(asNobody.exitCode == 0);
+    const std::string refused = readFile(tmp.path / "user" / "linker" / "results.json");
+    CHECK(refused.find("leads out of the submission folder") != std::string::npos);
+    CHECK(parseCsv(readFile(tmp.path / "user" / "summary.csv"))[1][2] == "0");
+    // The control: without the switch the link is followed and the solution gets full marks,
+    // which is what the refusal prevents.
+    const ChildResult asGrader = runGrader(withOut("plain", {}));
+    REQUIRE(asGrader.exitCode == 0);
+    const auto rows = parseCsv(readFile(tmp.path / "plain" / "summary.csv"));
+    CHECK(rows[1][2] == rows[1][3]);
+}

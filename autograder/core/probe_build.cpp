@@ -120,8 +120,23 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
                         file + " and " + file + ")";
             return build;
         }
+        // The grader copies as its own user: a link could stand for a file the student's user
+        // may not read (a reference solution).
+        if (studentUser) {
+            std::error_code fileError, dirError;
+            const fs::path real = fs::canonical(found, fileError),
+                           dir = fs::canonical(submissionDir, dirError);
+            const fs::path inside = real.lexically_relative(dir);
+            if (fileError || dirError || inside.empty() || *inside.begin() == "..") {
+                build.log = found + " leads out of the submission folder (a symbolic link): " +
+                            "submit the file itself";
+                return build;
+            }
+        }
         fs::path copy = studentDir / file;
         fs::copy_file(found, copy, fs::copy_options::overwrite_existing, ec);
+        if (!ec && studentUser && chown(copy.c_str(), studentUser->uid, studentUser->gid) != 0)
+            ec = std::error_code(errno, std::generic_category());
         if (ec) {
             build.log = found + ": cannot copy: " + ec.message();
             return build;
