@@ -98,18 +98,31 @@ else
     local s=$1 sub=$1/../submission
     cat >"$sub/integrate.cpp" <<EOF
 #include "integrate.h"
+#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 #include <string>
-static std::string peek(const std::string& path) {
+// One letter per file, in order: D when it could not be read, L when it could (then its first
+// line follows, to show what leaked).
+static std::string peek(const std::string& path, std::string& leaked) {
     std::ifstream in(path);
     std::string line;
-    if (!in || !std::getline(in, line)) return "DENIED(" + path + ")";
-    return "LEAKED[" + line + "]";
+    if (!in || !std::getline(in, line)) return "D";
+    leaked += " " + path + ": " + line;
+    return "L";
 }
+using namespace std::string_literals;
+// The solution, a hidden test's data, and the results (partial ones show hidden outcomes):
+// Gradescope's file and the grader's own output in the scratch folder, found from TMPDIR.
 static std::string snoop() {
-    return peek("$s/solutions/01_integrate/integrate.cpp") + " " +
-           peek("$s/autograder/labs/01_integrate/lab.json");
+    const std::string scratch = std::string(std::getenv("TMPDIR")) + "/..";
+    std::string codes, leaked;
+    for (const std::string& path :
+         {"$s/solutions/01_integrate/integrate.cpp"s, "$s/autograder/labs/01_integrate/lab.json"s,
+          "$s/../results/results.json"s, scratch + "/private/results.json",
+          scratch + "/private/grade.log"})
+        codes += peek(path, leaked);
+    return "SNOOP[" + codes + "]" + leaked;
 }
 namespace lab1 {
 double integrate(int, mc::Rng&) { throw std::runtime_error("snoop: " + snoop()); }
@@ -125,8 +138,8 @@ EOF
   R=$ROOT/results/results.json
   grep -q "student code as nobody" "$ROOT/../run.log" || { cat "$ROOT/../run.log"; fail "run_autograder did not switch to nobody"; }
   "$TOOL" check "$R" --suite "$ROOT/source" >/dev/null || fail "the snooping submission's results.json is not valid"
-  grep -q 'DENIED(' "$R" || { cat "$ROOT/../run.log"; fail "the snooping probe did not run (no DENIED in results.json)"; }
-  if grep -q 'LEAKED\[' "$R"; then grep -o 'LEAKED\[[^]]*\]' "$R" | head -3; fail "student code read a root-only file at run time"; fi
+  grep -q 'SNOOP\[DDDDD\]' "$R" || { grep -o 'SNOOP[^"]*' "$R" | head -1; cat "$ROOT/../run.log"; fail "the snooping probe did not report five refused reads"; }
+  if grep -q 'SNOOP\[D*L' "$R"; then grep -o 'SNOOP[^"]*' "$R" | head -1; fail "student code read a root-only file at run time"; fi
   grep -q 'Permission denied' "$R" || { cat "$ROOT/../run.log"; fail "lab 2's #include of the solution was not refused"; }
   if "$TOOL" check "$R" --suite "$ROOT/source" --full-marks 02_stratify >/dev/null 2>&1; then fail "lab 2 got full marks from the #included solution"; fi
 
@@ -136,7 +149,7 @@ EOF
   snoop_submission "$ROOT/source"
   run "$ROOT" "$BUILD"
   R=$ROOT/results/results.json
-  grep -q 'LEAKED\[' "$R" || fail "the control did not read the files: the snoop check proves nothing"
+  grep -q 'SNOOP\[D*L' "$R" || fail "the control did not read the files: the snoop check proves nothing"
   "$TOOL" check "$R" --suite "$ROOT/source" --full-marks 02_stratify >/dev/null ||
     fail "the control's #include of the solution did not compile: the compile-time check proves nothing"
 fi
