@@ -129,17 +129,26 @@ TEST_CASE("runner: runAs starts the child as another user, without the grader's 
                    Catch::Contains("to run as user nobody") && Catch::Contains("not permitted"));
         return;
     }
-    // A file only root may read, the way the reference solutions are kept on Gradescope.
+    // A file only root may read, the way the reference solutions are kept on Gradescope, beside
+    // a copy of the child that nobody can run wherever the build folder is (/root is closed).
     char dir[] = "/tmp/mclab-runas-XXXXXX";
     REQUIRE(mkdtemp(dir) != nullptr);
-    const std::string secret = std::string(dir) + "/secret";
+    REQUIRE(chmod(dir, 0755) == 0);
+    const std::string secret = std::string(dir) + "/secret", program = std::string(dir) + "/child";
     std::ofstream(secret) << "the reference solution\n";
     REQUIRE(chmod(secret.c_str(), 0600) == 0);
-    const std::vector<std::string> argv = child("inspect_self", {secret, "/proc/self/status"});
+    {
+        std::ifstream from(child("inspect_self")[0], std::ios::binary);
+        std::ofstream to(program, std::ios::binary);
+        to << from.rdbuf();
+    }
+    REQUIRE(chmod(program.c_str(), 0755) == 0);
+    const std::vector<std::string> argv = {program, secret, "/proc/self/status"};
 
     ChildResult asNobody = runChild(argv, limits);
     ChildResult asGrader = runChild(argv, quick(5)); // the control: root reads it
     std::remove(secret.c_str());
+    std::remove(program.c_str());
     rmdir(dir);
 
     INFO(asNobody.explanation() << "\n" << asNobody.output);
