@@ -177,6 +177,40 @@ struct Figures {
     std::vector<char> cameraHit, shadowBlocked;
 };
 
+/// FNV-1a over raw bytes: a fingerprint of query results, so a change to the tracer that is
+/// meant to be invisible can be checked to return the same bits (compare with an older build).
+struct Fingerprint {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    void add(const void* data, std::size_t size) {
+        const auto* bytes = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < size; ++i)
+            h = (h ^ bytes[i]) * 0x100000001b3ull;
+    }
+    void add(double x) { add(&x, sizeof x); }
+    void add(const Vec3& v) { add(v.x), add(v.y), add(v.z); }
+};
+
+/// Everything mc's queries return on these rays: hit or not, t, primitive, uv, the surface point
+/// with its error bound and normal, and each shadow ray's answer.
+std::uint64_t resultFingerprint(const Scene& s, const std::vector<Ray>& cam,
+                                const std::vector<Ray>& shadow) {
+    Fingerprint f;
+    for (const Ray& r : cam) {
+        Hit hit;
+        const char found = s.intersect(r, hit);
+        f.add(&found, 1);
+        if (!found) continue;
+        f.add(hit.t), f.add(hit.uv.x), f.add(hit.uv.y);
+        f.add(&hit.primitive, sizeof hit.primitive);
+        f.add(hit.surface.p), f.add(hit.surface.pError), f.add(hit.surface.n);
+    }
+    for (const Ray& r : shadow) {
+        const char blocked = s.occluded(r);
+        f.add(&blocked, 1);
+    }
+    return f.h;
+}
+
 Figures traceMc(const Scene& s, const std::vector<Ray>& cam, const std::vector<Ray>& shadow,
                 int reps) {
     Figures f;
@@ -354,6 +388,8 @@ void benchScene(const BenchScene& b, int reps) {
                 s.primitives.size(), s.bvh().usesDirectLoop() ? "none (direct loop)" : "tree",
                 s.bvh().nodeCount(), s.bvh().depth());
     Figures mc = traceMc(s, cam, shadow, reps);
+    std::printf("  result fingerprint: %016llx\n",
+                static_cast<unsigned long long>(resultFingerprint(s, cam, shadow)));
     std::printf("  camera rays: %zu (%.1f%% hit)   shadow rays: %zu (%.1f%% blocked)\n", cam.size(),
                 100.0 * fraction(mc.cameraHit), shadow.size(), 100.0 * fraction(mc.shadowBlocked));
     double mcCam = double(cam.size()) / mc.cameraSeconds / 1e6;

@@ -250,6 +250,7 @@ void Bvh::buildWide() {
     const BvhNode& root = nodes_[0];
     std::uint32_t child = root.count == 0 ? collapse(0) : root.offset;
     setLane(rootNode_, 0, nodes_[0], child, nodes_[0].count);
+    rootStart_ = {child, nodes_[0].count};
     wide_.shrink_to_fit();
 }
 

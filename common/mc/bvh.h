@@ -11,7 +11,7 @@
 #include "mc/bounds.h"
 
 #ifdef __SSE2__
-#include <xmmintrin.h>
+#include <emmintrin.h>
 #endif
 
 #include <cstdint>
@@ -122,6 +122,7 @@ private:
     struct RayBoxTest {
         alignas(16) float oNear[3][4], oFar[3][4], invDir[3][4];
         int nearSide[3]; ///< 0: the entry plane is the box's lo (d_a ≥ +0), 1: its hi
+        int farSide[3];  ///< 1 - nearSide: stored, so the traversal loop need not recompute it
         /// How far the rounding of the origin to float can move an entry or exit distance
         /// (axes nearly parallel to the ray left out: they would make every box undecided).
         float originError = 0.0f;
@@ -134,10 +135,14 @@ private:
             const Vec3 dAbs = absVec(ray.d);
             tScale = dAbs.x > dAbs.y ? dAbs.x : dAbs.y;
             tScale = dAbs.z > tScale ? dAbs.z : tScale;
+#ifdef __SSE2__
+            setUpSse2();
+#else
             for (int a = 0; a < 3; ++a) {
                 // From 1/d, not d: a -0.0 component gives -inf and must count as negative.
                 const bool negative = invDirD[a] < 0.0;
                 nearSide[a] = negative ? 1 : 0;
+                farSide[a] = 1 - nearSide[a];
                 const auto inv = float(tScale * invDirD[a]); // may overflow to ±inf: harmless
                 const float near = negative ? floatDown(ray.o[a]) : floatUp(ray.o[a]);
                 const float far = negative ? floatUp(ray.o[a]) : floatDown(ray.o[a]);
@@ -150,13 +155,78 @@ private:
                     invDir[a][k] = inv;
                 }
             }
+#endif
         }
+
+#ifdef __SSE2__
+        /// The loop of the scalar constructor (the #else branch above) for the three axes at
+        /// once, lane a for axis a (lane 3 is unused): the same values, bit for bit. The set-up
+        /// is a large part of a short query's cost (this form: -6% per lab shadow ray).
+        void setUpSse2() {
+            const __m128d oXY = _mm_loadu_pd(&o.x), oZ = _mm_set_sd(o.z);
+            const __m128d minus0 = _mm_set1_pd(-0.0);
+            const __m128 up = floatUp4(oXY, oZ);
+            // floatDown(x) = -floatUp(-x), as in the scalar code (it decides the sign of zero).
+            const __m128 down = _mm_xor_ps(
+                floatUp4(_mm_xor_pd(oXY, minus0), _mm_xor_pd(oZ, minus0)), _mm_set1_ps(-0.0f));
+            const __m128d invXY = _mm_loadu_pd(&invDirD.x), invZ = _mm_set_sd(invDirD.z);
+            const __m128d zero = _mm_setzero_pd();
+            const __m128 negative = packMasks(_mm_cmplt_pd(invXY, zero), _mm_cmplt_pd(invZ, zero));
+            const int negativeBits = _mm_movemask_ps(negative);
+            for (int a = 0; a < 3; ++a) {
+                nearSide[a] = (negativeBits >> a) & 1;
+                farSide[a] = 1 - nearSide[a];
+            }
+            const __m128d scale = _mm_set1_pd(tScale);
+            const __m128 inv = _mm_movelh_ps(_mm_cvtpd_ps(_mm_mul_pd(scale, invXY)),
+                                             _mm_cvtpd_ps(_mm_mul_pd(scale, invZ)));
+            const __m128 near = _mm_or_ps(_mm_and_ps(negative, down), _mm_andnot_ps(negative, up));
+            const __m128 far = _mm_or_ps(_mm_and_ps(negative, up), _mm_andnot_ps(negative, down));
+            // The origin's rounding error, over the axes with |inv| ≤ 1024 (lane 3 gives 0).
+            const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+            const __m128 oFloat = _mm_movelh_ps(_mm_cvtpd_ps(oXY), _mm_cvtpd_ps(oZ));
+            const __m128 invAbs = _mm_and_ps(inv, absMask);
+            const __m128 error = _mm_and_ps(
+                _mm_mul_ps(_mm_mul_ps(_mm_set1_ps(0x1p-22f), _mm_and_ps(oFloat, absMask)), invAbs),
+                _mm_cmple_ps(invAbs, _mm_set1_ps(1024.0f)));
+            const __m128 maxYZX = _mm_max_ps(error, _mm_shuffle_ps(error, error, 0xc9));
+            originError = _mm_cvtss_f32(
+                _mm_max_ss(maxYZX, _mm_shuffle_ps(error, error, 0xd2))); // max of lanes 0, 1, 2
+            broadcast(near, oNear);
+            broadcast(far, oFar);
+            broadcast(inv, invDir);
+        }
+        /// floatUp of (xy.x, xy.y, z.x) in lanes 0-2, as the scalar floatUp computes it.
+        static __m128 floatUp4(__m128d xy, __m128d z) {
+            const __m128 f =
+                _mm_add_ps(_mm_movelh_ps(_mm_cvtpd_ps(xy), _mm_cvtpd_ps(z)), _mm_setzero_ps());
+            const __m128 roundedDown =
+                packMasks(_mm_cmplt_pd(_mm_cvtps_pd(f), xy),
+                          _mm_cmplt_pd(_mm_cvtps_pd(_mm_movehl_ps(f, f)), z));
+            // One ulp towards +inf: bits - 1 for a negative f, bits + 1 otherwise.
+            const __m128i towardsUp = _mm_or_si128(
+                _mm_castps_si128(_mm_cmplt_ps(f, _mm_setzero_ps())), _mm_set1_epi32(1));
+            const __m128i step = _mm_and_si128(_mm_castps_si128(roundedDown), towardsUp);
+            return _mm_castsi128_ps(_mm_add_epi32(_mm_castps_si128(f), step));
+        }
+        /// Two pairs of 64-bit lane masks as four 32-bit lane masks.
+        static __m128 packMasks(__m128d lo, __m128d hi) {
+            return _mm_shuffle_ps(_mm_castpd_ps(lo), _mm_castpd_ps(hi), _MM_SHUFFLE(2, 0, 2, 0));
+        }
+        static void broadcast(__m128 v, float out[3][4]) {
+            _mm_store_ps(out[0], _mm_shuffle_ps(v, v, 0x00));
+            _mm_store_ps(out[1], _mm_shuffle_ps(v, v, 0x55));
+            _mm_store_ps(out[2], _mm_shuffle_ps(v, v, 0xaa));
+        }
+#endif
 
         /// The float form of a ray-parameter limit: rounded up and widened by kTMaxSlack, as
         /// the items' own tests round their t too, and an item whose computed t is just below
         /// tMax (a coplanar neighbour of the current hit, a hit at the segment's end) must be
         /// visited, or the BVH would give another answer than a loop over all items.
-        float limit(double tMax) const { return floatUp(tMax * tScale * kTMaxSlack); }
+        float limit(double tMax) const {
+            return floatUp(tMax * tScale * kTMaxSlack);
+        }
 
         /// Which children of `node` the ray enters within [0, tLimit] (tLimit from limit()):
         /// bit k for child k, whose approximate entry distance goes to tEntry[k]; bit k of
@@ -173,8 +243,7 @@ private:
                 const __m128 tNear = _mm_mul_ps(
                     _mm_sub_ps(_mm_load_ps(node.box[a][nearSide[a]]), _mm_load_ps(oNear[a])), inv);
                 const __m128 tFar = _mm_mul_ps(
-                    _mm_sub_ps(_mm_load_ps(node.box[a][1 - nearSide[a]]), _mm_load_ps(oFar[a])),
-                    inv);
+                    _mm_sub_ps(_mm_load_ps(node.box[a][farSide[a]]), _mm_load_ps(oFar[a])), inv);
                 // maxps / minps return the second operand when either is NaN.
                 t0 = _mm_max_ps(tNear, t0);
                 t1 = _mm_min_ps(tFar, t1);
@@ -190,7 +259,7 @@ private:
             for (int a = 0; a < 3; ++a) {
                 for (int k = 0; k < 4; ++k) {
                     float tNear = (node.box[a][nearSide[a]][k] - oNear[a][k]) * invDir[a][k];
-                    float tFar = (node.box[a][1 - nearSide[a]][k] - oFar[a][k]) * invDir[a][k];
+                    float tFar = (node.box[a][farSide[a]][k] - oFar[a][k]) * invDir[a][k];
                     t0[k] = tNear > t0[k] ? tNear : t0[k]; // as maxps: t0 when tNear is NaN
                     t1[k] = tFar < t1[k] ? tFar : t1[k];
                 }
@@ -218,15 +287,45 @@ private:
             return mask;
         }
         bool reachesInDouble(const Bvh4Node& node, int k, double tMax) const {
+#ifdef __SSE2__
+            // The scalar loop below with x, y in two lanes: the same entry and exit, so the
+            // same answer (a NaN distance is skipped in either: max/min return the running
+            // value then).
+            const auto boxXY = [&](int side0, int side1) {
+                return _mm_cvtps_pd(_mm_unpacklo_ps(_mm_load_ss(&node.box[0][side0][k]),
+                                                    _mm_load_ss(&node.box[1][side1][k])));
+            };
+            const auto boxZ = [&](int side) {
+                return _mm_cvtss_sd(_mm_setzero_pd(), _mm_load_ss(&node.box[2][side][k]));
+            };
+            const __m128d oXY = _mm_loadu_pd(&o.x), oZ = _mm_load_sd(&o.z);
+            const __m128d invXY = _mm_loadu_pd(&invDirD.x), invZ = _mm_load_sd(&invDirD.z);
+            const __m128d slack = _mm_set1_pd(1.0 + 2.0 * gamma(3));
+            const __m128d zero = _mm_setzero_pd(), limit = _mm_set1_pd(tMax * kTMaxSlack);
+            const __m128d nearXY =
+                _mm_mul_pd(_mm_sub_pd(boxXY(nearSide[0], nearSide[1]), oXY), invXY);
+            const __m128d nearZ = _mm_mul_sd(_mm_sub_sd(boxZ(nearSide[2]), oZ), invZ);
+            const __m128d farXY = _mm_mul_pd(
+                _mm_mul_pd(_mm_sub_pd(boxXY(farSide[0], farSide[1]), oXY), invXY), slack);
+            const __m128d farZ =
+                _mm_mul_sd(_mm_mul_sd(_mm_sub_sd(boxZ(farSide[2]), oZ), invZ), slack);
+            const __m128d t0XY = _mm_max_pd(nearXY, zero), t1XY = _mm_min_pd(farXY, limit);
+            const __m128d t0 =
+                _mm_max_sd(t0XY, _mm_max_sd(_mm_unpackhi_pd(t0XY, t0XY), _mm_max_sd(nearZ, zero)));
+            const __m128d t1 =
+                _mm_min_sd(t1XY, _mm_min_sd(_mm_unpackhi_pd(t1XY, t1XY), _mm_min_sd(farZ, limit)));
+            return _mm_comile_sd(t0, t1) != 0;
+#else
             double t0 = 0.0, t1 = tMax * kTMaxSlack;
             for (int a = 0; a < 3; ++a) {
                 double tNear = (double(node.box[a][nearSide[a]][k]) - o[a]) * invDirD[a];
-                double tFar = (double(node.box[a][1 - nearSide[a]][k]) - o[a]) * invDirD[a] *
+                double tFar = (double(node.box[a][farSide[a]][k]) - o[a]) * invDirD[a] *
                               (1.0 + 2.0 * gamma(3));
                 t0 = tNear > t0 ? tNear : t0;
                 t1 = tFar < t1 ? tFar : t1;
             }
             return t0 <= t1;
+#endif
         }
     };
 
@@ -242,14 +341,18 @@ private:
     /// Each step pushes at most 3 children; a 4-wide level spans at least one binary level.
     static constexpr int kStackSize = 3 * kMaxDepth;
 
-    /// Tests the root's own box (the 4-wide nodes hold children's boxes only).
+    /// Tests a root that is a leaf against its box (the 4-wide nodes hold children's boxes
+    /// only). An interior root's box is not tested: queries start at its 4-wide node, whose
+    /// children lie inside it, so testing theirs culls every ray the root's box would, at the
+    /// same cost for a ray that misses the root and one step less for all others.
     bool enterRoot(const RayBoxTest& box, float tLimit, double tMax, NodeRef& root) const;
     void buildWide();
     std::uint32_t collapse(std::uint32_t binaryNode);
 
     std::vector<BvhNode> nodes_;
     std::vector<Bvh4Node> wide_; ///< the 4-wide tree; wide_[0]: the root's children
-    Bvh4Node rootNode_{};        ///< the root's own box in lane 0, for enterRoot
+    NodeRef rootStart_{0, 0};    ///< where queries start: the root's 4-wide node, or its leaf
+    Bvh4Node rootNode_{};        ///< the root's own box and child in lane 0, for enterRoot
     std::vector<std::uint32_t> items_;
     int depth_ = 0;
 };
@@ -292,8 +395,8 @@ double Bvh::closestHit(const Ray& ray, double tMax, Test&& test, std::uint32_t& 
     }
     const RayBoxTest box(ray);
     float tLimit = box.limit(tMax);
-    NodeRef node;
-    if (!enterRoot(box, tLimit, tMax, node)) return tMax;
+    NodeRef node = rootStart_;
+    if (node.count != 0 && !enterRoot(box, tLimit, tMax, node)) return tMax;
     // All children's boxes are tested at their parent: the nearest hit child is visited next,
     // the others are pushed, farthest first, with their entry distances, and skipped when
     // popped if a hit nearer than that entry has been found by then.
@@ -354,8 +457,8 @@ bool Bvh::anyHit(const Ray& ray, Blocks&& blocks) const {
     }
     const RayBoxTest box(ray);
     const float tLimit = box.limit(ray.tMax);
-    NodeRef node;
-    if (!enterRoot(box, tLimit, ray.tMax, node)) return false;
+    NodeRef node = rootStart_;
+    if (node.count != 0 && !enterRoot(box, tLimit, ray.tMax, node)) return false;
     NodeRef stack[kStackSize];
     int top = 0;
     for (;;) {
@@ -366,18 +469,17 @@ bool Bvh::anyHit(const Ray& ray, Blocks&& blocks) const {
             int mask = box.hits(n, tLimit, tEntry, nearLimit);
             if (mask & nearLimit) mask = box.refineLeaves(n, mask, nearLimit, ray.tMax);
             if (mask != 0) {
-                // Any order finds a blocker; near-first tends to find it sooner.
-                int order[4], hitCount = 0;
-                for (; mask != 0; mask &= mask - 1) {
-                    const int k = __builtin_ctz(unsigned(mask));
-                    int j = hitCount++;
-                    for (; j > 0 && tEntry[order[j - 1]] > tEntry[k]; --j)
-                        order[j] = order[j - 1];
-                    order[j] = k;
+                // Any order finds a blocker, so none is sorted for: the lanes' own order, the
+                // binary tree's child order, costs nothing. Measured against near-first (the
+                // closest-hit order) it also takes fewer steps: a shadow ray starts on a surface,
+                // and its nearest boxes hold that surface and its neighbours, which rarely block
+                // it (instructions per shadow ray: lab -5%, 105,800 triangles -21%).
+                int k = __builtin_ctz(unsigned(mask));
+                node = {n.child[k], n.count[k]};
+                for (mask &= mask - 1; mask != 0; mask &= mask - 1) {
+                    k = __builtin_ctz(unsigned(mask));
+                    stack[top++] = {n.child[k], n.count[k]};
                 }
-                for (int j = hitCount - 1; j > 0; --j)
-                    stack[top++] = {n.child[order[j]], n.count[order[j]]};
-                node = {n.child[order[0]], n.count[order[0]]};
                 continue;
             }
         } else {

@@ -20,9 +20,13 @@ bool Disc::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const 
     // covers the rounding of center − o and of the dot product.
     Vec3 toCenter = center - ray.o;
     double num = glm::dot(toCenter, normal);
-    double numError = gamma(5) * glm::dot(absVec(toCenter), absVec(normal));
+    // t = num / denom has the sign of num·denom exactly (or is 0): a plane behind the origin is
+    // rejected without the divisions, with the same outcome as the full test.
+    if (!(num > 0.0 ? denom > 0.0 : num < 0.0 && denom < 0.0)) return false;
     double t = num / denom;
-    if (!(t > numError / std::fabs(denom) && t < tMax)) return false;
+    if (!(t < tMax)) return false;
+    double numError = gamma(5) * glm::dot(absVec(toCenter), absVec(normal));
+    if (!(t > numError / std::fabs(denom))) return false;
 
     Vec3 local = t * ray.d - toCenter; // hit point relative to the centre, in the plane
     double r2 = glm::dot(local, local);

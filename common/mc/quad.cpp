@@ -35,9 +35,14 @@ bool Quad::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const 
     // leaves. The bound covers the rounding of corner − o, of n and of the dot product.
     Vec3 toCorner = corner - ray.o;
     double num = glm::dot(toCorner, n);
-    double numError = gamma(7) * glm::dot(absVec(toCorner), nBound);
+    // t = num / denom has the sign of num·denom exactly (or is 0), so a plane behind the origin,
+    // or the one a spawned ray leaves, is rejected here without the two divisions below, with
+    // the same outcome as the full test.
+    if (!(num > 0.0 ? denom > 0.0 : num < 0.0 && denom < 0.0)) return false;
     double t = num / denom;
-    if (!(t > numError / std::fabs(denom) && t < tMax)) return false;
+    if (!(t < tMax)) return false;
+    double numError = gamma(7) * glm::dot(absVec(toCorner), nBound);
+    if (!(t > numError / std::fabs(denom))) return false;
 
     // Edge coordinates from the dual basis: w = s·edge1 + t·edge2 ⇒ s = w·(edge2 × n)/|n|², ...
     Vec3 w = t * ray.d - toCorner; // hit point relative to the corner

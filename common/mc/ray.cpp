@@ -2,12 +2,6 @@
 
 namespace mc {
 
-bool isTraceable(const Ray& ray) {
-    if (!isFinite(ray.o) || !isFinite(ray.d)) return false;
-    if (ray.d.x == 0.0 && ray.d.y == 0.0 && ray.d.z == 0.0) return false;
-    return ray.tMax > 0.0; // false for NaN too
-}
-
 Vec3 offsetRayOrigin(const Vec3& p, const Vec3& pError, const Vec3& n, const Vec3& w) {
     // The smallest push along n that clears the error box around p.
     Vec3 side = glm::dot(w, n) < 0.0 ? -n : n;

@@ -23,7 +23,15 @@ struct Ray {
 inline constexpr double kShadowEpsilon = 1e-7;
 
 /// True when a ray can be traced: finite origin, finite non-zero direction, tMax > 0 (NaN fails).
-bool isTraceable(const Ray& ray);
+/// Inline and branch-free: it runs once per ray query.
+inline bool isTraceable(const Ray& ray) {
+    // x - x is +0 for finite x and NaN for ±inf or NaN, so the sum is 0 exactly when all six
+    // coordinates are finite. A sum of non-negative terms rounds to 0 only when all are 0.
+    const double notFinite = (ray.o.x - ray.o.x) + (ray.o.y - ray.o.y) + (ray.o.z - ray.o.z) +
+                             (ray.d.x - ray.d.x) + (ray.d.y - ray.d.y) + (ray.d.z - ray.d.z);
+    const double dSize = std::fabs(ray.d.x) + std::fabs(ray.d.y) + std::fabs(ray.d.z);
+    return (notFinite == 0.0) & (dSize > 0.0) & (ray.tMax > 0.0);
+}
 
 /// `p` moved off its surface along the geometric normal `n` (unit), to the side of direction `w`
 /// (the +n side when w·n = 0), past the error box: by dot(|n|, pError) along ±n, then one more

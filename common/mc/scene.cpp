@@ -1,5 +1,7 @@
 #include "mc/scene.h"
 
+#include <optional>
+
 namespace mc {
 
 const char* shapeKindName(ShapeKind kind) {
@@ -126,22 +128,48 @@ Vec3 Scene::emitted(std::uint32_t primitive, const SurfacePoint& at,
     return light->radiance;
 }
 
+namespace {
+
+/// The per-ray parts of the triangle and sphere tests: computed when a query tests its first
+/// triangle (sphere), as many queries test none, and reused for the others it tests.
+class RayShapeCache {
+public:
+    explicit RayShapeCache(const Ray& ray) : ray_(ray) {}
+    const TriangleRay& triangleRay() {
+        if (!triangleRay_) triangleRay_.emplace(ray_);
+        return *triangleRay_;
+    }
+    const SphereRayDirection& sphereDirection() {
+        if (!direction_) direction_.emplace(ray_.d);
+        return *direction_;
+    }
+
+private:
+    const Ray& ray_;
+    // std::optional: an empty one costs a flag, not the stores of a default-constructed value.
+    std::optional<TriangleRay> triangleRay_;
+    std::optional<SphereRayDirection> direction_;
+};
+
+} // namespace
+
 bool Scene::intersect(const Ray& ray, Hit& hit) const {
     if (!isTraceable(ray)) return false;
     // Checked once here, so the shapes' unchecked tests are called; the sphere's uv is only
     // computed for the nearest hit.
     ShapeHit best;
     std::uint32_t bestPrimitive = 0;
+    RayShapeCache cache(ray);
     auto test = [&](std::uint32_t prim, double tMax) {
         const Primitive& p = primitives[prim];
         ShapeHit h;
         bool found = false;
         switch (p.kind) {
         case ShapeKind::Sphere:
-            found = spheres[p.index].intersectTraceable(ray, tMax, h);
+            found = spheres[p.index].intersectTraceable(ray, cache.sphereDirection(), tMax, h);
             break;
         case ShapeKind::Triangle:
-            found = triangles[p.index].intersectTraceable(ray, tMax, h);
+            found = triangles[p.index].intersectTraceable(cache.triangleRay(), tMax, h);
             break;
         case ShapeKind::Quad:
             found = quads[p.index].intersectTraceable(ray, tMax, h);
@@ -167,14 +195,15 @@ bool Scene::intersect(const Ray& ray, Hit& hit) const {
 
 bool Scene::occluded(const Ray& ray) const {
     if (!isTraceable(ray)) return false;
+    RayShapeCache cache(ray);
     auto blocks = [&](std::uint32_t prim) {
         const Primitive& p = primitives[prim];
         ShapeHit h;
         switch (p.kind) {
         case ShapeKind::Sphere:
-            return spheres[p.index].intersectTraceable(ray, ray.tMax, h);
+            return spheres[p.index].intersectTraceable(ray, cache.sphereDirection(), ray.tMax, h);
         case ShapeKind::Triangle:
-            return triangles[p.index].intersectTraceable(ray, ray.tMax, h);
+            return triangles[p.index].intersectTraceable(cache.triangleRay(), ray.tMax, h);
         case ShapeKind::Quad:
             return quads[p.index].intersectTraceable(ray, ray.tMax, h);
         case ShapeKind::Disc:

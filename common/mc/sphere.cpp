@@ -26,14 +26,19 @@ Vec2 Sphere::uvAt(const Ray& ray, const ShapeHit& hit) const {
     return sphericalUv(surfaceAt(ray, hit).n);
 }
 
-bool Sphere::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const {
-
+SphereRayDirection::SphereRayDirection(const Vec3& d) {
     // Work with the unit direction: the discriminant below is then a squared distance. Dividing
     // by the largest component first keeps |d| from overflowing or underflowing.
-    double scale = maxComponent(absVec(ray.d));
-    Vec3 dScaled = ray.d / scale;
-    double lenScaled = glm::length(dScaled); // in [1, √3]
-    Vec3 dn = dScaled / lenScaled;
+    scale = maxComponent(absVec(d));
+    Vec3 dScaled = d / scale;
+    lenScaled = glm::length(dScaled); // in [1, √3]
+    dn = dScaled / lenScaled;
+}
+
+bool Sphere::intersectTraceable(const Ray& ray, const SphereRayDirection& dir, double tMax,
+                                ShapeHit& hit) const {
+    const Vec3& dn = dir.dn;
+    const double scale = dir.scale, lenScaled = dir.lenScaled;
 
     Vec3 f = ray.o - center;
     double r2 = radius * radius;

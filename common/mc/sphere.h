@@ -8,6 +8,19 @@ namespace mc {
 
 class Scene;
 
+/// The ray's unit direction as the sphere test computes it (scaled by its largest component
+/// first, so |d| cannot overflow or underflow): computed once per ray and shared by all the
+/// spheres it is tested against, with the same values, bit for bit.
+struct SphereRayDirection {
+    double scale = 1.0;     ///< max |d_i|
+    double lenScaled = 1.0; ///< |d / scale|, in [1, √3]
+    Vec3 dn{0, 0, 1};       ///< d / scale / lenScaled
+
+    SphereRayDirection() = default;
+    /// For a ray direction d ≠ 0 (finite).
+    explicit SphereRayDirection(const Vec3& d);
+};
+
 struct Sphere {
     Vec3 center;
     double radius = 1.0; // > 0
@@ -28,7 +41,12 @@ private:
     /// intersect() for a ray already known to be traceable (Scene checks once per ray), and
     /// without hit.uv, which it leaves untouched: Scene computes uvAt() for the nearest hit only,
     /// as atan2 and acos cost more than the rest of the test.
-    bool intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const;
+    bool intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const {
+        return intersectTraceable(ray, SphereRayDirection(ray.d), tMax, hit);
+    }
+    /// The same, with `dir` = SphereRayDirection(ray.d) computed once by the caller.
+    bool intersectTraceable(const Ray& ray, const SphereRayDirection& dir, double tMax,
+                            ShapeHit& hit) const;
     /// The uv of a hit found by intersect() or intersectTraceable(), as intersect() reports it.
     Vec2 uvAt(const Ray& ray, const ShapeHit& hit) const;
 };

@@ -27,6 +27,12 @@ Vec3 permute(const Vec3& v, int x, int y, int z) {
     return {v[x], v[y], v[z]};
 }
 
+/// The largest of three values, none NaN: plain comparisons, as std::fmax may be a library call.
+double max3(double a, double b, double c) {
+    double m = a > b ? a : b;
+    return c > m ? c : m;
+}
+
 } // namespace
 
 // Woop, Benthin, Wald 2013, as in pbrt-v4's Triangle::Intersect: move the ray to the origin,
@@ -37,17 +43,25 @@ bool Triangle::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
     return isTraceable(Ray{ray.o, ray.d, tMax}) && intersectTraceable(ray, tMax, hit);
 }
 
-bool Triangle::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const {
-    Vec3 a = p0 - ray.o, b = p1 - ray.o, c = p2 - ray.o;
+TriangleRay::TriangleRay(const Ray& ray) {
     Vec3 dAbs = absVec(ray.d);
-    int kz = (dAbs.x > dAbs.y) ? (dAbs.x > dAbs.z ? 0 : 2) : (dAbs.y > dAbs.z ? 1 : 2);
-    int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+    kz = (dAbs.x > dAbs.y) ? (dAbs.x > dAbs.z ? 0 : 2) : (dAbs.y > dAbs.z ? 1 : 2);
+    kx = (kz + 1) % 3;
+    ky = (kx + 1) % 3;
+    o = permute(ray.o, kx, ky, kz);
     Vec3 d = permute(ray.d, kx, ky, kz);
-    a = permute(a, kx, ky, kz);
-    b = permute(b, kx, ky, kz);
-    c = permute(c, kx, ky, kz);
+    sx = -d.x / d.z;
+    sy = -d.y / d.z;
+    sz = 1.0 / d.z;
+}
 
-    double sx = -d.x / d.z, sy = -d.y / d.z, sz = 1.0 / d.z;
+bool Triangle::intersectTraceable(const TriangleRay& ray, double tMax, ShapeHit& hit) const {
+    // Permuting and then translating is the same arithmetic as translating and then permuting.
+    const int kx = ray.kx, ky = ray.ky, kz = ray.kz;
+    const double sx = ray.sx, sy = ray.sy, sz = ray.sz;
+    Vec3 a(p0[kx] - ray.o.x, p0[ky] - ray.o.y, p0[kz] - ray.o.z);
+    Vec3 b(p1[kx] - ray.o.x, p1[ky] - ray.o.y, p1[kz] - ray.o.z);
+    Vec3 c(p2[kx] - ray.o.x, p2[ky] - ray.o.y, p2[kz] - ray.o.z);
     a.x += sx * a.z;
     a.y += sy * a.z;
     b.x += sx * b.z;
@@ -66,7 +80,8 @@ bool Triangle::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) co
     Vec3 areaVector = glm::cross(p1 - p0, p2 - p0);
     if (glm::dot(areaVector, areaVector) == 0.0) return false;
 
-    double maxZRaw = maxComponent(absVec(Vec3(a.z, b.z, c.z))); // before scaling to t units
+    double maxZRaw =
+        max3(std::fabs(a.z), std::fabs(b.z), std::fabs(c.z)); // before scaling to t units
     a.z *= sz;
     b.z *= sz;
     c.z *= sz;
@@ -80,15 +95,15 @@ bool Triangle::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) co
     // Unlike pbrt-v4, the sheared x, y bounds use the actual shear |sx|, |sy| and the unscaled z
     // (world units, like x and y): still a bound, independent of |d|, and not so loose that it
     // rejects grazing rays (pbrt-v4's bound fails rays within ~1e-13 of the plane).
-    double maxZ = maxComponent(absVec(Vec3(a.z, b.z, c.z)));
-    double maxX = maxComponent(absVec(Vec3(a.x, b.x, c.x)));
-    double maxY = maxComponent(absVec(Vec3(a.y, b.y, c.y)));
+    double maxZ = max3(std::fabs(a.z), std::fabs(b.z), std::fabs(c.z));
+    double maxX = max3(std::fabs(a.x), std::fabs(b.x), std::fabs(c.x));
+    double maxY = max3(std::fabs(a.y), std::fabs(b.y), std::fabs(c.y));
     double deltaZ = gamma(3) * maxZ;
     // x = X + sx·Z rounds in X (translation), sx, the product and the sum; |X| ≤ |x| + |sx·Z|.
     double deltaX = gamma(5) * (maxX + 2.0 * std::fabs(sx) * maxZRaw);
     double deltaY = gamma(5) * (maxY + 2.0 * std::fabs(sy) * maxZRaw);
     double deltaE = 2.0 * (gamma(2) * maxX * maxY + deltaY * maxX + deltaX * maxY);
-    double maxE = maxComponent(absVec(Vec3(e0, e1, e2)));
+    double maxE = max3(std::fabs(e0), std::fabs(e1), std::fabs(e2));
     double deltaT =
         3.0 * (gamma(3) * maxE * maxZ + deltaE * maxZ + deltaZ * maxE) * std::fabs(invDet);
     if (!(t > deltaT)) return false;
