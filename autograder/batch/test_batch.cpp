@@ -304,7 +304,7 @@ TEST_CASE("mclab-grade --batch refuses options of a single grading", "[batch]") 
     CHECK(same.output.find("must not be the batch folder") != std::string::npos);
 }
 
-TEST_CASE("--run-as: a submission's link to a reference solution is refused", "[batch][user]") {
+TEST_CASE("with --run-as, a link to a reference solution is refused", "[batch][user]") {
     TempDir tmp;
     fs::permissions(tmp.path, fs::perms::others_exec, fs::perm_options::add); // nobody passes
     const fs::path subs = tmp.path / "in";
