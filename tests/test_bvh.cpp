@@ -469,3 +469,76 @@ TEST_CASE("BVH records node count and depth", "[bvh]") {
     CHECK(single.depth() == 1);
     checkStructure(single, {Bounds3(Vec3(0.0), Vec3(1.0))});
 }
+
+TEST_CASE("BVH queries by leaf position visit and return what the item queries do", "[bvh]") {
+    // Scene's queries use the position form (their shape data is stored in leaf order); it must
+    // be the item form with positions in place of items: same visits in the same order, the
+    // same t and the same hit, on trees and on direct-loop scenes.
+    for (std::uint32_t n : {2u, 3u, 1000u}) {
+        DYNAMIC_SECTION(n << " primitives") {
+            const Scene scene = randomScene(n, 500 + n);
+            const Bvh& bvh = scene.bvh();
+            REQUIRE(bvh.usesDirectLoop() == (n <= Bvh::kDirectLoopMaxItems));
+            Rng rng(77 + n);
+            const Bounds3 box = sceneBounds(scene);
+            int mismatches = 0;
+            for (int r = 0; r < 2000; ++r) {
+                const Ray ray = randomRay(rng, box);
+                ShapeHit scratch;
+                auto hitT = [&](std::uint32_t item, double tMax) {
+                    return scene.intersectPrimitive(item, ray, tMax, scratch) ? scratch.t : tMax;
+                };
+                std::vector<std::uint32_t> byItem, byPosition;
+                std::uint32_t item = 12345, position = 12345;
+                const double tItem = bvh.closestHit(
+                    ray, ray.tMax,
+                    [&](std::uint32_t i, double tMax) {
+                        return byItem.push_back(i), hitT(i, tMax);
+                    },
+                    item);
+                const double tPosition = bvh.closestHitByPosition(
+                    ray, ray.tMax,
+                    [&](std::uint32_t p, double tMax) {
+                        REQUIRE(p < bvh.itemCount());
+                        byPosition.push_back(bvh.items()[p]);
+                        return hitT(bvh.items()[p], tMax);
+                    },
+                    position);
+                bool ok = tItem == tPosition && byItem == byPosition;
+                if (tItem < ray.tMax)
+                    ok = ok && position < bvh.itemCount() && bvh.items()[position] == item;
+                else
+                    ok = ok && item == 12345 && position == 12345; // untouched without a hit
+
+                byItem.clear(), byPosition.clear();
+                const bool blockedItem = bvh.anyHit(ray, [&](std::uint32_t i) {
+                    byItem.push_back(i);
+                    return scene.intersectPrimitive(i, ray, ray.tMax, scratch);
+                });
+                const bool blockedPosition = bvh.anyHitByPosition(ray, [&](std::uint32_t p) {
+                    byPosition.push_back(bvh.items()[p]);
+                    return scene.intersectPrimitive(bvh.items()[p], ray, ray.tMax, scratch);
+                });
+                ok = ok && blockedItem == blockedPosition && byItem == byPosition;
+                if (!ok) ++mismatches;
+            }
+            CHECK(mismatches == 0);
+        }
+    }
+}
+
+TEST_CASE("Scene rebuilt after more shapes are added queries the new shapes", "[bvh]") {
+    // build() refills the leaf-order shape data: a stale copy would miss the added sphere or
+    // test the wrong shape at its position.
+    Scene scene = randomScene(40, 901);
+    const Ray ray{Vec3(0.0, 0.0, 50.0), Vec3(0.0, 0.0, -1.0), kInfinity};
+    scene.add(Sphere{Vec3(0.0, 0.0, 30.0), 1.0}, kNone); // in front of everything else
+    scene.build();
+    Hit hit;
+    REQUIRE(scene.intersect(ray, hit));
+    CHECK(hit.primitive == scene.primitives.size() - 1);
+    CHECK(hit.t == Approx(19.0));
+    CHECK(scene.occluded(Ray{ray.o, ray.d, 25.0}));
+    CHECK_FALSE(scene.occluded(Ray{ray.o, ray.d, 18.0}));
+    checkAgainstBruteForce(scene, 500, 902);
+}

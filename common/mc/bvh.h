@@ -81,6 +81,17 @@ public:
     template <class Blocks>
     bool anyHit(const Ray& ray, Blocks&& blocks) const;
 
+    /// closestHit() and anyHit() for a caller that keeps its own per-item data in leaf order
+    /// (parallel to items()): `test` and `blocks` get an item's position in items(), not the
+    /// item, and `hitPosition` receives the hit item's position (unchanged when nothing is
+    /// hit). A leaf's items are then read from one contiguous range, with no indirection
+    /// through items() per item tested.
+    template <class Test>
+    double closestHitByPosition(const Ray& ray, double tMax, Test&& test,
+                                std::uint32_t& hitPosition) const;
+    template <class Blocks>
+    bool anyHitByPosition(const Ray& ray, Blocks&& blocks) const;
+
     /// Nodes of the tree (0 when there is no tree: no items, or a direct-loop scene).
     std::uint32_t nodeCount() const { return std::uint32_t(nodes_.size()); }
     /// Levels of the tree: 1 for a single leaf, 0 without a tree.
@@ -383,12 +394,27 @@ inline bool Bvh::enterRoot(const RayBoxTest& box, float tLimit, double tMax, Nod
 
 template <class Test>
 double Bvh::closestHit(const Ray& ray, double tMax, Test&& test, std::uint32_t& hitItem) const {
+    std::uint32_t position = 0;
+    const double t = closestHitByPosition(
+        ray, tMax, [&](std::uint32_t i, double limit) { return test(items_[i], limit); }, position);
+    if (t < tMax) hitItem = items_[position];
+    return t;
+}
+
+template <class Blocks>
+bool Bvh::anyHit(const Ray& ray, Blocks&& blocks) const {
+    return anyHitByPosition(ray, [&](std::uint32_t i) { return blocks(items_[i]); });
+}
+
+template <class Test>
+double Bvh::closestHitByPosition(const Ray& ray, double tMax, Test&& test,
+                                 std::uint32_t& hitPosition) const {
     if (nodes_.empty()) {
-        for (std::uint32_t item : items_) {
-            double t = test(item, tMax);
+        for (std::uint32_t i = 0, end = itemCount(); i < end; ++i) {
+            double t = test(i, tMax);
             if (t < tMax) {
                 tMax = t;
-                hitItem = item;
+                hitPosition = i;
             }
         }
         return tMax;
@@ -428,10 +454,10 @@ double Bvh::closestHit(const Ray& ray, double tMax, Test&& test, std::uint32_t& 
             }
         } else {
             for (std::uint32_t i = node.index, end = node.index + node.count; i < end; ++i) {
-                double t = test(items_[i], tMax);
+                double t = test(i, tMax);
                 if (t < tMax) {
                     tMax = t;
-                    hitItem = items_[i];
+                    hitPosition = i;
                     tLimit = box.limit(tMax);
                 }
             }
@@ -449,10 +475,10 @@ double Bvh::closestHit(const Ray& ray, double tMax, Test&& test, std::uint32_t& 
 }
 
 template <class Blocks>
-bool Bvh::anyHit(const Ray& ray, Blocks&& blocks) const {
+bool Bvh::anyHitByPosition(const Ray& ray, Blocks&& blocks) const {
     if (nodes_.empty()) {
-        for (std::uint32_t item : items_)
-            if (blocks(item)) return true;
+        for (std::uint32_t i = 0, end = itemCount(); i < end; ++i)
+            if (blocks(i)) return true;
         return false;
     }
     const RayBoxTest box(ray);
@@ -484,7 +510,7 @@ bool Bvh::anyHit(const Ray& ray, Blocks&& blocks) const {
             }
         } else {
             for (std::uint32_t i = node.index, end = node.index + node.count; i < end; ++i)
-                if (blocks(items_[i])) return true;
+                if (blocks(i)) return true;
         }
         if (top == 0) return false;
         node = stack[--top];

@@ -52,6 +52,10 @@ void Scene::build() {
     for (std::uint32_t i = 0; i < primitives.size(); ++i)
         bounds[i] = primitiveBounds(i);
     bvh_.build(bounds);
+    leafShapes_.clear();
+    leafShapes_.reserve(primitives.size());
+    for (std::uint32_t item : bvh_.items())
+        leafShapes_.push_back(LeafShape{primitives[item].index, primitives[item].kind});
 }
 
 bool Scene::intersectPrimitive(std::uint32_t primitive, const Ray& ray, double tMax,
@@ -158,10 +162,10 @@ bool Scene::intersect(const Ray& ray, Hit& hit) const {
     // Checked once here, so the shapes' unchecked tests are called; the sphere's uv is only
     // computed for the nearest hit.
     ShapeHit best;
-    std::uint32_t bestPrimitive = 0;
+    std::uint32_t bestPosition = 0;
     RayShapeCache cache(ray);
-    auto test = [&](std::uint32_t prim, double tMax) {
-        const Primitive& p = primitives[prim];
+    auto test = [&](std::uint32_t position, double tMax) {
+        const LeafShape& p = leafShapes_[position];
         ShapeHit h;
         bool found = false;
         switch (p.kind) {
@@ -182,8 +186,9 @@ bool Scene::intersect(const Ray& ray, Hit& hit) const {
         best = h;
         return h.t;
     };
-    double t = bvh_.closestHit(ray, ray.tMax, test, bestPrimitive);
+    double t = bvh_.closestHitByPosition(ray, ray.tMax, test, bestPosition);
     if (!(t < ray.tMax)) return false;
+    const std::uint32_t bestPrimitive = bvh_.items()[bestPosition];
     const Primitive& p = primitives[bestPrimitive];
     if (p.kind == ShapeKind::Sphere) best.uv = spheres[p.index].uvAt(ray, best);
     hit.t = t;
@@ -196,8 +201,8 @@ bool Scene::intersect(const Ray& ray, Hit& hit) const {
 bool Scene::occluded(const Ray& ray) const {
     if (!isTraceable(ray)) return false;
     RayShapeCache cache(ray);
-    auto blocks = [&](std::uint32_t prim) {
-        const Primitive& p = primitives[prim];
+    auto blocks = [&](std::uint32_t position) {
+        const LeafShape& p = leafShapes_[position];
         ShapeHit h;
         switch (p.kind) {
         case ShapeKind::Sphere:
@@ -211,7 +216,7 @@ bool Scene::occluded(const Ray& ray) const {
         }
         return false;
     };
-    return bvh_.anyHit(ray, blocks);
+    return bvh_.anyHitByPosition(ray, blocks);
 }
 
 } // namespace mc

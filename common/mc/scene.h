@@ -95,7 +95,18 @@ public:
 
 private:
     std::uint32_t addPrimitive(ShapeKind kind, std::uint32_t index, std::int32_t material);
+
+    /// What a query needs of a primitive to test it, stored in the BVH's leaf order (parallel
+    /// to Bvh::items(), filled by build()): a leaf's shapes are then found from one contiguous
+    /// range, one dependent load fewer per shape than item -> Primitive -> shape. 8 bytes per
+    /// primitive.
+    struct LeafShape {
+        std::uint32_t index; ///< into the shape array of `kind`
+        ShapeKind kind;
+    };
+    static_assert(sizeof(LeafShape) == 8, "LeafShape should stay 8 bytes");
     Bvh bvh_;
+    std::vector<LeafShape> leafShapes_;
 };
 
 } // namespace mc

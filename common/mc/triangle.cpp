@@ -1,5 +1,7 @@
 #include "mc/triangle.h"
 
+#include <glm/gtc/type_ptr.hpp>
+
 namespace mc {
 
 namespace {
@@ -57,11 +59,14 @@ TriangleRay::TriangleRay(const Ray& ray) {
 
 bool Triangle::intersectTraceable(const TriangleRay& ray, double tMax, ShapeHit& hit) const {
     // Permuting and then translating is the same arithmetic as translating and then permuting.
+    // Indexed through value_ptr: glm's operator[] is a switch on the index, a chain of
+    // branches per coordinate (5% of a shadow ray's instructions on a large mesh).
     const int kx = ray.kx, ky = ray.ky, kz = ray.kz;
     const double sx = ray.sx, sy = ray.sy, sz = ray.sz;
-    Vec3 a(p0[kx] - ray.o.x, p0[ky] - ray.o.y, p0[kz] - ray.o.z);
-    Vec3 b(p1[kx] - ray.o.x, p1[ky] - ray.o.y, p1[kz] - ray.o.z);
-    Vec3 c(p2[kx] - ray.o.x, p2[ky] - ray.o.y, p2[kz] - ray.o.z);
+    const double *v0 = glm::value_ptr(p0), *v1 = glm::value_ptr(p1), *v2 = glm::value_ptr(p2);
+    Vec3 a(v0[kx] - ray.o.x, v0[ky] - ray.o.y, v0[kz] - ray.o.z);
+    Vec3 b(v1[kx] - ray.o.x, v1[ky] - ray.o.y, v1[kz] - ray.o.z);
+    Vec3 c(v2[kx] - ray.o.x, v2[ky] - ray.o.y, v2[kz] - ray.o.z);
     a.x += sx * a.z;
     a.y += sy * a.z;
     b.x += sx * b.z;
