@@ -5,7 +5,9 @@
 namespace mc {
 
 bool Disc::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
-    return isTraceable(Ray{ray.o, ray.d, tMax}) && intersectTraceable(ray, tMax, hit);
+    if (!isTraceable(Ray{ray.o, ray.d, tMax}) || !intersectTraceable(ray, tMax, hit)) return false;
+    hit.uv = uvAt(ray, hit);
+    return true;
 }
 
 bool Disc::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const {
@@ -29,15 +31,19 @@ bool Disc::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const 
     if (!(t > numError / std::fabs(denom))) return false;
 
     Vec3 local = t * ray.d - toCenter; // hit point relative to the centre, in the plane
-    double r2 = glm::dot(local, local);
-    if (!(r2 <= radius * radius)) return false;
+    if (!(glm::dot(local, local) <= radius * radius)) return false;
+    hit.t = t;
+    return true;
+}
 
+Vec2 Disc::uvAt(const Ray& ray, const ShapeHit& hit) const {
+    // The test's own hit point, recomputed from the same t by the same operations.
+    Vec3 local = hit.t * ray.d - (center - ray.o);
+    double r2 = glm::dot(local, local);
     Frame frame(normal);
     double phi = std::atan2(glm::dot(local, frame.t), glm::dot(local, frame.s));
     if (phi < 0.0) phi += kTwoPi;
-    hit.t = t;
-    hit.uv = Vec2(std::min(std::sqrt(r2) / radius, 1.0), std::min(phi * kInv2Pi, kOneMinusEpsilon));
-    return true;
+    return {std::min(std::sqrt(r2) / radius, 1.0), std::min(phi * kInv2Pi, kOneMinusEpsilon)};
 }
 
 SurfacePoint Disc::surfaceAt(const Ray& /*ray*/, const ShapeHit& hit) const {

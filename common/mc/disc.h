@@ -24,9 +24,12 @@ struct Disc {
 
 private:
     friend class Scene;
-    /// intersect() for a ray already known to be traceable: Scene checks once per ray, not once
-    /// per candidate shape.
+    /// intersect() for a ray already known to be traceable (Scene checks once per ray, not once
+    /// per candidate shape), and without hit.uv, which it leaves untouched: Scene computes
+    /// uvAt() for the nearest hit only, as the frame and atan2 cost more than the rest of the test.
     bool intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const;
+    /// The uv of a hit found by intersect() or intersectTraceable(), as intersect() reports it.
+    Vec2 uvAt(const Ray& ray, const ShapeHit& hit) const;
 };
 
 } // namespace mc

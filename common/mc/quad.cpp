@@ -16,39 +16,41 @@ Vec3 crossMagnitudeBound(const Vec3& a, const Vec3& b) {
 
 } // namespace
 
+QuadTestData::QuadTestData(const Quad& q)
+    : n(glm::cross(q.edge1, q.edge2)), nBound(crossMagnitudeBound(q.edge1, q.edge2)),
+      dual1(glm::cross(q.edge2, n)), dual2(glm::cross(n, q.edge1)), invN2(1.0 / glm::dot(n, n)),
+      unitNormal(glm::normalize(n)) {}
+
 bool Quad::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
-    return isTraceable(Ray{ray.o, ray.d, tMax}) && intersectTraceable(ray, tMax, hit);
+    return isTraceable(Ray{ray.o, ray.d, tMax}) &&
+           intersectTraceable(QuadTestData(*this), ray, tMax, hit);
 }
 
-bool Quad::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const {
-
-    Vec3 n = glm::cross(edge1, edge2); // not normalised: the test is scale-free
-    Vec3 nBound = crossMagnitudeBound(edge1, edge2);
-
+bool Quad::intersectTraceable(const QuadTestData& data, const Ray& ray, double tMax,
+                              ShapeHit& hit) const {
     // A ray parallel to the plane within rounding has no meaningful hit, and an uncertain sign
     // of d·n could turn a ray leaving the surface into one that re-enters it.
-    double denom = glm::dot(ray.d, n);
-    double denomError = gamma(6) * glm::dot(absVec(ray.d), nBound);
+    double denom = glm::dot(ray.d, data.n);
+    double denomError = gamma(6) * glm::dot(absVec(ray.d), data.nBound);
     if (!(std::fabs(denom) > denomError)) return false;
 
     // Conservative t > 0, as for triangles: a t within its error of 0 is the surface the ray
     // leaves. The bound covers the rounding of corner − o, of n and of the dot product.
     Vec3 toCorner = corner - ray.o;
-    double num = glm::dot(toCorner, n);
+    double num = glm::dot(toCorner, data.n);
     // t = num / denom has the sign of num·denom exactly (or is 0), so a plane behind the origin,
     // or the one a spawned ray leaves, is rejected here without the two divisions below, with
     // the same outcome as the full test.
     if (!(num > 0.0 ? denom > 0.0 : num < 0.0 && denom < 0.0)) return false;
     double t = num / denom;
     if (!(t < tMax)) return false;
-    double numError = gamma(7) * glm::dot(absVec(toCorner), nBound);
+    double numError = gamma(7) * glm::dot(absVec(toCorner), data.nBound);
     if (!(t > numError / std::fabs(denom))) return false;
 
-    // Edge coordinates from the dual basis: w = s·edge1 + t·edge2 ⇒ s = w·(edge2 × n)/|n|², ...
+    // Edge coordinates from the dual basis (QuadTestData).
     Vec3 w = t * ray.d - toCorner; // hit point relative to the corner
-    double invN2 = 1.0 / glm::dot(n, n);
-    double s = glm::dot(w, glm::cross(edge2, n)) * invN2;
-    double u = glm::dot(w, glm::cross(n, edge1)) * invN2;
+    double s = glm::dot(w, data.dual1) * data.invN2;
+    double u = glm::dot(w, data.dual2) * data.invN2;
     if (!(s >= 0.0 && s <= 1.0 && u >= 0.0 && u <= 1.0)) return false;
 
     hit.t = t;
@@ -57,12 +59,16 @@ bool Quad::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const 
 }
 
 SurfacePoint Quad::surfaceAt(const Ray& /*ray*/, const ShapeHit& hit) const {
+    return surfaceAt(hit, normal());
+}
+
+SurfacePoint Quad::surfaceAt(const ShapeHit& hit, const Vec3& unitNormal) const {
     Vec3 a = hit.uv.x * edge1, b = hit.uv.y * edge2;
     SurfacePoint sp;
     sp.p = corner + a + b; // from the surface parameters, not o + t·d: a smaller error
     // Two products and two sums, each rounding once.
     sp.pError = gamma(4) * (absVec(corner) + absVec(a) + absVec(b));
-    sp.n = normal();
+    sp.n = unitNormal;
     return sp;
 }
 

@@ -8,6 +8,21 @@
 namespace mc {
 
 class Scene;
+struct Quad;
+
+/// What a quad's ray test derives from its edges alone, computed once per quad (Scene::build)
+/// instead of once per test. The same values as the test would compute, so the same answers,
+/// bit for bit.
+struct QuadTestData {
+    Vec3 n;      ///< edge1 × edge2, not normalised: the test is scale-free
+    Vec3 nBound; ///< per-axis bound on |n|, covering the rounding of the cross product
+    Vec3 dual1;  ///< edge2 × n: s = w·dual1 / |n|² for w = s·edge1 + t·edge2
+    Vec3 dual2;  ///< n × edge1: t = w·dual2 / |n|²
+    double invN2 = 0.0; ///< 1 / |n|²
+    Vec3 unitNormal;    ///< normalize(n), the front side (Quad::normal())
+
+    explicit QuadTestData(const Quad& q);
+};
 
 struct Quad {
     Vec3 corner, edge1, edge2; // edge1 × edge2 ≠ 0
@@ -28,9 +43,12 @@ struct Quad {
 
 private:
     friend class Scene;
-    /// intersect() for a ray already known to be traceable: Scene checks once per ray, not once
-    /// per candidate shape.
-    bool intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const;
+    /// intersect() for a ray already known to be traceable (Scene checks once per ray, not once
+    /// per candidate shape), with this quad's QuadTestData precomputed.
+    bool intersectTraceable(const QuadTestData& data, const Ray& ray, double tMax,
+                            ShapeHit& hit) const;
+    /// surfaceAt() with the unit normal known (QuadTestData::unitNormal).
+    SurfacePoint surfaceAt(const ShapeHit& hit, const Vec3& unitNormal) const;
 };
 
 /// The side × side square centred at `center` whose front side faces unit vector `normal`

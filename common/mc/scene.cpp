@@ -56,6 +56,10 @@ void Scene::build() {
     leafShapes_.reserve(primitives.size());
     for (std::uint32_t item : bvh_.items())
         leafShapes_.push_back(LeafShape{primitives[item].index, primitives[item].kind});
+    quadData_.clear();
+    quadData_.reserve(quads.size());
+    for (const Quad& q : quads)
+        quadData_.emplace_back(q);
 }
 
 bool Scene::intersectPrimitive(std::uint32_t primitive, const Ray& ray, double tMax,
@@ -159,8 +163,8 @@ private:
 
 bool Scene::intersect(const Ray& ray, Hit& hit) const {
     if (!isTraceable(ray)) return false;
-    // Checked once here, so the shapes' unchecked tests are called; the sphere's uv is only
-    // computed for the nearest hit.
+    // Checked once here, so the shapes' unchecked tests are called; the uv of a sphere or disc
+    // is only computed for the nearest hit.
     ShapeHit best;
     std::uint32_t bestPosition = 0;
     RayShapeCache cache(ray);
@@ -176,7 +180,7 @@ bool Scene::intersect(const Ray& ray, Hit& hit) const {
             found = triangles[p.index].intersectTraceable(cache.triangleRay(), tMax, h);
             break;
         case ShapeKind::Quad:
-            found = quads[p.index].intersectTraceable(ray, tMax, h);
+            found = quads[p.index].intersectTraceable(quadData_[p.index], ray, tMax, h);
             break;
         case ShapeKind::Disc:
             found = discs[p.index].intersectTraceable(ray, tMax, h);
@@ -191,10 +195,13 @@ bool Scene::intersect(const Ray& ray, Hit& hit) const {
     const std::uint32_t bestPrimitive = bvh_.items()[bestPosition];
     const Primitive& p = primitives[bestPrimitive];
     if (p.kind == ShapeKind::Sphere) best.uv = spheres[p.index].uvAt(ray, best);
+    if (p.kind == ShapeKind::Disc) best.uv = discs[p.index].uvAt(ray, best);
     hit.t = t;
     hit.uv = best.uv;
     hit.primitive = bestPrimitive;
-    hit.surface = surfaceAt(bestPrimitive, ray, best);
+    hit.surface = p.kind == ShapeKind::Quad
+                      ? quads[p.index].surfaceAt(best, quadData_[p.index].unitNormal)
+                      : surfaceAt(bestPrimitive, ray, best);
     return true;
 }
 
@@ -210,7 +217,7 @@ bool Scene::occluded(const Ray& ray) const {
         case ShapeKind::Triangle:
             return triangles[p.index].intersectTraceable(cache.triangleRay(), ray.tMax, h);
         case ShapeKind::Quad:
-            return quads[p.index].intersectTraceable(ray, ray.tMax, h);
+            return quads[p.index].intersectTraceable(quadData_[p.index], ray, ray.tMax, h);
         case ShapeKind::Disc:
             return discs[p.index].intersectTraceable(ray, ray.tMax, h);
         }

@@ -107,6 +107,7 @@ private:
     static_assert(sizeof(LeafShape) == 8, "LeafShape should stay 8 bytes");
     Bvh bvh_;
     std::vector<LeafShape> leafShapes_;
+    std::vector<QuadTestData> quadData_; ///< parallel to quads, filled by build()
 };
 
 } // namespace mc
