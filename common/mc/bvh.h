@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace mc {
@@ -130,10 +131,17 @@ private:
     /// with entry and exit (or limit) within that error of each other is re-tested in double
     /// (refineLeaves) before its items are: the segment's target and the ray's own flat
     /// primitive are then culled as a double test culls them.
+    /// Which of a box's planes along `axis` a ray enters by (0: lo, 1: hi) and leaves by, for
+    /// RayBoxTest::signs = `signs`.
+    static constexpr int nearSide(int signs, int axis) { return (signs >> axis) & 1; }
+    static constexpr int farSide(int signs, int axis) { return 1 - nearSide(signs, axis); }
+
     struct RayBoxTest {
         alignas(16) float oNear[3][4], oFar[3][4], invDir[3][4];
-        int nearSide[3]; ///< 0: the entry plane is the box's lo (d_a ≥ +0), 1: its hi
-        int farSide[3];  ///< 1 - nearSide: stored, so the traversal loop need not recompute it
+        /// Bit a set when d_a is negative (-0.0 included): the entry plane along axis a is then
+        /// the box's hi, else its lo. The traversal is compiled once per value (Signs below),
+        /// so the planes are picked by constant offsets, with no per-ray index arithmetic.
+        int signs = 0;
         /// How far the rounding of the origin to float can move an entry or exit distance
         /// (axes nearly parallel to the ray left out: they would make every box undecided).
         float originError = 0.0f;
@@ -152,8 +160,7 @@ private:
             for (int a = 0; a < 3; ++a) {
                 // From 1/d, not d: a -0.0 component gives -inf and must count as negative.
                 const bool negative = invDirD[a] < 0.0;
-                nearSide[a] = negative ? 1 : 0;
-                farSide[a] = 1 - nearSide[a];
+                signs |= int(negative) << a;
                 const auto inv = float(tScale * invDirD[a]); // may overflow to ±inf: harmless
                 const float near = negative ? floatDown(ray.o[a]) : floatUp(ray.o[a]);
                 const float far = negative ? floatUp(ray.o[a]) : floatDown(ray.o[a]);
@@ -183,11 +190,7 @@ private:
             const __m128d invXY = _mm_loadu_pd(&invDirD.x), invZ = _mm_set_sd(invDirD.z);
             const __m128d zero = _mm_setzero_pd();
             const __m128 negative = packMasks(_mm_cmplt_pd(invXY, zero), _mm_cmplt_pd(invZ, zero));
-            const int negativeBits = _mm_movemask_ps(negative);
-            for (int a = 0; a < 3; ++a) {
-                nearSide[a] = (negativeBits >> a) & 1;
-                farSide[a] = 1 - nearSide[a];
-            }
+            signs = _mm_movemask_ps(negative) & 7;
             const __m128d scale = _mm_set1_pd(tScale);
             const __m128 inv = _mm_movelh_ps(_mm_cvtpd_ps(_mm_mul_pd(scale, invXY)),
                                              _mm_cvtpd_ps(_mm_mul_pd(scale, invZ)));
@@ -246,15 +249,18 @@ private:
         /// are. The signs of the distances are exact, so a box behind the origin stays culled.
         /// The SSE path and the scalar one compute the same values, so the traversal order,
         /// hence the hit reported on an exact tie, is the same on every machine.
+        template <int Signs>
         int hits(const Bvh4Node& node, float tLimit, float tEntry[4], int& nearLimit) const {
 #ifdef __SSE2__
             __m128 t0 = _mm_setzero_ps(), t1 = _mm_set1_ps(tLimit);
             for (int a = 0; a < 3; ++a) {
                 const __m128 inv = _mm_load_ps(invDir[a]);
                 const __m128 tNear = _mm_mul_ps(
-                    _mm_sub_ps(_mm_load_ps(node.box[a][nearSide[a]]), _mm_load_ps(oNear[a])), inv);
+                    _mm_sub_ps(_mm_load_ps(node.box[a][nearSide(Signs, a)]), _mm_load_ps(oNear[a])),
+                    inv);
                 const __m128 tFar = _mm_mul_ps(
-                    _mm_sub_ps(_mm_load_ps(node.box[a][farSide[a]]), _mm_load_ps(oFar[a])), inv);
+                    _mm_sub_ps(_mm_load_ps(node.box[a][farSide(Signs, a)]), _mm_load_ps(oFar[a])),
+                    inv);
                 // maxps / minps return the second operand when either is NaN.
                 t0 = _mm_max_ps(tNear, t0);
                 t1 = _mm_min_ps(tFar, t1);
@@ -269,8 +275,8 @@ private:
             float t0[4] = {0.0f, 0.0f, 0.0f, 0.0f}, t1[4] = {tLimit, tLimit, tLimit, tLimit};
             for (int a = 0; a < 3; ++a) {
                 for (int k = 0; k < 4; ++k) {
-                    float tNear = (node.box[a][nearSide[a]][k] - oNear[a][k]) * invDir[a][k];
-                    float tFar = (node.box[a][farSide[a]][k] - oFar[a][k]) * invDir[a][k];
+                    float tNear = (node.box[a][nearSide(Signs, a)][k] - oNear[a][k]) * invDir[a][k];
+                    float tFar = (node.box[a][farSide(Signs, a)][k] - oFar[a][k]) * invDir[a][k];
                     t0[k] = tNear > t0[k] ? tNear : t0[k]; // as maxps: t0 when tNear is NaN
                     t1[k] = tFar < t1[k] ? tFar : t1[k];
                 }
@@ -290,15 +296,20 @@ private:
         /// `mask` from hits() without the leaf children among `nearLimit` (entry and exit, by
         /// the float test, too close to tell) that a double test as Bounds3::hit shows the
         /// ray does not reach before tMax.
+        template <int Signs>
         int refineLeaves(const Bvh4Node& node, int mask, int nearLimit, double tMax) const {
             for (int m = mask & nearLimit; m != 0; m &= m - 1) {
                 const int k = __builtin_ctz(unsigned(m));
-                if (node.count[k] != 0 && !reachesInDouble(node, k, tMax)) mask &= ~(1 << k);
+                if (node.count[k] != 0 && !reachesInDouble<Signs>(node, k, tMax))
+                    mask &= ~(1 << k);
             }
             return mask;
         }
+        template <int Signs>
         bool reachesInDouble(const Bvh4Node& node, int k, double tMax) const {
 #ifdef __SSE2__
+            constexpr int nearX = nearSide(Signs, 0), nearY = nearSide(Signs, 1),
+                          nearZ = nearSide(Signs, 2);
             // The scalar loop below with x, y in two lanes: the same entry and exit, so the
             // same answer (a NaN distance is skipped in either: max/min return the running
             // value then).
@@ -313,24 +324,23 @@ private:
             const __m128d invXY = _mm_loadu_pd(&invDirD.x), invZ = _mm_load_sd(&invDirD.z);
             const __m128d slack = _mm_set1_pd(1.0 + 2.0 * gamma(3));
             const __m128d zero = _mm_setzero_pd(), limit = _mm_set1_pd(tMax * kTMaxSlack);
-            const __m128d nearXY =
-                _mm_mul_pd(_mm_sub_pd(boxXY(nearSide[0], nearSide[1]), oXY), invXY);
-            const __m128d nearZ = _mm_mul_sd(_mm_sub_sd(boxZ(nearSide[2]), oZ), invZ);
+            const __m128d tNearXY = _mm_mul_pd(_mm_sub_pd(boxXY(nearX, nearY), oXY), invXY);
+            const __m128d tNearZ = _mm_mul_sd(_mm_sub_sd(boxZ(nearZ), oZ), invZ);
             const __m128d farXY = _mm_mul_pd(
-                _mm_mul_pd(_mm_sub_pd(boxXY(farSide[0], farSide[1]), oXY), invXY), slack);
+                _mm_mul_pd(_mm_sub_pd(boxXY(1 - nearX, 1 - nearY), oXY), invXY), slack);
             const __m128d farZ =
-                _mm_mul_sd(_mm_mul_sd(_mm_sub_sd(boxZ(farSide[2]), oZ), invZ), slack);
-            const __m128d t0XY = _mm_max_pd(nearXY, zero), t1XY = _mm_min_pd(farXY, limit);
-            const __m128d t0 =
-                _mm_max_sd(t0XY, _mm_max_sd(_mm_unpackhi_pd(t0XY, t0XY), _mm_max_sd(nearZ, zero)));
+                _mm_mul_sd(_mm_mul_sd(_mm_sub_sd(boxZ(1 - nearZ), oZ), invZ), slack);
+            const __m128d t0XY = _mm_max_pd(tNearXY, zero), t1XY = _mm_min_pd(farXY, limit);
+            const __m128d t0 = _mm_max_sd(
+                t0XY, _mm_max_sd(_mm_unpackhi_pd(t0XY, t0XY), _mm_max_sd(tNearZ, zero)));
             const __m128d t1 =
                 _mm_min_sd(t1XY, _mm_min_sd(_mm_unpackhi_pd(t1XY, t1XY), _mm_min_sd(farZ, limit)));
             return _mm_comile_sd(t0, t1) != 0;
 #else
             double t0 = 0.0, t1 = tMax * kTMaxSlack;
             for (int a = 0; a < 3; ++a) {
-                double tNear = (double(node.box[a][nearSide[a]][k]) - o[a]) * invDirD[a];
-                double tFar = (double(node.box[a][farSide[a]][k]) - o[a]) * invDirD[a] *
+                double tNear = (double(node.box[a][nearSide(Signs, a)][k]) - o[a]) * invDirD[a];
+                double tFar = (double(node.box[a][farSide(Signs, a)][k]) - o[a]) * invDirD[a] *
                               (1.0 + 2.0 * gamma(3));
                 t0 = tNear > t0 ? tNear : t0;
                 t1 = tFar < t1 ? tFar : t1;
@@ -356,7 +366,17 @@ private:
     /// only). An interior root's box is not tested: queries start at its 4-wide node, whose
     /// children lie inside it, so testing theirs culls every ray the root's box would, at the
     /// same cost for a ray that misses the root and one step less for all others.
+    template <int Signs>
     bool enterRoot(const RayBoxTest& box, float tLimit, double tMax, NodeRef& root) const;
+    /// The traversals, compiled for each value of RayBoxTest::signs (0-7).
+    template <int Signs, class Test>
+    double closestHitSigned(const RayBoxTest& box, double tMax, Test& test,
+                            std::uint32_t& hitPosition) const;
+    template <int Signs, class Blocks>
+    bool anyHitSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const;
+    /// f(std::integral_constant<int, signs>{}): a run-time sign pattern to a compile-time one.
+    template <class F>
+    static auto withSigns(int signs, F&& f);
     void buildWide();
     std::uint32_t collapse(std::uint32_t binaryNode);
 
@@ -382,11 +402,12 @@ inline float Bvh::floatUp(double x) {
     return up;
 }
 
-inline bool Bvh::enterRoot(const RayBoxTest& box, float tLimit, double tMax, NodeRef& root) const {
+template <int Signs>
+bool Bvh::enterRoot(const RayBoxTest& box, float tLimit, double tMax, NodeRef& root) const {
     float tEntry[4];
     int nearLimit;
-    int mask = box.hits(rootNode_, tLimit, tEntry, nearLimit);
-    if (mask & nearLimit) mask = box.refineLeaves(rootNode_, mask, nearLimit, tMax);
+    int mask = box.hits<Signs>(rootNode_, tLimit, tEntry, nearLimit);
+    if (mask & nearLimit) mask = box.refineLeaves<Signs>(rootNode_, mask, nearLimit, tMax);
     if (!(mask & 1)) return false;
     root = {rootNode_.child[0], rootNode_.count[0]};
     return true;
@@ -406,6 +427,29 @@ bool Bvh::anyHit(const Ray& ray, Blocks&& blocks) const {
     return anyHitByPosition(ray, [&](std::uint32_t i) { return blocks(items_[i]); });
 }
 
+template <class F>
+auto Bvh::withSigns(int signs, F&& f) {
+    using std::integral_constant;
+    switch (signs) {
+    case 0:
+        return f(integral_constant<int, 0>{});
+    case 1:
+        return f(integral_constant<int, 1>{});
+    case 2:
+        return f(integral_constant<int, 2>{});
+    case 3:
+        return f(integral_constant<int, 3>{});
+    case 4:
+        return f(integral_constant<int, 4>{});
+    case 5:
+        return f(integral_constant<int, 5>{});
+    case 6:
+        return f(integral_constant<int, 6>{});
+    default:
+        return f(integral_constant<int, 7>{});
+    }
+}
+
 template <class Test>
 double Bvh::closestHitByPosition(const Ray& ray, double tMax, Test&& test,
                                  std::uint32_t& hitPosition) const {
@@ -420,9 +464,17 @@ double Bvh::closestHitByPosition(const Ray& ray, double tMax, Test&& test,
         return tMax;
     }
     const RayBoxTest box(ray);
+    return withSigns(box.signs, [&](auto signs) {
+        return closestHitSigned<decltype(signs)::value>(box, tMax, test, hitPosition);
+    });
+}
+
+template <int Signs, class Test>
+double Bvh::closestHitSigned(const RayBoxTest& box, double tMax, Test& test,
+                             std::uint32_t& hitPosition) const {
     float tLimit = box.limit(tMax);
     NodeRef node = rootStart_;
-    if (node.count != 0 && !enterRoot(box, tLimit, tMax, node)) return tMax;
+    if (node.count != 0 && !enterRoot<Signs>(box, tLimit, tMax, node)) return tMax;
     // All children's boxes are tested at their parent: the nearest hit child is visited next,
     // the others are pushed, farthest first, with their entry distances, and skipped when
     // popped if a hit nearer than that entry has been found by then.
@@ -433,8 +485,8 @@ double Bvh::closestHitByPosition(const Ray& ray, double tMax, Test&& test,
             const Bvh4Node& n = wide_[node.index];
             float tEntry[4];
             int nearLimit;
-            int mask = box.hits(n, tLimit, tEntry, nearLimit);
-            if (mask & nearLimit) mask = box.refineLeaves(n, mask, nearLimit, tMax);
+            int mask = box.hits<Signs>(n, tLimit, tEntry, nearLimit);
+            if (mask & nearLimit) mask = box.refineLeaves<Signs>(n, mask, nearLimit, tMax);
             if (mask != 0) {
                 // The hit children, sorted by entry distance (insertion sort of at most 4).
                 int order[4], hitCount = 0;
@@ -482,9 +534,16 @@ bool Bvh::anyHitByPosition(const Ray& ray, Blocks&& blocks) const {
         return false;
     }
     const RayBoxTest box(ray);
-    const float tLimit = box.limit(ray.tMax);
+    return withSigns(box.signs, [&](auto signs) {
+        return anyHitSigned<decltype(signs)::value>(box, ray.tMax, blocks);
+    });
+}
+
+template <int Signs, class Blocks>
+bool Bvh::anyHitSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const {
+    const float tLimit = box.limit(tMax);
     NodeRef node = rootStart_;
-    if (node.count != 0 && !enterRoot(box, tLimit, ray.tMax, node)) return false;
+    if (node.count != 0 && !enterRoot<Signs>(box, tLimit, tMax, node)) return false;
     NodeRef stack[kStackSize];
     int top = 0;
     for (;;) {
@@ -492,8 +551,8 @@ bool Bvh::anyHitByPosition(const Ray& ray, Blocks&& blocks) const {
             const Bvh4Node& n = wide_[node.index];
             float tEntry[4];
             int nearLimit;
-            int mask = box.hits(n, tLimit, tEntry, nearLimit);
-            if (mask & nearLimit) mask = box.refineLeaves(n, mask, nearLimit, ray.tMax);
+            int mask = box.hits<Signs>(n, tLimit, tEntry, nearLimit);
+            if (mask & nearLimit) mask = box.refineLeaves<Signs>(n, mask, nearLimit, tMax);
             if (mask != 0) {
                 // Any order finds a blocker, so none is sorted for: the lanes' own order, the
                 // binary tree's child order, costs nothing. Measured against near-first (the
