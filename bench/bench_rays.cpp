@@ -4,7 +4,7 @@
 //
 //   mclab-bench-rays [repetitions [scene]]
 //     repetitions: best of this many timed passes (default 5)
-//     scene: lab, spheres, mesh or threshold (the direct-loop measurement); default all
+//     scene: lab, spheres, mesh or threshold (the BVH layouts compared); default all
 #include "mc/bvh.h"
 #include "mc/cpu_time.h"
 #include "mc/rng.h"
@@ -384,9 +384,11 @@ void benchScene(const BenchScene& b, int reps) {
     const Scene& s = b.scene;
     std::vector<Ray> cam = cameraRays(s.camera);
     std::vector<Ray> shadow = shadowRays(b, cam);
-    std::printf("\n== %s: %zu primitives; BVH %s, %u nodes, depth %d\n", b.name.c_str(),
-                s.primitives.size(), s.bvh().usesDirectLoop() ? "none (direct loop)" : "tree",
-                s.bvh().nodeCount(), s.bvh().depth());
+    std::printf("\n== %s: %zu primitives; BVH layout %s", b.name.c_str(), s.primitives.size(),
+                bvhLayoutName(s.bvh().layout()));
+    if (s.bvh().layout() == BvhLayout::Tree)
+        std::printf(", %u nodes, depth %d", s.bvh().nodeCount(), s.bvh().depth());
+    std::printf("\n");
     Figures mc = traceMc(s, cam, shadow, reps);
     std::printf("  result fingerprint: %016llx\n",
                 static_cast<unsigned long long>(resultFingerprint(s, cam, shadow)));
@@ -411,14 +413,19 @@ void benchScene(const BenchScene& b, int reps) {
 #endif
 }
 
-/// A room like the lab scene's (ground, back wall) with n - 2 random spheres, quads,
-/// triangles and discs in it, seen by the lab scene's camera.
-Scene roomScene(std::uint32_t n) {
-    Scene s;
+/// A room like the lab scene's (ground, back wall, the lab's quad light) with n - 3 random
+/// spheres, quads, triangles and discs in it, seen by the lab scene's camera at 256 x 256. For
+/// n = 2, ground and wall only: shadow rays still aim at the light, which is not in the scene.
+BenchScene roomScene(std::uint32_t n) {
+    BenchScene b;
+    b.name = "room, " + std::to_string(n) + " prims";
+    Scene& s = b.scene;
     Rng rng(n);
     s.add(Quad{Vec3(-5, 0, -5), Vec3(0, 0, 10), Vec3(10, 0, 0)}, kNone);
     s.add(Quad{Vec3(-3, 0, -3), Vec3(6, 0, 0), Vec3(0, 3, 0)}, kNone);
-    for (std::uint32_t i = 2; i < n; ++i) {
+    b.light = Quad{Vec3(-0.75, 3.5, -0.75), Vec3(1.5, 0, 0), Vec3(0, 0, 1.5)};
+    if (n >= 3) addLight(s, b.light);
+    for (std::uint32_t i = 3; i < n; ++i) {
         Vec3 c(5.0 * rng.uniform() - 2.5, 2.5 * rng.uniform(), 5.0 * rng.uniform() - 2.5);
         double r = 0.2 + 0.4 * rng.uniform();
         switch (i % 4) {
@@ -437,48 +444,39 @@ Scene roomScene(std::uint32_t n) {
         }
     }
     s.camera = Camera(Vec3(0, 1.8, 6.5), Vec3(0, 0.8, 0), Vec3(0, 1, 0), 45.0, 256, 256);
-    return s;
+    s.build();
+    return b;
 }
 
-/// Closest-hit rate of camera rays through a BVH over `s` built with the given direct-loop
-/// threshold.
-double closestHitRate(const Scene& s, std::uint32_t directLoopMaxItems, int reps) {
-    std::vector<Ray> cam = cameraRays(s.camera);
-    std::vector<Bounds3> bounds(s.primitives.size());
-    for (std::uint32_t i = 0; i < bounds.size(); ++i)
-        bounds[i] = s.primitiveBounds(i);
-    Bvh bvh;
-    bvh.build(bounds, directLoopMaxItems);
-    std::size_t hits = 0;
-    double t = bestOf(reps, [&] {
-        for (const Ray& r : cam) {
-            ShapeHit h;
-            std::uint32_t item = 0;
-            double tHit = bvh.closestHit(
-                r, r.tMax,
-                [&](std::uint32_t i, double tMax) {
-                    return s.intersectPrimitive(i, r, tMax, h) ? h.t : tMax;
-                },
-                item);
-            hits += tHit < r.tMax;
+/// Camera and shadow rays per second of each BVH layout on rooms of n primitives and on the lab
+/// scene: where one layout starts to beat another is where Bvh's thresholds belong.
+void benchLayoutThresholds(int reps) {
+    std::printf("\n== BVH layouts: Mrays/s (camera, shadow) of Scene::intersect / occluded\n");
+    std::printf("  %-18s %15s %15s %15s\n", "scene", "direct loop", "flat", "tree");
+    auto row = [&](BenchScene b) {
+        const std::vector<Ray> cam = cameraRays(b.scene.camera);
+        const std::vector<Ray> shadow = shadowRays(b, cam);
+        std::printf("  %-18s", b.name.c_str());
+        for (BvhLayout layout : {BvhLayout::DirectLoop, BvhLayout::Flat, BvhLayout::Tree}) {
+            if (layout == BvhLayout::Flat && b.scene.primitives.size() > Bvh::kFlatCapacity) {
+                std::printf(" %15s", "-");
+                continue;
+            }
+            b.scene.build(layout);
+            const Figures f = traceMc(b.scene, cam, shadow, reps);
+            std::printf("    %5.2f  %5.2f", double(cam.size()) / f.cameraSeconds / 1e6,
+                        double(shadow.size()) / f.shadowSeconds / 1e6);
         }
-    });
-    return hits > 0 ? double(cam.size()) / t / 1e6 : 0.0;
-}
-
-/// The direct loop against a tree on rooms of n primitives and on the lab scene: where the
-/// tree starts to pay is where Bvh::kDirectLoopMaxItems belongs.
-void benchDirectLoopThreshold(int reps) {
-    std::printf("\n== direct loop vs tree: camera rays (closest hit), Mrays/s\n");
-    std::printf("  %-18s %8s %8s %8s\n", "scene", "loop", "tree", "tree/loop");
-    auto row = [&](const std::string& name, const Scene& s) {
-        double loop = closestHitRate(s, std::uint32_t(s.primitives.size()), reps);
-        double tree = closestHitRate(s, 0, reps);
-        std::printf("  %-18s %8.2f %8.2f %8.2f\n", name.c_str(), loop, tree, tree / loop);
+        std::printf("\n");
     };
-    for (std::uint32_t n : {2u, 3u, 4u, 6u, 8u, 12u, 16u, 24u, 32u})
-        row("room, " + std::to_string(n) + " prims", roomScene(n));
-    row("lab scene", labScene().scene);
+    for (std::uint32_t n : {2u, 3u, 4u, 6u, 8u, 12u, 16u, 24u, 32u, 48u, 64u, 96u, 128u})
+        row(roomScene(n));
+    BenchScene lab = labScene();
+    lab.name = "lab scene (11)";
+    row(std::move(lab));
+    BenchScene sp = spheresScene();
+    sp.name = "spheres (102)";
+    row(std::move(sp));
 }
 
 } // namespace
@@ -495,6 +493,6 @@ int main(int argc, char** argv) {
     if (wanted("lab")) benchScene(labScene(), reps);
     if (wanted("spheres")) benchScene(spheresScene(), reps);
     if (wanted("mesh")) benchScene(meshScene(), reps);
-    if (wanted("threshold")) benchDirectLoopThreshold(reps);
+    if (wanted("threshold")) benchLayoutThresholds(reps);
     return 0;
 }

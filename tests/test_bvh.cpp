@@ -133,15 +133,22 @@ BruteForce bruteForce(const Scene& scene, const Ray& ray) {
     return best;
 }
 
-/// Checks Scene::intersect / occluded, and a BVH forced to build a tree even for a few items,
-/// against brute force for `rays` random rays.
-void checkAgainstBruteForce(const Scene& scene, int rays, std::uint64_t seed) {
-    Bvh tree;
-    std::vector<Bounds3> bounds(scene.primitives.size());
-    for (std::uint32_t i = 0; i < bounds.size(); ++i)
-        bounds[i] = scene.primitiveBounds(i);
-    tree.build(bounds, 0);
+/// The layout Bvh::build picks for n items.
+BvhLayout automaticLayout(std::size_t n) {
+    if (n <= Bvh::kDirectLoopMaxItems) return BvhLayout::DirectLoop;
+    return n <= Bvh::kFlatMaxItems ? BvhLayout::Flat : BvhLayout::Tree;
+}
 
+/// The layouts a BVH over n items is checked in: all three where Flat is allowed; a tree only
+/// for more items (a forced direct loop is the brute-force loop itself, and slow there).
+std::vector<BvhLayout> layoutsFor(std::size_t n) {
+    if (n <= Bvh::kFlatCapacity) return {BvhLayout::DirectLoop, BvhLayout::Flat, BvhLayout::Tree};
+    return {BvhLayout::Tree};
+}
+
+/// Checks Scene::intersect / occluded and `tree` (a BVH over the scene's primitive boxes, in
+/// primitive order) against brute force for `rays` random rays.
+void checkAgainstBruteForce(const Scene& scene, const Bvh& tree, int rays, std::uint64_t seed) {
     Rng rng(seed);
     const Bounds3 box = sceneBounds(scene);
     int mismatches = 0;
@@ -184,11 +191,26 @@ void checkAgainstBruteForce(const Scene& scene, int rays, std::uint64_t seed) {
                                        << " primitives at that t)");
             INFO("scene: found " << found << " t " << hit.t << " primitive " << hit.primitive
                                  << " occluded " << blocked);
-            INFO("forced tree: t " << treeT << " item " << treeItem << " blocked " << treeBlocked);
+            INFO("forced layout: t " << treeT << " item " << treeItem << " blocked "
+                                     << treeBlocked);
             CHECK(ok);
         }
     }
     CHECK(mismatches == 0);
+}
+
+/// Checks Scene::intersect / occluded, and BVHs forced to each layout (a tree even for a few
+/// items), against brute force for `rays` random rays.
+void checkAgainstBruteForce(const Scene& scene, int rays, std::uint64_t seed) {
+    std::vector<Bounds3> bounds(scene.primitives.size());
+    for (std::uint32_t i = 0; i < bounds.size(); ++i)
+        bounds[i] = scene.primitiveBounds(i);
+    for (BvhLayout layout : layoutsFor(bounds.size())) {
+        Bvh forced;
+        forced.build(bounds, layout);
+        INFO("forced layout: " << bvhLayoutName(layout));
+        checkAgainstBruteForce(scene, forced, rays, seed);
+    }
 }
 
 /// Structural invariants of a built tree: every item once, boxes nested, leaves small, depth
@@ -201,7 +223,11 @@ void checkStructure(const Bvh& bvh, const std::vector<Bounds3>& bounds) {
         ++seen[item];
     }
     CHECK(std::all_of(seen.begin(), seen.end(), [](int s) { return s == 1; }));
-    if (bvh.usesDirectLoop()) return;
+    if (bvh.layout() != BvhLayout::Tree) {
+        CHECK(bvh.nodeCount() == 0);
+        CHECK(bvh.depth() == 0);
+        return;
+    }
 
     const auto& nodes = bvh.nodes();
     CHECK(nodes.size() <= 2 * bounds.size() - 1);
@@ -248,6 +274,22 @@ void checkStructure(const Bvh& bvh, const std::vector<Bounds3>& bounds) {
     CHECK(bvh.depth() <= Bvh::kMaxDepth);
 }
 
+/// How many items whose boxes `ray` enters (by the exact slab test, Bounds3::hit) the BVH's
+/// closest-hit or any-hit traversal does not visit: must be 0.
+int culledBoxes(const Bvh& bvh, const std::vector<Bounds3>& bounds, const Ray& ray) {
+    const Vec3 invDir(1.0 / ray.d.x, 1.0 / ray.d.y, 1.0 / ray.d.z);
+    std::set<std::uint32_t> visited, visitedAny;
+    std::uint32_t item = 0;
+    bvh.closestHit(
+        ray, ray.tMax, [&](std::uint32_t i, double tMax) { return visited.insert(i), tMax; }, item);
+    bvh.anyHit(ray, [&](std::uint32_t i) { return visitedAny.insert(i), false; });
+    int culled = 0;
+    for (std::uint32_t i = 0; i < bounds.size(); ++i)
+        if (bounds[i].hit(ray, invDir, ray.tMax) && (!visited.count(i) || !visitedAny.count(i)))
+            ++culled;
+    return culled;
+}
+
 std::vector<Bounds3> sceneBoxes(const Scene& scene) {
     std::vector<Bounds3> bounds(scene.primitives.size());
     for (std::uint32_t i = 0; i < bounds.size(); ++i)
@@ -258,10 +300,10 @@ std::vector<Bounds3> sceneBoxes(const Scene& scene) {
 } // namespace
 
 TEST_CASE("BVH closest hit and any-hit equal brute force on random scenes", "[bvh]") {
-    for (std::uint32_t n : {1u, 2u, 3u, 10u, 1000u, 20000u}) {
+    for (std::uint32_t n : {1u, 2u, 3u, 4u, 10u, 32u, 33u, 100u, 1000u, 20000u}) {
         DYNAMIC_SECTION(n << " primitives") {
             Scene scene = randomScene(n, 1000 + n);
-            CHECK(scene.bvh().usesDirectLoop() == (n <= Bvh::kDirectLoopMaxItems));
+            CHECK(scene.bvh().layout() == automaticLayout(n));
             checkStructure(scene.bvh(), sceneBoxes(scene));
             checkAgainstBruteForce(scene, n >= 20000 ? 2000 : 4000, 7 + n);
         }
@@ -300,7 +342,8 @@ TEST_CASE("BVH of an empty scene: no hit, nothing blocks", "[bvh]") {
     CHECK_FALSE(scene.occluded(ray));
 
     Bvh forced;
-    forced.build({}, 0);
+    forced.build({}, BvhLayout::Tree);
+    CHECK(forced.layout() == BvhLayout::DirectLoop); // nothing to arrange
     CHECK(forced.nodeCount() == 0);
     std::uint32_t item = 99;
     int calls = 0;
@@ -331,6 +374,14 @@ TEST_CASE("BVH never culls an item whose box the ray enters, for degenerate boxe
         Bvh bvh;
         bvh.build(bounds);
         checkStructure(bvh, bounds);
+        // The flat layout over boxes of each kind: 42 points, 42 flat boxes, 42 identical
+        // ones (the first 126 boxes) and the first point twice more.
+        std::vector<Bounds3> flatBounds(bounds.begin(), bounds.begin() + 126);
+        flatBounds.push_back(bounds[0]);
+        flatBounds.push_back(bounds[0]);
+        Bvh flat;
+        flat.build(flatBounds, BvhLayout::Flat);
+        checkStructure(flat, flatBounds);
         Bounds3 box(Vec3(-scale), Vec3(scale));
         for (int r = 0; r < 2000; ++r) {
             Ray ray = randomRay(rng, box);
@@ -340,21 +391,9 @@ TEST_CASE("BVH never culls an item whose box the ray enters, for degenerate boxe
                 ray.tMax = kInfinity;
                 if (ray.d == Vec3(0.0)) continue;
             }
-            Vec3 invDir(1.0 / ray.d.x, 1.0 / ray.d.y, 1.0 / ray.d.z);
-            std::set<std::uint32_t> visited;
-            std::uint32_t item = 0;
-            bvh.closestHit(
-                ray, ray.tMax,
-                [&](std::uint32_t i, double tMax) { return visited.insert(i), tMax; }, item);
-            std::set<std::uint32_t> visitedAny;
-            bvh.anyHit(ray, [&](std::uint32_t i) { return visitedAny.insert(i), false; });
-            int culled = 0;
-            for (std::uint32_t i = 0; i < bounds.size(); ++i)
-                if (bounds[i].hit(ray, invDir, ray.tMax) &&
-                    (!visited.count(i) || !visitedAny.count(i)))
-                    ++culled;
             INFO("scale " << scale << " ray " << r);
-            REQUIRE(culled == 0);
+            REQUIRE(culledBoxes(bvh, bounds, ray) == 0);
+            REQUIRE(culledBoxes(flat, flatBounds, ray) == 0);
         }
     }
 }
@@ -374,7 +413,11 @@ TEST_CASE("BVH never culls a box the ray enters: extreme directions, far origins
         bounds.emplace_back(p, p + size);
     }
     Bvh bvh;
-    bvh.build(bounds, 0);
+    bvh.build(bounds, BvhLayout::Tree);
+    // The flat layout's box tests, on the first kFlatCapacity boxes.
+    const std::vector<Bounds3> flatBounds(bounds.begin(), bounds.begin() + Bvh::kFlatCapacity);
+    Bvh flat;
+    flat.build(flatBounds, BvhLayout::Flat);
     const double magnitudes[] = {0.0, -0.0, 1e-30, 1e-12, 1.0, 1e12, 1e30};
     for (int r = 0; r < 6000; ++r) {
         Ray ray;
@@ -408,20 +451,10 @@ TEST_CASE("BVH never culls a box the ray enters: extreme directions, far origins
             break;
         }
         if (!isTraceable(ray)) continue;
-        Vec3 invDir(1.0 / ray.d.x, 1.0 / ray.d.y, 1.0 / ray.d.z);
-        std::set<std::uint32_t> visited, visitedAny;
-        std::uint32_t item = 0;
-        bvh.closestHit(
-            ray, ray.tMax, [&](std::uint32_t i, double tMax) { return visited.insert(i), tMax; },
-            item);
-        bvh.anyHit(ray, [&](std::uint32_t i) { return visitedAny.insert(i), false; });
-        int culled = 0;
-        for (std::uint32_t i = 0; i < bounds.size(); ++i)
-            if (bounds[i].hit(ray, invDir, ray.tMax) && (!visited.count(i) || !visitedAny.count(i)))
-                ++culled;
         INFO("ray " << r << " o = (" << ray.o.x << ", " << ray.o.y << ", " << ray.o.z << ") d = ("
                     << ray.d.x << ", " << ray.d.y << ", " << ray.d.z << ") tMax " << ray.tMax);
-        REQUIRE(culled == 0);
+        REQUIRE(culledBoxes(bvh, bounds, ray) == 0);
+        REQUIRE(culledBoxes(flat, flatBounds, ray) == 0);
     }
 }
 
@@ -431,7 +464,7 @@ TEST_CASE("BVH any-hit stops at the first blocker", "[bvh]") {
         bounds.emplace_back(Vec3(i, 0, 0), Vec3(i + 1, 1, 1));
     Bvh bvh;
     bvh.build(bounds);
-    REQUIRE_FALSE(bvh.usesDirectLoop());
+    REQUIRE(bvh.layout() == BvhLayout::Tree);
     Ray ray{Vec3(-1, 0.5, 0.5), Vec3(1, 0, 0), kInfinity};
     int calls = 0;
     CHECK(bvh.anyHit(ray, [&](std::uint32_t) { return ++calls, true; }));
@@ -464,7 +497,7 @@ TEST_CASE("BVH records node count and depth", "[bvh]") {
     CHECK(bvh.depth() >= 10); // at least log2(4096 / 8) + 1
     CHECK(bvh.depth() <= 24); // uniform boxes: close to balanced
     Bvh single;
-    single.build({Bounds3(Vec3(0.0), Vec3(1.0))}, 0);
+    single.build({Bounds3(Vec3(0.0), Vec3(1.0))}, BvhLayout::Tree);
     CHECK(single.nodeCount() == 1);
     CHECK(single.depth() == 1);
     checkStructure(single, {Bounds3(Vec3(0.0), Vec3(1.0))});
@@ -473,12 +506,12 @@ TEST_CASE("BVH records node count and depth", "[bvh]") {
 TEST_CASE("BVH queries by leaf position visit and return what the item queries do", "[bvh]") {
     // Scene's queries use the position form (their shape data is stored in leaf order); it must
     // be the item form with positions in place of items: same visits in the same order, the
-    // same t and the same hit, on trees and on direct-loop scenes.
-    for (std::uint32_t n : {2u, 3u, 1000u}) {
+    // same t and the same hit, in each layout.
+    for (std::uint32_t n : {3u, 4u, 12u, 33u, 1000u}) {
         DYNAMIC_SECTION(n << " primitives") {
             const Scene scene = randomScene(n, 500 + n);
             const Bvh& bvh = scene.bvh();
-            REQUIRE(bvh.usesDirectLoop() == (n <= Bvh::kDirectLoopMaxItems));
+            REQUIRE(bvh.layout() == automaticLayout(n));
             Rng rng(77 + n);
             const Bounds3 box = sceneBounds(scene);
             int mismatches = 0;
@@ -525,6 +558,63 @@ TEST_CASE("BVH queries by leaf position visit and return what the item queries d
             CHECK(mismatches == 0);
         }
     }
+}
+
+TEST_CASE("BVH layout: picked by item count, forced on request, Flat bounded", "[bvh]") {
+    for (std::uint32_t n : {0u, 1u, 2u, 3u, 4u, 32u, 33u, 128u, 129u}) {
+        std::vector<Bounds3> bounds;
+        for (std::uint32_t i = 0; i < n; ++i)
+            bounds.emplace_back(Vec3(i, 0, 0), Vec3(i + 0.5, 1, 1));
+        Bvh bvh;
+        bvh.build(bounds);
+        CHECK(bvh.layout() == automaticLayout(n));
+        if (n == 0) continue;
+        bvh.build(bounds, BvhLayout::Tree);
+        CHECK(bvh.layout() == BvhLayout::Tree);
+        CHECK(bvh.nodeCount() > 0);
+        bvh.build(bounds, BvhLayout::DirectLoop);
+        CHECK(bvh.layout() == BvhLayout::DirectLoop);
+        CHECK(bvh.nodeCount() == 0);
+        if (n <= Bvh::kFlatCapacity) {
+            bvh.build(bounds, BvhLayout::Flat);
+            CHECK(bvh.layout() == BvhLayout::Flat);
+        } else {
+            CHECK_THROWS_WITH(bvh.build(bounds, BvhLayout::Flat),
+                              Catch::Contains("at most 128 items, not 129"));
+        }
+    }
+}
+
+TEST_CASE("Flat layout: closest hit tests the nearest box first, any-hit stops at a blocker",
+          "[bvh]") {
+    // Twelve unit boxes along +x, given far to near: the ray enters them near to far.
+    std::vector<Bounds3> bounds;
+    for (int i = 11; i >= 0; --i)
+        bounds.emplace_back(Vec3(i, 0, 0), Vec3(i + 1, 1, 1));
+    Bvh bvh;
+    bvh.build(bounds);
+    REQUIRE(bvh.layout() == BvhLayout::Flat);
+    const Ray ray{Vec3(-1, 0.5, 0.5), Vec3(1, 0, 0), kInfinity};
+    std::vector<std::uint32_t> order;
+    std::uint32_t item = 99;
+    const double t = bvh.closestHit(
+        ray, kInfinity,
+        [&](std::uint32_t i, double tMax) {
+            order.push_back(i);
+            const double entry = bounds[i].lo.x - ray.o.x;
+            return entry < tMax ? entry : tMax;
+        },
+        item);
+    CHECK(t == 1.0);
+    CHECK(item == 11);                              // the box at x = 0
+    CHECK(order == std::vector<std::uint32_t>{11}); // all others start beyond the hit
+    int calls = 0;
+    CHECK(bvh.anyHit(ray, [&](std::uint32_t) { return ++calls, true; }));
+    CHECK(calls == 1);
+    // A segment that stops before the nearest box visits nothing.
+    calls = 0;
+    CHECK_FALSE(bvh.anyHit(Ray{ray.o, ray.d, 0.5}, [&](std::uint32_t) { return ++calls, true; }));
+    CHECK(calls == 0);
 }
 
 TEST_CASE("Scene rebuilt after more shapes are added queries the new shapes", "[bvh]") {

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace mc {
 
@@ -32,6 +34,16 @@ float floatUp(double x) {
     return double(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
 }
 
+/// A node (count and offset to be set) whose float box holds `box`.
+BvhNode nodeHolding(const Bounds3& box) {
+    BvhNode node{};
+    for (int a = 0; a < 3; ++a) {
+        node.lo[a] = floatDown(box.lo[a]);
+        node.hi[a] = floatUp(box.hi[a]);
+    }
+    return node;
+}
+
 struct Split {
     int axis = -1; ///< -1: no split found
     int bin = 0;   ///< items with bin index < bin go to the first child
@@ -54,7 +66,7 @@ public:
             centroids.extend(items_[i].centroid);
         }
         auto nodeIndex = std::uint32_t(nodes_.size());
-        nodes_.push_back(makeNode(box));
+        nodes_.push_back(nodeHolding(box));
         const std::uint32_t n = end - begin;
         if (n == 1) return makeLeaf(nodeIndex, begin, n);
 
@@ -142,15 +154,6 @@ private:
         return best;
     }
 
-    static BvhNode makeNode(const Bounds3& box) {
-        BvhNode node{};
-        for (int a = 0; a < 3; ++a) {
-            node.lo[a] = floatDown(box.lo[a]);
-            node.hi[a] = floatUp(box.hi[a]);
-        }
-        return node;
-    }
-
     std::uint32_t makeLeaf(std::uint32_t nodeIndex, std::uint32_t begin, std::uint32_t n) {
         nodes_[nodeIndex].offset = begin;
         nodes_[nodeIndex].count = std::uint16_t(n);
@@ -164,16 +167,43 @@ private:
 
 } // namespace
 
-void Bvh::build(const std::vector<Bounds3>& bounds, std::uint32_t directLoopMaxItems) {
+const char* bvhLayoutName(BvhLayout layout) {
+    switch (layout) {
+    case BvhLayout::Automatic:
+        return "automatic";
+    case BvhLayout::DirectLoop:
+        return "direct loop";
+    case BvhLayout::Flat:
+        return "flat";
+    case BvhLayout::Tree:
+        return "tree";
+    }
+    return "?";
+}
+
+void Bvh::build(const std::vector<Bounds3>& bounds, BvhLayout layout) {
+    const std::size_t n = bounds.size();
+    if (layout == BvhLayout::Flat && n > kFlatCapacity)
+        throw std::invalid_argument("Bvh: the flat layout holds at most " +
+                                    std::to_string(kFlatCapacity) + " items, not " +
+                                    std::to_string(n));
+    if (layout == BvhLayout::Automatic)
+        layout = n <= kDirectLoopMaxItems ? BvhLayout::DirectLoop
+                 : n <= kFlatMaxItems     ? BvhLayout::Flat
+                                          : BvhLayout::Tree;
+    if (n == 0) layout = BvhLayout::DirectLoop;
+    layout_ = layout;
     nodes_.clear();
     wide_.clear();
-    items_.resize(bounds.size());
     depth_ = 0;
-    if (bounds.size() <= directLoopMaxItems) {
-        for (std::uint32_t i = 0; i < items_.size(); ++i)
-            items_[i] = i;
-        return;
-    }
+    items_.resize(n);
+    for (std::uint32_t i = 0; i < n; ++i)
+        items_[i] = i;
+    if (layout == BvhLayout::Flat) buildFlat(bounds);
+    if (layout == BvhLayout::Tree) buildTree(bounds);
+}
+
+void Bvh::buildTree(const std::vector<Bounds3>& bounds) {
     std::vector<BuildItem> work(bounds.size());
     for (std::uint32_t i = 0; i < work.size(); ++i)
         work[i] = {bounds[i], bounds[i].centroid(), i};
@@ -252,6 +282,13 @@ void Bvh::buildWide() {
     setLane(rootNode_, 0, nodes_[0], child, nodes_[0].count);
     rootStart_ = {child, nodes_[0].count};
     wide_.shrink_to_fit();
+}
+
+void Bvh::buildFlat(const std::vector<Bounds3>& bounds) {
+    for (std::uint32_t i = 0; i < bounds.size(); ++i) {
+        if (i % 4 == 0) wide_.push_back(emptyWideNode());
+        setLane(wide_.back(), int(i % 4), nodeHolding(bounds[i]), i, 1);
+    }
 }
 
 } // namespace mc

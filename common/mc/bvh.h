@@ -4,6 +4,10 @@
 // two levels of the binary tree), so one 4-lane slab test decides four boxes and a ray takes
 // about half as many dependent steps from root to leaf.
 //
+// Small scenes get no tree (BvhLayout): a query over a dozen items either tests them all
+// (DirectLoop) or tests all their boxes, four per slab test, and then the items whose boxes the
+// ray enters (Flat), with none of a tree walk's steps, stack or double re-tests.
+//
 // The BVH knows only the items' boxes; the caller supplies the per-item ray test as a callback,
 // so the traversal is inlined around it and no virtual call is made per item.
 #pragma once
@@ -48,14 +52,29 @@ struct alignas(64) Bvh4Node {
 };
 static_assert(sizeof(Bvh4Node) == 128, "Bvh4Node should be two cache lines");
 
+/// How a Bvh arranges its items for queries. Every layout gives the same answers (ties aside:
+/// which of several items hit at exactly the same t is reported may differ).
+enum class BvhLayout {
+    Automatic,  ///< by item count: DirectLoop, then Flat, then Tree (thresholds in Bvh)
+    DirectLoop, ///< no boxes: every query tests every item, in item order
+    Flat,       ///< every item's box tested, four per slab test, then the items whose boxes the
+                ///< ray enters (closest hit: nearest entry first); at most Bvh::kFlatCapacity
+    Tree,       ///< the binned-SAH tree, walked 4-wide
+};
+const char* bvhLayoutName(BvhLayout layout);
+
 class Bvh {
 public:
-    /// Scenes of at most this many items are not given a tree: every query loops over all items
-    /// without a single box test, so such a scene pays no traversal overhead. The threshold is
-    /// measured, not guessed (mclab-bench-rays, "direct loop vs tree"; docs/performance.md):
-    /// a query's fixed cost (the float box test's per-ray set-up, the root test) makes the
-    /// loop ~35% faster for 2 items; from 3 items on the tree is as fast or faster.
-    static constexpr std::uint32_t kDirectLoopMaxItems = 2;
+    /// Automatic layout thresholds, measured, not guessed (mclab-bench-rays threshold;
+    /// docs/performance.md). Up to kDirectLoopMaxItems items a plain loop is fastest: a query's
+    /// set-up of the float box test costs more than the items' own tests. Up to kFlatMaxItems,
+    /// testing every box beats walking a tree (measured on cluttered rooms up to 64 items; a
+    /// tree wins on a grid of 100 spheres).
+    static constexpr std::uint32_t kDirectLoopMaxItems = 3;
+    static constexpr std::uint32_t kFlatMaxItems = 32;
+    /// The most items a forced Flat layout may hold (benchmarks compare it with a tree beyond
+    /// kFlatMaxItems).
+    static constexpr std::uint32_t kFlatCapacity = 128;
     /// Items a leaf may hold at most when the SAH prefers a leaf to a split.
     static constexpr std::uint32_t kMaxLeafItems = 8;
     /// Depth bound: the traversal stack is a fixed array of this size. The build falls back to
@@ -65,9 +84,10 @@ public:
 
     /// Build over items 0..bounds.size()-1 with the given finite bounds (any count, including 0;
     /// boxes may be degenerate: zero-size, flat, all identical). Replaces any previous build.
-    /// At most `directLoopMaxItems` items get no tree (tests pass 0 to force one).
-    void build(const std::vector<Bounds3>& bounds,
-               std::uint32_t directLoopMaxItems = kDirectLoopMaxItems);
+    /// `layout` forces a layout (tests and benchmarks do); with no items there is nothing to
+    /// arrange and the layout is DirectLoop. Throws std::invalid_argument for Flat with more
+    /// than kFlatCapacity items.
+    void build(const std::vector<Bounds3>& bounds, BvhLayout layout = BvhLayout::Automatic);
 
     /// Visit the items whose boxes `ray` may enter before tMax, nearer boxes first.
     /// `test(item, tMax)` returns the item's hit distance if it is hit in (0, tMax), else a value
@@ -93,16 +113,17 @@ public:
     template <class Blocks>
     bool anyHitByPosition(const Ray& ray, Blocks&& blocks) const;
 
-    /// Nodes of the tree (0 when there is no tree: no items, or a direct-loop scene).
+    /// The layout built (never Automatic).
+    BvhLayout layout() const { return layout_; }
+    /// Nodes of the binary tree (0 without a tree).
     std::uint32_t nodeCount() const { return std::uint32_t(nodes_.size()); }
     /// Levels of the tree: 1 for a single leaf, 0 without a tree.
     int depth() const { return depth_; }
     /// Number of items the BVH was built over.
     std::uint32_t itemCount() const { return std::uint32_t(items_.size()); }
-    /// Whether queries loop over all items instead of walking a tree.
-    bool usesDirectLoop() const { return nodes_.empty(); }
     const std::vector<BvhNode>& nodes() const { return nodes_; }
-    /// The items in leaf order (each leaf's items are contiguous here).
+    /// The items in leaf order (each leaf's items are contiguous here; item order without a
+    /// tree).
     const std::vector<std::uint32_t>& items() const { return items_; }
 
 private:
@@ -300,8 +321,7 @@ private:
         int refineLeaves(const Bvh4Node& node, int mask, int nearLimit, double tMax) const {
             for (int m = mask & nearLimit; m != 0; m &= m - 1) {
                 const int k = __builtin_ctz(unsigned(m));
-                if (node.count[k] != 0 && !reachesInDouble<Signs>(node, k, tMax))
-                    mask &= ~(1 << k);
+                if (node.count[k] != 0 && !reachesInDouble<Signs>(node, k, tMax)) mask &= ~(1 << k);
             }
             return mask;
         }
@@ -326,13 +346,13 @@ private:
             const __m128d zero = _mm_setzero_pd(), limit = _mm_set1_pd(tMax * kTMaxSlack);
             const __m128d tNearXY = _mm_mul_pd(_mm_sub_pd(boxXY(nearX, nearY), oXY), invXY);
             const __m128d tNearZ = _mm_mul_sd(_mm_sub_sd(boxZ(nearZ), oZ), invZ);
-            const __m128d farXY = _mm_mul_pd(
-                _mm_mul_pd(_mm_sub_pd(boxXY(1 - nearX, 1 - nearY), oXY), invXY), slack);
+            const __m128d farXY =
+                _mm_mul_pd(_mm_mul_pd(_mm_sub_pd(boxXY(1 - nearX, 1 - nearY), oXY), invXY), slack);
             const __m128d farZ =
                 _mm_mul_sd(_mm_mul_sd(_mm_sub_sd(boxZ(1 - nearZ), oZ), invZ), slack);
             const __m128d t0XY = _mm_max_pd(tNearXY, zero), t1XY = _mm_min_pd(farXY, limit);
-            const __m128d t0 = _mm_max_sd(
-                t0XY, _mm_max_sd(_mm_unpackhi_pd(t0XY, t0XY), _mm_max_sd(tNearZ, zero)));
+            const __m128d t0 =
+                _mm_max_sd(t0XY, _mm_max_sd(_mm_unpackhi_pd(t0XY, t0XY), _mm_max_sd(tNearZ, zero)));
             const __m128d t1 =
                 _mm_min_sd(t1XY, _mm_min_sd(_mm_unpackhi_pd(t1XY, t1XY), _mm_min_sd(farZ, limit)));
             return _mm_comile_sd(t0, t1) != 0;
@@ -374,16 +394,29 @@ private:
                             std::uint32_t& hitPosition) const;
     template <int Signs, class Blocks>
     bool anyHitSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const;
+    /// The Flat layout's queries. Lanes whose entry and exit float cannot tell apart are not
+    /// re-tested in double, as in the tree: each is a single item, whose own exact test costs
+    /// no more than the re-test would.
+    template <int Signs, class Test>
+    double closestHitFlat(const RayBoxTest& box, double tMax, Test& test,
+                          std::uint32_t& hitPosition) const;
+    template <int Signs, class Blocks>
+    bool anyHitFlat(const RayBoxTest& box, double tMax, Blocks& blocks) const;
     /// f(std::integral_constant<int, signs>{}): a run-time sign pattern to a compile-time one.
     template <class F>
     static auto withSigns(int signs, F&& f);
+    void buildTree(const std::vector<Bounds3>& bounds);
     void buildWide();
+    void buildFlat(const std::vector<Bounds3>& bounds);
     std::uint32_t collapse(std::uint32_t binaryNode);
 
     std::vector<BvhNode> nodes_;
-    std::vector<Bvh4Node> wide_; ///< the 4-wide tree; wide_[0]: the root's children
-    NodeRef rootStart_{0, 0};    ///< where queries start: the root's 4-wide node, or its leaf
-    Bvh4Node rootNode_{};        ///< the root's own box and child in lane 0, for enterRoot
+    BvhLayout layout_ = BvhLayout::DirectLoop;
+    /// Tree: the 4-wide tree, wide_[0] the root's children. Flat: the items' boxes, item
+    /// position 4·g + k in lane k of wide_[g] (a leaf of one item).
+    std::vector<Bvh4Node> wide_;
+    NodeRef rootStart_{0, 0}; ///< where queries start: the root's 4-wide node, or its leaf
+    Bvh4Node rootNode_{};     ///< the root's own box and child in lane 0, for enterRoot
     std::vector<std::uint32_t> items_;
     int depth_ = 0;
 };
@@ -453,7 +486,7 @@ auto Bvh::withSigns(int signs, F&& f) {
 template <class Test>
 double Bvh::closestHitByPosition(const Ray& ray, double tMax, Test&& test,
                                  std::uint32_t& hitPosition) const {
-    if (nodes_.empty()) {
+    if (layout_ == BvhLayout::DirectLoop) {
         for (std::uint32_t i = 0, end = itemCount(); i < end; ++i) {
             double t = test(i, tMax);
             if (t < tMax) {
@@ -465,8 +498,57 @@ double Bvh::closestHitByPosition(const Ray& ray, double tMax, Test&& test,
     }
     const RayBoxTest box(ray);
     return withSigns(box.signs, [&](auto signs) {
+        if (layout_ == BvhLayout::Flat)
+            return closestHitFlat<decltype(signs)::value>(box, tMax, test, hitPosition);
         return closestHitSigned<decltype(signs)::value>(box, tMax, test, hitPosition);
     });
+}
+
+template <int Signs, class Test>
+double Bvh::closestHitFlat(const RayBoxTest& box, double tMax, Test& test,
+                           std::uint32_t& hitPosition) const {
+    float tLimit = box.limit(tMax);
+    struct Candidate {
+        float tEntry;
+        std::uint32_t position;
+    };
+    Candidate candidates[kFlatCapacity];
+    int count = 0;
+    for (const Bvh4Node& n : wide_) {
+        float tEntry[4];
+        int nearLimit;
+        int mask = box.hits<Signs>(n, tLimit, tEntry, nearLimit);
+        for (; mask != 0; mask &= mask - 1) {
+            const int k = __builtin_ctz(unsigned(mask));
+            int j = count++;
+            for (; j > 0 && candidates[j - 1].tEntry > tEntry[k]; --j)
+                candidates[j] = candidates[j - 1];
+            candidates[j] = {tEntry[k], n.child[k]};
+        }
+    }
+    for (int j = 0; j < count; ++j) {
+        if (!(candidates[j].tEntry <= tLimit * kFloatExitSlack)) break;
+        const double t = test(candidates[j].position, tMax);
+        if (t < tMax) {
+            tMax = t;
+            hitPosition = candidates[j].position;
+            tLimit = box.limit(tMax);
+        }
+    }
+    return tMax;
+}
+
+template <int Signs, class Blocks>
+bool Bvh::anyHitFlat(const RayBoxTest& box, double tMax, Blocks& blocks) const {
+    const float tLimit = box.limit(tMax);
+    for (const Bvh4Node& n : wide_) {
+        float tEntry[4];
+        int nearLimit;
+        int mask = box.hits<Signs>(n, tLimit, tEntry, nearLimit);
+        for (; mask != 0; mask &= mask - 1)
+            if (blocks(n.child[__builtin_ctz(unsigned(mask))])) return true;
+    }
+    return false;
 }
 
 template <int Signs, class Test>
@@ -528,13 +610,15 @@ double Bvh::closestHitSigned(const RayBoxTest& box, double tMax, Test& test,
 
 template <class Blocks>
 bool Bvh::anyHitByPosition(const Ray& ray, Blocks&& blocks) const {
-    if (nodes_.empty()) {
+    if (layout_ == BvhLayout::DirectLoop) {
         for (std::uint32_t i = 0, end = itemCount(); i < end; ++i)
             if (blocks(i)) return true;
         return false;
     }
     const RayBoxTest box(ray);
     return withSigns(box.signs, [&](auto signs) {
+        if (layout_ == BvhLayout::Flat)
+            return anyHitFlat<decltype(signs)::value>(box, ray.tMax, blocks);
         return anyHitSigned<decltype(signs)::value>(box, ray.tMax, blocks);
     });
 }

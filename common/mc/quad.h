@@ -14,10 +14,10 @@ struct Quad;
 /// instead of once per test. The same values as the test would compute, so the same answers,
 /// bit for bit.
 struct QuadTestData {
-    Vec3 n;      ///< edge1 × edge2, not normalised: the test is scale-free
-    Vec3 nBound; ///< per-axis bound on |n|, covering the rounding of the cross product
-    Vec3 dual1;  ///< edge2 × n: s = w·dual1 / |n|² for w = s·edge1 + t·edge2
-    Vec3 dual2;  ///< n × edge1: t = w·dual2 / |n|²
+    Vec3 n;             ///< edge1 × edge2, not normalised: the test is scale-free
+    Vec3 nBound;        ///< per-axis bound on |n|, covering the rounding of the cross product
+    Vec3 dual1;         ///< edge2 × n: s = w·dual1 / |n|² for w = s·edge1 + t·edge2
+    Vec3 dual2;         ///< n × edge1: t = w·dual2 / |n|²
     double invN2 = 0.0; ///< 1 / |n|²
     Vec3 unitNormal;    ///< normalize(n), the front side (Quad::normal())
 
