@@ -194,14 +194,27 @@ bool Scene::intersect(const Ray& ray, Hit& hit) const {
     if (!(t < ray.tMax)) return false;
     const std::uint32_t bestPrimitive = bvh_.items()[bestPosition];
     const Primitive& p = primitives[bestPrimitive];
-    if (p.kind == ShapeKind::Sphere) best.uv = spheres[p.index].uvAt(ray, best);
-    if (p.kind == ShapeKind::Disc) best.uv = discs[p.index].uvAt(ray, best);
     hit.t = t;
-    hit.uv = best.uv;
     hit.primitive = bestPrimitive;
-    hit.surface = p.kind == ShapeKind::Quad
-                      ? quads[p.index].surfaceAt(best, quadData_[p.index].unitNormal)
-                      : surfaceAt(bestPrimitive, ray, best);
+    switch (p.kind) {
+    case ShapeKind::Sphere: // uv from the surface normal
+        hit.surface = spheres[p.index].surfaceAt(ray, best);
+        hit.uv = Sphere::uvAt(hit.surface);
+        break;
+    case ShapeKind::Disc: // the surface point from the uv
+        best.uv = discs[p.index].uvAt(ray, best);
+        hit.uv = best.uv;
+        hit.surface = discs[p.index].surfaceAt(ray, best);
+        break;
+    case ShapeKind::Quad:
+        hit.uv = best.uv;
+        hit.surface = quads[p.index].surfaceAt(best, quadData_[p.index].unitNormal);
+        break;
+    case ShapeKind::Triangle:
+        hit.uv = best.uv;
+        hit.surface = triangles[p.index].surfaceAt(ray, best);
+        break;
+    }
     return true;
 }
 

@@ -18,12 +18,12 @@ Vec2 sphericalUv(const Vec3& u) {
 
 bool Sphere::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
     if (!isTraceable(Ray{ray.o, ray.d, tMax}) || !intersectTraceable(ray, tMax, hit)) return false;
-    hit.uv = uvAt(ray, hit);
+    hit.uv = uvAt(surfaceAt(ray, hit));
     return true;
 }
 
-Vec2 Sphere::uvAt(const Ray& ray, const ShapeHit& hit) const {
-    return sphericalUv(surfaceAt(ray, hit).n);
+Vec2 Sphere::uvAt(const SurfacePoint& surface) {
+    return sphericalUv(surface.n);
 }
 
 SphereRayDirection::SphereRayDirection(const Vec3& d) {

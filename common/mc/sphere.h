@@ -47,8 +47,9 @@ private:
     /// The same, with `dir` = SphereRayDirection(ray.d) computed once by the caller.
     bool intersectTraceable(const Ray& ray, const SphereRayDirection& dir, double tMax,
                             ShapeHit& hit) const;
-    /// The uv of a hit found by intersect() or intersectTraceable(), as intersect() reports it.
-    Vec2 uvAt(const Ray& ray, const ShapeHit& hit) const;
+    /// The uv of a hit found by intersect() or intersectTraceable(), as intersect() reports it,
+    /// from the hit's surface point (surfaceAt()), so a caller that needs both computes it once.
+    static Vec2 uvAt(const SurfacePoint& surface);
 };
 
 } // namespace mc
