@@ -12,21 +12,21 @@ bool Disc::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
 
 bool Disc::intersectTraceable(const Ray& ray, double tMax, ShapeHit& hit) const {
 
-    // Parallel within rounding: no meaningful hit, and an uncertain sign of d·n could turn a
-    // ray leaving the disc into one that re-enters it.
+    // Every check below only rejects, so their order does not change the answer: the cheap
+    // sign test, which rejects most rays (planes behind the origin, the one a spawned ray
+    // leaves), comes first. t = num / denom has the sign of num·denom exactly (or is 0).
     double denom = glm::dot(ray.d, normal);
-    double denomError = gamma(3) * glm::dot(absVec(ray.d), absVec(normal));
-    if (!(std::fabs(denom) > denomError)) return false;
-
-    // Conservative t > 0: a t within its error of 0 is the surface the ray leaves. The bound
-    // covers the rounding of center − o and of the dot product.
     Vec3 toCenter = center - ray.o;
     double num = glm::dot(toCenter, normal);
-    // t = num / denom has the sign of num·denom exactly (or is 0): a plane behind the origin is
-    // rejected without the divisions, with the same outcome as the full test.
     if (!(num > 0.0 ? denom > 0.0 : num < 0.0 && denom < 0.0)) return false;
+    // Parallel within rounding: no meaningful hit, and an uncertain sign of d·n could turn a
+    // ray leaving the disc into one that re-enters it.
+    double denomError = gamma(3) * glm::dot(absVec(ray.d), absVec(normal));
+    if (!(std::fabs(denom) > denomError)) return false;
     double t = num / denom;
     if (!(t < tMax)) return false;
+    // Conservative t > 0: a t within its error of 0 is the surface the ray leaves. The bound
+    // covers the rounding of center − o and of the dot product.
     double numError = gamma(5) * glm::dot(absVec(toCenter), absVec(normal));
     if (!(t > numError / std::fabs(denom))) return false;
 

@@ -28,22 +28,21 @@ bool Quad::intersect(const Ray& ray, double tMax, ShapeHit& hit) const {
 
 bool Quad::intersectTraceable(const QuadTestData& data, const Ray& ray, double tMax,
                               ShapeHit& hit) const {
-    // A ray parallel to the plane within rounding has no meaningful hit, and an uncertain sign
-    // of d·n could turn a ray leaving the surface into one that re-enters it.
+    // Every check below only rejects, so their order does not change the answer: the cheap
+    // sign test, which rejects most rays (planes behind the origin, the one a spawned ray
+    // leaves), comes first. t = num / denom has the sign of num·denom exactly (or is 0).
     double denom = glm::dot(ray.d, data.n);
-    double denomError = gamma(6) * glm::dot(absVec(ray.d), data.nBound);
-    if (!(std::fabs(denom) > denomError)) return false;
-
-    // Conservative t > 0, as for triangles: a t within its error of 0 is the surface the ray
-    // leaves. The bound covers the rounding of corner − o, of n and of the dot product.
     Vec3 toCorner = corner - ray.o;
     double num = glm::dot(toCorner, data.n);
-    // t = num / denom has the sign of num·denom exactly (or is 0), so a plane behind the origin,
-    // or the one a spawned ray leaves, is rejected here without the two divisions below, with
-    // the same outcome as the full test.
     if (!(num > 0.0 ? denom > 0.0 : num < 0.0 && denom < 0.0)) return false;
+    // A ray parallel to the plane within rounding has no meaningful hit, and an uncertain sign
+    // of d·n could turn a ray leaving the surface into one that re-enters it.
+    double denomError = gamma(6) * glm::dot(absVec(ray.d), data.nBound);
+    if (!(std::fabs(denom) > denomError)) return false;
     double t = num / denom;
     if (!(t < tMax)) return false;
+    // Conservative t > 0, as for triangles: a t within its error of 0 is the surface the ray
+    // leaves. The bound covers the rounding of corner − o, of n and of the dot product.
     double numError = gamma(7) * glm::dot(absVec(toCorner), data.nBound);
     if (!(t > numError / std::fabs(denom))) return false;
 
