@@ -1,7 +1,9 @@
 // Scene queries compute the ray-only parts of the triangle and sphere tests (TriangleRay,
 // SphereRayDirection) once per ray and share them between all the shapes the ray is tested
-// against. That must not change a single bit: each query is compared here with a loop over
-// the shapes' own public tests, which compute those parts afresh for every shape.
+// against; they use each quad's QuadTestData computed at build(); and they compute a sphere's or
+// disc's uv for the nearest hit only. None of that may change a single bit: each query is
+// compared here with a loop over the shapes' own public tests, which compute everything afresh
+// for every shape, in each BVH layout.
 #include "mc/rng.h"
 #include "mc/scene.h"
 
@@ -17,7 +19,8 @@ Vec3 uniformIn(Rng& rng, const Vec3& lo, const Vec3& hi) {
 
 /// Triangles and spheres packed into a cube of side `scale` centred at `center`, with a quad
 /// and a disc through it, so that most rays are tested against several shapes of each kind.
-Scene clusteredScene(double scale, const Vec3& center, std::uint64_t seed) {
+Scene clusteredScene(double scale, const Vec3& center, std::uint64_t seed,
+                     BvhLayout layout = BvhLayout::Automatic) {
     Rng rng(seed);
     Scene s;
     const Vec3 lo = center - Vec3(0.5 * scale), hi = center + Vec3(0.5 * scale);
@@ -31,7 +34,34 @@ Scene clusteredScene(double scale, const Vec3& center, std::uint64_t seed) {
     }
     s.add(Quad{lo, Vec3(scale, 0.0, 0.0), Vec3(0.0, scale, 0.3 * scale)}, kNone);
     s.add(Disc{center, glm::normalize(Vec3(0.2, 1.0, -0.4)), 0.4 * scale}, kNone);
-    s.build();
+    s.build(layout);
+    return s;
+}
+
+/// A lab-sized room of `scale`: ground, wall and light quads, two spheres, two triangles, two
+/// discs and a tilted quad (11 primitives, the flat layout's range).
+Scene roomScene(double scale, BvhLayout layout) {
+    Scene s;
+    const Vec3 o(0.0);
+    s.add(Quad{o + scale * Vec3(-5, 0, -5), scale * Vec3(0, 0, 10), scale * Vec3(10, 0, 0)}, kNone);
+    s.add(Quad{o + scale * Vec3(-3, 0, -3), scale * Vec3(6, 0, 0), scale * Vec3(0, 3, 0)}, kNone);
+    s.add(Quad{scale * Vec3(-0.75, 3.5, -0.75), scale * Vec3(1.5, 0, 0), scale * Vec3(0, 0, 1.5)},
+          kNone);
+    s.add(Sphere{scale * Vec3(-1.2, 0.6, 0.0), scale * 0.6}, kNone);
+    s.add(Sphere{scale * Vec3(1.4, 0.8, -0.6), scale * 0.8}, kNone);
+    s.add(Triangle{scale * Vec3(-2.5, 0, 1.5), scale * Vec3(-1.5, 0, 1.5),
+                   scale * Vec3(-2.0, 1.2, 1.2)},
+          kNone);
+    s.add(Triangle{scale * Vec3(0.5, 0.01, -2), scale * Vec3(1.5, 0.01, -2),
+                   scale * Vec3(1.0, 1.5, -2.2)},
+          kNone);
+    s.add(Disc{scale * Vec3(-0.5, 0.01, 2.0), Vec3(0, 1, 0), scale * 0.5}, kNone);
+    s.add(Disc{scale * Vec3(0.0, 1.8, -2.9), glm::normalize(Vec3(0.1, 0.2, 1)), scale * 0.6},
+          kNone);
+    s.add(Quad{scale * Vec3(2.2, 0, 0.8), scale * Vec3(0, 0.2, 1), scale * Vec3(0.1, 1.2, 0)},
+          kNone);
+    s.add(Sphere{scale * Vec3(0.3, 0.4, 0.8), scale * 0.4}, kNone);
+    s.build(layout);
     return s;
 }
 
@@ -123,5 +153,42 @@ TEST_CASE("Scene queries sharing per-ray shape data equal each shape's own test,
         CHECK(failures == 0);
         CHECK(hits > 300); // the rays did meet the shapes
         CHECK(shadowRays > 300);
+    }
+}
+
+TEST_CASE("Scene queries equal each shape's own test in every BVH layout, bit for bit",
+          "[shapes][scene]") {
+    for (BvhLayout layout : {BvhLayout::DirectLoop, BvhLayout::Flat, BvhLayout::Tree}) {
+        for (double scale : {1e-6, 1.0, 1e6}) {
+            const Scene s = roomScene(scale, layout);
+            REQUIRE(s.bvh().layout() == layout);
+            Rng rng(23);
+            const Vec3 lo = scale * Vec3(-5.0, -0.5, -5.0), hi = scale * Vec3(5.0, 4.0, 5.0);
+            int failures = 0, hits = 0, shadowRays = 0;
+            for (int r = 0; r < 3000 && failures < 3; ++r) {
+                Ray ray{uniformIn(rng, lo, hi), uniformIn(rng, Vec3(-1.0), Vec3(1.0)), kInfinity};
+                if (r % 5 == 4) { // axis-parallel, with ±0.0 components
+                    ray.d = Vec3(-0.0, 0.0, -0.0);
+                    ray.d[int(rng.uniformInt(3))] = rng.uniform() < 0.5 ? 1.0 : -1.0;
+                }
+                if (!checkRay(s, ray)) ++failures;
+                // From the hit toward a point on the light quad, as a light sample's shadow ray.
+                Hit first;
+                if (!s.intersect(ray, first)) continue;
+                ++hits;
+                const Quad& light = s.quads[2];
+                const Vec3 target = light.pointAt(rng.uniform(), rng.uniform());
+                const Ray shadow =
+                    spawnRayBetween(first.surface.p, first.surface.pError, first.surface.n, target,
+                                    Vec3(1e-15 * scale), light.normal());
+                if (!isTraceable(shadow)) continue;
+                ++shadowRays;
+                if (!checkRay(s, shadow)) ++failures;
+            }
+            INFO("layout " << bvhLayoutName(layout) << ", scale " << scale);
+            CHECK(failures == 0);
+            CHECK(hits > 1000);
+            CHECK(shadowRays > 1000);
+        }
     }
 }
