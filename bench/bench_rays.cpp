@@ -200,7 +200,8 @@ std::uint64_t resultFingerprint(const Scene& s, const std::vector<Ray>& cam,
         const char found = s.intersect(r, hit);
         f.add(&found, 1);
         if (!found) continue;
-        f.add(hit.t), f.add(hit.uv.x), f.add(hit.uv.y);
+        const Vec2 uv = s.uvAt(hit);
+        f.add(hit.t), f.add(uv.x), f.add(uv.y);
         f.add(&hit.primitive, sizeof hit.primitive);
         f.add(hit.surface.p), f.add(hit.surface.pError), f.add(hit.surface.n);
     }

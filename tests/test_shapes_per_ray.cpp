@@ -97,8 +97,9 @@ bool checkRay(const Scene& s, const Ray& ray) {
     bool ok = found == e.found && s.occluded(ray) == e.found;
     if (ok && found && e.atT == 1) {
         const SurfacePoint sp = s.surfaceAt(e.primitive, ray, e.hit);
-        ok = hit.primitive == e.primitive && hit.t == e.hit.t && hit.uv.x == e.hit.uv.x &&
-             hit.uv.y == e.hit.uv.y && sameBits(hit.surface.p, sp.p) &&
+        const Vec2 uv = s.uvAt(hit);
+        ok = hit.primitive == e.primitive && hit.t == e.hit.t && uv.x == e.hit.uv.x &&
+             uv.y == e.hit.uv.y && sameBits(hit.surface.p, sp.p) &&
              sameBits(hit.surface.pError, sp.pError) && sameBits(hit.surface.n, sp.n);
     }
     if (!ok) {

@@ -163,8 +163,8 @@ private:
 
 bool Scene::intersect(const Ray& ray, Hit& hit) const {
     if (!isTraceable(ray)) return false;
-    // Checked once here, so the shapes' unchecked tests are called; the uv of a sphere or disc
-    // is only computed for the nearest hit.
+    // Checked once here, so the shapes' unchecked tests are called; a disc's uv is only
+    // computed for the nearest hit, a sphere's only on request (uvAt).
     ShapeHit best;
     std::uint32_t bestPosition = 0;
     RayShapeCache cache(ray);
@@ -197,25 +197,29 @@ bool Scene::intersect(const Ray& ray, Hit& hit) const {
     hit.t = t;
     hit.primitive = bestPrimitive;
     switch (p.kind) {
-    case ShapeKind::Sphere: // uv from the surface normal
+    case ShapeKind::Sphere: // its uv is left to uvAt()
         hit.surface = spheres[p.index].surfaceAt(ray, best);
-        hit.uv = Sphere::uvAt(hit.surface);
         break;
-    case ShapeKind::Disc: // the surface point from the uv
+    case ShapeKind::Disc: // the surface point is built from the uv
         best.uv = discs[p.index].uvAt(ray, best);
-        hit.uv = best.uv;
+        hit.uv_ = best.uv;
         hit.surface = discs[p.index].surfaceAt(ray, best);
         break;
     case ShapeKind::Quad:
-        hit.uv = best.uv;
+        hit.uv_ = best.uv;
         hit.surface = quads[p.index].surfaceAt(best, quadData_[p.index].unitNormal);
         break;
     case ShapeKind::Triangle:
-        hit.uv = best.uv;
+        hit.uv_ = best.uv;
         hit.surface = triangles[p.index].surfaceAt(ray, best);
         break;
     }
     return true;
+}
+
+Vec2 Scene::uvAt(const Hit& hit) const {
+    return primitives[hit.primitive].kind == ShapeKind::Sphere ? Sphere::uvAt(hit.surface)
+                                                               : hit.uv_;
 }
 
 bool Scene::occluded(const Ray& ray) const {

@@ -27,12 +27,15 @@ struct Primitive {
     std::int32_t light = kNone;    ///< into Scene::lights; kNone: does not emit
 };
 
-/// The closest hit of a ray.
+/// The closest hit of a ray. Its shape's surface parameters come from Scene::uvAt().
 struct Hit {
     double t = kInfinity;
     SurfacePoint surface; ///< point, error bound, unit geometric normal
-    Vec2 uv;              ///< the shape's surface parameters (see each shape's header)
     std::uint32_t primitive = 0;
+
+private:
+    friend class Scene;
+    Vec2 uv_; ///< the shape's uv, except a sphere's, which Scene::uvAt() computes on request
 };
 
 /// Options of a render, from the scene file's "render" block.
@@ -80,6 +83,11 @@ public:
     SurfacePoint surfaceAt(std::uint32_t primitive, const Ray& ray, const ShapeHit& hit) const;
     Bounds3 primitiveBounds(std::uint32_t primitive) const;
     double primitiveArea(std::uint32_t primitive) const;
+
+    /// The surface parameters of a hit found by intersect() (see each shape's header), as the
+    /// shape's own intersect() reports them. Computed on request: a sphere's costs an atan2 and
+    /// an acos, which most hits never need.
+    Vec2 uvAt(const Hit& hit) const;
 
     /// The material of a hit primitive; a black material for kNone.
     const Material& materialOf(std::uint32_t primitive) const;
