@@ -643,11 +643,17 @@ bool Bvh::anyHitSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const
                 // closest-hit order) it also takes fewer steps: a shadow ray starts on a surface,
                 // and its nearest boxes hold that surface and its neighbours, which rarely block
                 // it (instructions per shadow ray: lab -5%, 105,800 triangles -21%).
-                int k = __builtin_ctz(unsigned(mask));
+                //
+                // The lowest hit lane is visited next; the others are pushed without a branch
+                // per child (which children a shadow ray enters is close to random, so a loop
+                // over the set bits mispredicts its exit): every lane is written, and the top
+                // advances past the pushed ones only.
+                const int k = __builtin_ctz(unsigned(mask));
                 node = {n.child[k], n.count[k]};
-                for (mask &= mask - 1; mask != 0; mask &= mask - 1) {
-                    k = __builtin_ctz(unsigned(mask));
-                    stack[top++] = {n.child[k], n.count[k]};
+                mask &= mask - 1;
+                for (int j = 0; j < 4; ++j) {
+                    stack[top] = {n.child[j], n.count[j]};
+                    top += (mask >> j) & 1;
                 }
                 continue;
             }
