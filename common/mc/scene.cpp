@@ -232,7 +232,7 @@ bool Scene::occluded(const Ray& ray) const {
         case ShapeKind::Sphere:
             return spheres[p.index].intersectTraceable(ray, cache.sphereDirection(), ray.tMax, h);
         case ShapeKind::Triangle:
-            return triangles[p.index].blocksTraceable(cache.triangleRay(), ray.tMax);
+            return triangles[p.index].intersectTraceable(cache.triangleRay(), ray.tMax, h);
         case ShapeKind::Quad:
             return quads[p.index].intersectTraceable(quadData_[p.index], ray, ray.tMax, h);
         case ShapeKind::Disc:
