@@ -380,7 +380,8 @@ private:
         float tEntry;
     };
     /// Each step pushes at most 3 children; a 4-wide level spans at least one binary level.
-    static constexpr int kStackSize = 3 * kMaxDepth;
+    /// One entry more: any-hit writes all four lanes of a step, one past its last push.
+    static constexpr int kStackSize = 3 * kMaxDepth + 1;
 
     /// Tests a root that is a leaf against its box (the 4-wide nodes hold children's boxes
     /// only). An interior root's box is not tested: queries start at its 4-wide node, whose
