@@ -195,6 +195,7 @@ void Bvh::build(const std::vector<Bounds3>& bounds, BvhLayout layout) {
     layout_ = layout;
     nodes_.clear();
     wide_.clear();
+    flat_.clear();
     depth_ = 0;
     items_.resize(n);
     for (std::uint32_t i = 0; i < n; ++i)
@@ -285,10 +286,15 @@ void Bvh::buildWide() {
 }
 
 void Bvh::buildFlat(const std::vector<Bounds3>& bounds) {
-    for (std::uint32_t i = 0; i < bounds.size(); ++i) {
-        if (i % 4 == 0) wide_.push_back(emptyWideNode());
-        setLane(wide_.back(), int(i % 4), nodeHolding(bounds[i]), i, 1);
-    }
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    flat_.assign((bounds.size() + 1) / 2, FlatPair{});
+    for (std::size_t i = 0; i < 2 * flat_.size(); ++i)
+        for (int a = 0; a < 3; ++a) {
+            FlatPair& pair = flat_[i / 2];
+            const bool used = i < bounds.size();
+            pair.box[a][0][i % 2] = used ? bounds[i].lo[a] : inf;
+            pair.box[a][1][i % 2] = used ? bounds[i].hi[a] : -inf;
+        }
 }
 
 } // namespace mc

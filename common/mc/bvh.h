@@ -5,8 +5,9 @@
 // about half as many dependent steps from root to leaf.
 //
 // Small scenes get no tree (BvhLayout): a query over a dozen items either tests them all
-// (DirectLoop) or tests all their boxes, four per slab test, and then the items whose boxes the
-// ray enters (Flat), with none of a tree walk's steps, stack or double re-tests.
+// (DirectLoop) or tests all their boxes in double precision, two per slab test, and then the
+// items whose boxes the ray enters (Flat), with none of a tree walk's steps or stack, and none
+// of the float test's per-ray set-up.
 //
 // The BVH knows only the items' boxes; the caller supplies the per-item ray test as a callback,
 // so the traversal is inlined around it and no virtual call is made per item.
@@ -57,8 +58,9 @@ static_assert(sizeof(Bvh4Node) == 128, "Bvh4Node should be two cache lines");
 enum class BvhLayout {
     Automatic,  ///< by item count: DirectLoop, then Flat, then Tree (thresholds in Bvh)
     DirectLoop, ///< no boxes: every query tests every item, in item order
-    Flat,       ///< every item's box tested, four per slab test, then the items whose boxes the
-                ///< ray enters (closest hit: nearest entry first); at most Bvh::kFlatCapacity
+    Flat,       ///< every item's box tested (in double, two per slab test), then the items whose
+                ///< boxes the ray enters (closest hit: nearest entry first); at most
+                ///< Bvh::kFlatCapacity items
     Tree,       ///< the binned-SAH tree, walked 4-wide
 };
 const char* bvhLayoutName(BvhLayout layout);
@@ -66,10 +68,10 @@ const char* bvhLayoutName(BvhLayout layout);
 class Bvh {
 public:
     /// Automatic layout thresholds, measured, not guessed (mclab-bench-rays threshold;
-    /// docs/performance.md). Up to kDirectLoopMaxItems items a plain loop is fastest: a query's
-    /// set-up of the float box test costs more than the items' own tests. Up to kFlatMaxItems,
-    /// testing every box beats walking a tree (measured on cluttered rooms up to 64 items; a
-    /// tree wins on a grid of 100 spheres).
+    /// docs/performance.md). Up to kDirectLoopMaxItems items a plain loop is as fast as testing
+    /// their boxes first (about equal at 3). Up to kFlatMaxItems, testing every box beats
+    /// walking a tree: measured on cluttered rooms up to 48 items, while a tree wins from 64
+    /// and on a grid of 100 spheres.
     static constexpr std::uint32_t kDirectLoopMaxItems = 3;
     static constexpr std::uint32_t kFlatMaxItems = 32;
     /// The most items a forced Flat layout may hold (benchmarks compare it with a tree beyond
@@ -395,14 +397,36 @@ private:
                             std::uint32_t& hitPosition) const;
     template <int Signs, class Blocks>
     bool anyHitSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const;
-    /// The Flat layout's queries. Lanes whose entry and exit float cannot tell apart are not
-    /// re-tested in double, as in the tree: each is a single item, whose own exact test costs
-    /// no more than the re-test would.
+    /// Two items' boxes of the Flat layout, box[axis][0: lo, 1: hi][lane], in double: the test
+    /// needs no per-ray rounding set-up, and it culls what float cannot tell apart (the light a
+    /// shadow segment stops 1e-7 short of, the surface a spawned ray leaves). An unused lane has
+    /// an empty box (lo = +inf, hi = -inf).
+    struct alignas(16) FlatPair {
+        double box[3][2][2];
+    };
+    /// The double slab test of the Flat layout, per ray: the origin and 1/d.
+    struct FlatRay {
+        Vec3 o, invDir;
+        explicit FlatRay(const Ray& ray)
+            : o(ray.o), invDir(1.0 / ray.d.x, 1.0 / ray.d.y, 1.0 / ray.d.z) {}
+        /// RayBoxTest::signs for this ray.
+        int signs() const {
+            return int(invDir.x < 0.0) | int(invDir.y < 0.0) << 1 | int(invDir.z < 0.0) << 2;
+        }
+        /// Which of the pair's boxes the ray enters within [0, limit]: bit k for lane k, whose
+        /// entry distance goes to tEntry[k]. The exit is widened by the rounding of its three
+        /// operations (as Bounds3::hit); NaN (0·inf on a slab plane) leaves the running entry
+        /// and exit as they are.
+        template <int Signs>
+        int hits(const FlatPair& pair, double limit, double tEntry[2]) const;
+    };
+    static constexpr double kDoubleExitSlack = 1.0 + 2.0 * gamma(3);
+    /// The Flat layout's queries.
     template <int Signs, class Test>
-    double closestHitFlat(const RayBoxTest& box, double tMax, Test& test,
+    double closestHitFlat(const FlatRay& flatRay, double tMax, Test& test,
                           std::uint32_t& hitPosition) const;
     template <int Signs, class Blocks>
-    bool anyHitFlat(const RayBoxTest& box, double tMax, Blocks& blocks) const;
+    bool anyHitFlat(const FlatRay& flatRay, double tMax, Blocks& blocks) const;
     /// f(std::integral_constant<int, signs>{}): a run-time sign pattern to a compile-time one.
     template <class F>
     static auto withSigns(int signs, F&& f);
@@ -413,11 +437,10 @@ private:
 
     std::vector<BvhNode> nodes_;
     BvhLayout layout_ = BvhLayout::DirectLoop;
-    /// Tree: the 4-wide tree, wide_[0] the root's children. Flat: the items' boxes, item
-    /// position 4·g + k in lane k of wide_[g] (a leaf of one item).
-    std::vector<Bvh4Node> wide_;
-    NodeRef rootStart_{0, 0}; ///< where queries start: the root's 4-wide node, or its leaf
-    Bvh4Node rootNode_{};     ///< the root's own box and child in lane 0, for enterRoot
+    std::vector<Bvh4Node> wide_; ///< Tree: the 4-wide tree; wide_[0]: the root's children
+    std::vector<FlatPair> flat_; ///< Flat: item position 2·g + k in lane k of flat_[g]
+    NodeRef rootStart_{0, 0};    ///< where queries start: the root's 4-wide node, or its leaf
+    Bvh4Node rootNode_{};        ///< the root's own box and child in lane 0, for enterRoot
     std::vector<std::uint32_t> items_;
     int depth_ = 0;
 };
@@ -497,57 +520,91 @@ double Bvh::closestHitByPosition(const Ray& ray, double tMax, Test&& test,
         }
         return tMax;
     }
+    if (layout_ == BvhLayout::Flat) {
+        const FlatRay flatRay(ray);
+        return withSigns(flatRay.signs(), [&](auto signs) {
+            return closestHitFlat<decltype(signs)::value>(flatRay, tMax, test, hitPosition);
+        });
+    }
     const RayBoxTest box(ray);
     return withSigns(box.signs, [&](auto signs) {
-        if (layout_ == BvhLayout::Flat)
-            return closestHitFlat<decltype(signs)::value>(box, tMax, test, hitPosition);
         return closestHitSigned<decltype(signs)::value>(box, tMax, test, hitPosition);
     });
 }
 
+template <int Signs>
+int Bvh::FlatRay::hits(const FlatPair& pair, double limit, double tEntry[2]) const {
+#ifdef __SSE2__
+    __m128d t0 = _mm_setzero_pd(), t1 = _mm_set1_pd(limit);
+    for (int a = 0; a < 3; ++a) {
+        const __m128d origin = _mm_set1_pd(o[a]), inv = _mm_set1_pd(invDir[a]);
+        const __m128d tNear =
+            _mm_mul_pd(_mm_sub_pd(_mm_load_pd(pair.box[a][nearSide(Signs, a)]), origin), inv);
+        const __m128d tFar = _mm_mul_pd(
+            _mm_mul_pd(_mm_sub_pd(_mm_load_pd(pair.box[a][farSide(Signs, a)]), origin), inv),
+            _mm_set1_pd(kDoubleExitSlack));
+        // maxpd / minpd return the second operand when either is NaN.
+        t0 = _mm_max_pd(tNear, t0);
+        t1 = _mm_min_pd(tFar, t1);
+    }
+    _mm_storeu_pd(tEntry, t0);
+    return _mm_movemask_pd(_mm_cmple_pd(t0, t1));
+#else
+    int mask = 0;
+    for (int k = 0; k < 2; ++k) {
+        double t0 = 0.0, t1 = limit;
+        for (int a = 0; a < 3; ++a) {
+            const double tNear = (pair.box[a][nearSide(Signs, a)][k] - o[a]) * invDir[a];
+            const double tFar =
+                (pair.box[a][farSide(Signs, a)][k] - o[a]) * invDir[a] * kDoubleExitSlack;
+            t0 = tNear > t0 ? tNear : t0; // as maxpd: t0 when tNear is NaN
+            t1 = tFar < t1 ? tFar : t1;
+        }
+        tEntry[k] = t0;
+        if (t0 <= t1) mask |= 1 << k;
+    }
+    return mask;
+#endif
+}
+
 template <int Signs, class Test>
-double Bvh::closestHitFlat(const RayBoxTest& box, double tMax, Test& test,
+double Bvh::closestHitFlat(const FlatRay& flatRay, double tMax, Test& test,
                            std::uint32_t& hitPosition) const {
-    float tLimit = box.limit(tMax);
     struct Candidate {
-        float tEntry;
+        double tEntry;
         std::uint32_t position;
     };
     Candidate candidates[kFlatCapacity];
     int count = 0;
-    for (const Bvh4Node& n : wide_) {
-        float tEntry[4];
-        int nearLimit;
-        int mask = box.hits<Signs>(n, tLimit, tEntry, nearLimit);
-        for (; mask != 0; mask &= mask - 1) {
+    const double limit = tMax * kTMaxSlack;
+    for (std::uint32_t g = 0, end = std::uint32_t(flat_.size()); g < end; ++g) {
+        double tEntry[2];
+        for (int mask = flatRay.hits<Signs>(flat_[g], limit, tEntry); mask != 0; mask &= mask - 1) {
             const int k = __builtin_ctz(unsigned(mask));
-            int j = count++;
+            int j = count++; // insertion by entry distance
             for (; j > 0 && candidates[j - 1].tEntry > tEntry[k]; --j)
                 candidates[j] = candidates[j - 1];
-            candidates[j] = {tEntry[k], n.child[k]};
+            candidates[j] = {tEntry[k], 2 * g + std::uint32_t(k)};
         }
     }
-    for (int j = 0; j < count; ++j) {
-        if (!(candidates[j].tEntry <= tLimit * kFloatExitSlack)) break;
+    // Nearest entry first; a box entered beyond the nearest hit so far holds no nearer one.
+    for (int j = 0; j < count && candidates[j].tEntry <= tMax * kTMaxSlack; ++j) {
         const double t = test(candidates[j].position, tMax);
         if (t < tMax) {
             tMax = t;
             hitPosition = candidates[j].position;
-            tLimit = box.limit(tMax);
         }
     }
     return tMax;
 }
 
 template <int Signs, class Blocks>
-bool Bvh::anyHitFlat(const RayBoxTest& box, double tMax, Blocks& blocks) const {
-    const float tLimit = box.limit(tMax);
-    for (const Bvh4Node& n : wide_) {
-        float tEntry[4];
-        int nearLimit;
-        int mask = box.hits<Signs>(n, tLimit, tEntry, nearLimit);
-        for (; mask != 0; mask &= mask - 1)
-            if (blocks(n.child[__builtin_ctz(unsigned(mask))])) return true;
+bool Bvh::anyHitFlat(const FlatRay& flatRay, double tMax, Blocks& blocks) const {
+    const double limit = tMax * kTMaxSlack;
+    for (std::uint32_t g = 0, end = std::uint32_t(flat_.size()); g < end; ++g) {
+        double tEntry[2];
+        for (int mask = flatRay.hits<Signs>(flat_[g], limit, tEntry); mask != 0; mask &= mask - 1)
+            if (blocks(2 * g + std::uint32_t(__builtin_ctz(unsigned(mask))))) return true;
     }
     return false;
 }
@@ -616,10 +673,14 @@ bool Bvh::anyHitByPosition(const Ray& ray, Blocks&& blocks) const {
             if (blocks(i)) return true;
         return false;
     }
+    if (layout_ == BvhLayout::Flat) {
+        const FlatRay flatRay(ray);
+        return withSigns(flatRay.signs(), [&](auto signs) {
+            return anyHitFlat<decltype(signs)::value>(flatRay, ray.tMax, blocks);
+        });
+    }
     const RayBoxTest box(ray);
     return withSigns(box.signs, [&](auto signs) {
-        if (layout_ == BvhLayout::Flat)
-            return anyHitFlat<decltype(signs)::value>(box, ray.tMax, blocks);
         return anyHitSigned<decltype(signs)::value>(box, ray.tMax, blocks);
     });
 }
