@@ -407,25 +407,38 @@ private:
     /// The double slab test of the Flat layout, per ray: the origin and 1/d.
     struct FlatRay {
         Vec3 o, invDir;
+        int entrySide[3]; ///< per axis, the plane (0: lo, 1: hi) the ray enters a box by
         explicit FlatRay(const Ray& ray)
-            : o(ray.o), invDir(1.0 / ray.d.x, 1.0 / ray.d.y, 1.0 / ray.d.z) {}
-        /// RayBoxTest::signs for this ray.
-        int signs() const {
-            return int(invDir.x < 0.0) | int(invDir.y < 0.0) << 1 | int(invDir.z < 0.0) << 2;
+            : o(ray.o), invDir(1.0 / ray.d.x, 1.0 / ray.d.y, 1.0 / ray.d.z) {
+            for (int a = 0; a < 3; ++a)
+                entrySide[a] = int(invDir[a] < 0.0); // from 1/d: -0.0 counts as negative
         }
+        /// RayBoxTest::signs for this ray.
+        int signs() const { return entrySide[0] | entrySide[1] << 1 | entrySide[2] << 2; }
         /// Which of the pair's boxes the ray enters within [0, limit]: bit k for lane k, whose
         /// entry distance goes to tEntry[k]. The exit is widened by the rounding of its three
         /// operations (as Bounds3::hit); NaN (0·inf on a slab plane) leaves the running entry
         /// and exit as they are.
         template <int Signs>
         int hits(const FlatPair& pair, double limit, double tEntry[2]) const;
+        /// hits() with the planes picked at run time: for any-hit, where a direction's sign
+        /// pattern varies from ray to ray, this costs fewer instructions than a jump to one
+        /// of eight compiled forms (callgrind: lab shadow rays -14%); closest hit is the
+        /// other way round.
+        int hitsAnySigns(const FlatPair& pair, double limit) const {
+            double tEntry[2];
+            return slab(pair, limit, tEntry, [this](int a) { return entrySide[a]; });
+        }
+        /// hits() with `entry(axis)` giving the plane the ray enters by.
+        template <class EntrySide>
+        int slab(const FlatPair& pair, double limit, double tEntry[2], EntrySide entry) const;
     };
     static constexpr double kDoubleExitSlack = 1.0 + 2.0 * gamma(3);
     /// The Flat layout's queries.
     template <int Signs, class Test>
     double closestHitFlat(const FlatRay& flatRay, double tMax, Test& test,
                           std::uint32_t& hitPosition) const;
-    template <int Signs, class Blocks>
+    template <class Blocks>
     bool anyHitFlat(const FlatRay& flatRay, double tMax, Blocks& blocks) const;
     /// f(std::integral_constant<int, signs>{}): a run-time sign pattern to a compile-time one.
     template <class F>
@@ -534,15 +547,21 @@ double Bvh::closestHitByPosition(const Ray& ray, double tMax, Test&& test,
 
 template <int Signs>
 int Bvh::FlatRay::hits(const FlatPair& pair, double limit, double tEntry[2]) const {
+    return slab(pair, limit, tEntry, [](int a) { return nearSide(Signs, a); });
+}
+
+template <class EntrySide>
+int Bvh::FlatRay::slab(const FlatPair& pair, double limit, double tEntry[2],
+                       EntrySide entry) const {
 #ifdef __SSE2__
     __m128d t0 = _mm_setzero_pd(), t1 = _mm_set1_pd(limit);
     for (int a = 0; a < 3; ++a) {
         const __m128d origin = _mm_set1_pd(o[a]), inv = _mm_set1_pd(invDir[a]);
         const __m128d tNear =
-            _mm_mul_pd(_mm_sub_pd(_mm_load_pd(pair.box[a][nearSide(Signs, a)]), origin), inv);
-        const __m128d tFar = _mm_mul_pd(
-            _mm_mul_pd(_mm_sub_pd(_mm_load_pd(pair.box[a][farSide(Signs, a)]), origin), inv),
-            _mm_set1_pd(kDoubleExitSlack));
+            _mm_mul_pd(_mm_sub_pd(_mm_load_pd(pair.box[a][entry(a)]), origin), inv);
+        const __m128d tFar =
+            _mm_mul_pd(_mm_mul_pd(_mm_sub_pd(_mm_load_pd(pair.box[a][1 - entry(a)]), origin), inv),
+                       _mm_set1_pd(kDoubleExitSlack));
         // maxpd / minpd return the second operand when either is NaN.
         t0 = _mm_max_pd(tNear, t0);
         t1 = _mm_min_pd(tFar, t1);
@@ -554,9 +573,9 @@ int Bvh::FlatRay::hits(const FlatPair& pair, double limit, double tEntry[2]) con
     for (int k = 0; k < 2; ++k) {
         double t0 = 0.0, t1 = limit;
         for (int a = 0; a < 3; ++a) {
-            const double tNear = (pair.box[a][nearSide(Signs, a)][k] - o[a]) * invDir[a];
+            const double tNear = (pair.box[a][entry(a)][k] - o[a]) * invDir[a];
             const double tFar =
-                (pair.box[a][farSide(Signs, a)][k] - o[a]) * invDir[a] * kDoubleExitSlack;
+                (pair.box[a][1 - entry(a)][k] - o[a]) * invDir[a] * kDoubleExitSlack;
             t0 = tNear > t0 ? tNear : t0; // as maxpd: t0 when tNear is NaN
             t1 = tFar < t1 ? tFar : t1;
         }
@@ -598,14 +617,12 @@ double Bvh::closestHitFlat(const FlatRay& flatRay, double tMax, Test& test,
     return tMax;
 }
 
-template <int Signs, class Blocks>
+template <class Blocks>
 bool Bvh::anyHitFlat(const FlatRay& flatRay, double tMax, Blocks& blocks) const {
     const double limit = tMax * kTMaxSlack;
-    for (std::uint32_t g = 0, end = std::uint32_t(flat_.size()); g < end; ++g) {
-        double tEntry[2];
-        for (int mask = flatRay.hits<Signs>(flat_[g], limit, tEntry); mask != 0; mask &= mask - 1)
+    for (std::uint32_t g = 0, end = std::uint32_t(flat_.size()); g < end; ++g)
+        for (int mask = flatRay.hitsAnySigns(flat_[g], limit); mask != 0; mask &= mask - 1)
             if (blocks(2 * g + std::uint32_t(__builtin_ctz(unsigned(mask))))) return true;
-    }
     return false;
 }
 
@@ -675,9 +692,7 @@ bool Bvh::anyHitByPosition(const Ray& ray, Blocks&& blocks) const {
     }
     if (layout_ == BvhLayout::Flat) {
         const FlatRay flatRay(ray);
-        return withSigns(flatRay.signs(), [&](auto signs) {
-            return anyHitFlat<decltype(signs)::value>(flatRay, ray.tMax, blocks);
-        });
+        return anyHitFlat(flatRay, ray.tMax, blocks);
     }
     const RayBoxTest box(ray);
     return withSigns(box.signs, [&](auto signs) {
