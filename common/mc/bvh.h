@@ -69,10 +69,10 @@ class Bvh {
 public:
     /// Automatic layout thresholds, measured, not guessed (mclab-bench-rays threshold;
     /// docs/performance.md). Up to kDirectLoopMaxItems items a plain loop is as fast as testing
-    /// their boxes first (about equal at 3). Up to kFlatMaxItems, testing every box beats
-    /// walking a tree: measured on cluttered rooms up to 48 items, while a tree wins from 64
+    /// their boxes first (about equal at 2, slower from 3). Up to kFlatMaxItems, testing every box
+    /// beats walking a tree: measured on cluttered rooms up to 48 items, while a tree wins from 64
     /// and on a grid of 100 spheres.
-    static constexpr std::uint32_t kDirectLoopMaxItems = 3;
+    static constexpr std::uint32_t kDirectLoopMaxItems = 2;
     static constexpr std::uint32_t kFlatMaxItems = 32;
     /// The most items a forced Flat layout may hold (benchmarks compare it with a tree beyond
     /// kFlatMaxItems).
