@@ -136,10 +136,18 @@ private:
     /// off by at most 3 float roundings (1/d to float, the difference, the product) ≈ 2e-7, so
     /// a box whose true entry is at most its exit always passes; 2^-18 leaves a 20x margin.
     static constexpr float kFloatExitSlack = 1.0f + 0x1p-18f;
+    /// Relative widening of an exit distance computed in double: covers the rounding of its
+    /// three operations (1/d, the difference, the product), as Bounds3::hit.
+    static constexpr double kDoubleExitSlack = 1.0 + 2.0 * gamma(3);
 
     /// The nearest float ≥ x (x finite or ±inf), and ≤ x; inline, as they run once per query.
     static float floatUp(double x);
     static float floatDown(double x) { return -floatUp(-x); }
+
+    /// Which of a box's planes along `axis` a ray enters by (0: lo, 1: hi) and leaves by, for
+    /// RayBoxTest::signs = `signs`.
+    static constexpr int nearSide(int signs, int axis) { return (signs >> axis) & 1; }
+    static constexpr int farSide(int signs, int axis) { return 1 - nearSide(signs, axis); }
 
     /// Per-ray constants of the slab test, computed once per query. The test runs in float on
     /// the float boxes, with every rounding pushed the conservative way: the origin is rounded
@@ -154,11 +162,6 @@ private:
     /// with entry and exit (or limit) within that error of each other is re-tested in double
     /// (refineLeaves) before its items are: the segment's target and the ray's own flat
     /// primitive are then culled as a double test culls them.
-    /// Which of a box's planes along `axis` a ray enters by (0: lo, 1: hi) and leaves by, for
-    /// RayBoxTest::signs = `signs`.
-    static constexpr int nearSide(int signs, int axis) { return (signs >> axis) & 1; }
-    static constexpr int farSide(int signs, int axis) { return 1 - nearSide(signs, axis); }
-
     struct RayBoxTest {
         alignas(16) float oNear[3][4], oFar[3][4], invDir[3][4];
         /// Bit a set when d_a is negative (-0.0 included): the entry plane along axis a is then
@@ -344,7 +347,7 @@ private:
             };
             const __m128d oXY = _mm_loadu_pd(&o.x), oZ = _mm_load_sd(&o.z);
             const __m128d invXY = _mm_loadu_pd(&invDirD.x), invZ = _mm_load_sd(&invDirD.z);
-            const __m128d slack = _mm_set1_pd(1.0 + 2.0 * gamma(3));
+            const __m128d slack = _mm_set1_pd(kDoubleExitSlack);
             const __m128d zero = _mm_setzero_pd(), limit = _mm_set1_pd(tMax * kTMaxSlack);
             const __m128d tNearXY = _mm_mul_pd(_mm_sub_pd(boxXY(nearX, nearY), oXY), invXY);
             const __m128d tNearZ = _mm_mul_sd(_mm_sub_sd(boxZ(nearZ), oZ), invZ);
@@ -363,7 +366,7 @@ private:
             for (int a = 0; a < 3; ++a) {
                 double tNear = (double(node.box[a][nearSide(Signs, a)][k]) - o[a]) * invDirD[a];
                 double tFar = (double(node.box[a][farSide(Signs, a)][k]) - o[a]) * invDirD[a] *
-                              (1.0 + 2.0 * gamma(3));
+                              kDoubleExitSlack;
                 t0 = tNear > t0 ? tNear : t0;
                 t1 = tFar < t1 ? tFar : t1;
             }
@@ -433,7 +436,6 @@ private:
         template <class EntrySide>
         int slab(const FlatPair& pair, double limit, double tEntry[2], EntrySide entry) const;
     };
-    static constexpr double kDoubleExitSlack = 1.0 + 2.0 * gamma(3);
     /// The Flat layout's queries.
     template <int Signs, class Test>
     double closestHitFlat(const FlatRay& flatRay, double tMax, Test& test,
