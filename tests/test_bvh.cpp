@@ -617,6 +617,41 @@ TEST_CASE("Flat layout: closest hit tests the nearest box first, any-hit stops a
     CHECK(calls == 0);
 }
 
+TEST_CASE("Every layout agrees with the shapes' own tests on rays grazing a box face", "[bvh]") {
+    // A ray parallel to an axis, a few ulps above a sphere's top: the slab test along that axis
+    // is all or nothing (1/d is infinite, so no slack on t helps), while the sphere's own test
+    // may still report a tangent hit by rounding. The layouts' boxes must leave room for that.
+    Rng rng(31);
+    int grazingHits = 0;
+    for (BvhLayout layout : {BvhLayout::DirectLoop, BvhLayout::Flat, BvhLayout::Tree}) {
+        int mismatches = 0;
+        for (int trial = 0; trial < 3000; ++trial) {
+            Scene scene;
+            const Vec3 c = uniformIn(rng, Vec3(-2.0), Vec3(2.0));
+            const double r = 0.05 + rng.uniform();
+            scene.add(Sphere{c, r}, kNone);
+            scene.add(Sphere{c + Vec3(10, 0, 0), 0.1}, kNone);
+            scene.add(Sphere{c - Vec3(10, 0, 0), 0.1}, kNone);
+            scene.build(layout);
+            double y = std::nextafter(std::nextafter(scene.primitiveBounds(0).hi.y, -kInfinity),
+                                      -kInfinity);
+            for (int k = -2; k <= 6; ++k, y = std::nextafter(y, kInfinity)) {
+                const Ray ray{Vec3(c.x - 3.0, y, c.z), Vec3(1, 0, 0), kInfinity};
+                ShapeHit own;
+                const bool expected = scene.intersectPrimitive(0, ray, kInfinity, own);
+                grazingHits += expected;
+                Hit hit;
+                const bool found = scene.intersect(ray, hit) && hit.primitive == 0;
+                const bool blocked = scene.occluded(Ray{ray.o, ray.d, 6.0});
+                if (found != expected || blocked != expected) ++mismatches;
+            }
+        }
+        INFO("layout " << bvhLayoutName(layout));
+        CHECK(mismatches == 0);
+    }
+    CHECK(grazingHits > 1000); // the rays do graze: many of them hit the sphere
+}
+
 TEST_CASE("Scene rebuilt after more shapes are added queries the new shapes", "[bvh]") {
     // build() refills the leaf-order shape data: a stale copy would miss the added sphere or
     // test the wrong shape at its position.

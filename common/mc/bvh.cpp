@@ -288,13 +288,23 @@ void Bvh::buildWide() {
 void Bvh::buildFlat(const std::vector<Bounds3>& bounds) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     flat_.assign((bounds.size() + 1) / 2, FlatPair{});
-    for (std::size_t i = 0; i < 2 * flat_.size(); ++i)
-        for (int a = 0; a < 3; ++a) {
-            FlatPair& pair = flat_[i / 2];
-            const bool used = i < bounds.size();
-            pair.box[a][0][i % 2] = used ? bounds[i].lo[a] : inf;
-            pair.box[a][1][i % 2] = used ? bounds[i].hi[a] : -inf;
+    for (std::size_t i = 0; i < 2 * flat_.size(); ++i) {
+        FlatPair& pair = flat_[i / 2];
+        const int lane = int(i % 2);
+        if (i >= bounds.size()) { // the unused lane of an odd count
+            for (int a = 0; a < 3; ++a) {
+                pair.box[a][0][lane] = inf;
+                pair.box[a][1][lane] = -inf;
+            }
+            continue;
         }
+        const Bounds3& b = bounds[i];
+        const double pad = kFlatBoxPad * maxComponent(glm::max(absVec(b.lo), absVec(b.hi)));
+        for (int a = 0; a < 3; ++a) {
+            pair.box[a][0][lane] = b.lo[a] - pad;
+            pair.box[a][1][lane] = b.hi[a] + pad;
+        }
+    }
 }
 
 } // namespace mc

@@ -402,11 +402,17 @@ private:
     bool anyHitSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const;
     /// Two items' boxes of the Flat layout, box[axis][0: lo, 1: hi][lane], in double: the test
     /// needs no per-ray rounding set-up, and it culls what float cannot tell apart (the light a
-    /// shadow segment stops 1e-7 short of, the surface a spawned ray leaves). An unused lane has
-    /// an empty box (lo = +inf, hi = -inf).
+    /// shadow segment stops 1e-7 short of). Each box is widened by kFlatBoxPad of its largest
+    /// coordinate, as a shape's own test may report a hit a few ulps outside its exact box (a
+    /// ray grazing a sphere's top parallel to an axis, where no slack on t can help); the tree
+    /// gets that margin from rounding its boxes out to float. An unused lane has an empty box
+    /// (lo = +inf, hi = -inf).
     struct alignas(16) FlatPair {
         double box[3][2][2];
     };
+    /// Far above a shape test's rounding (a few ulps), far below a shadow segment's gap to its
+    /// target (kShadowEpsilon).
+    static constexpr double kFlatBoxPad = 0x1p-40;
     /// The double slab test of the Flat layout, per ray: the origin and 1/d.
     struct FlatRay {
         Vec3 o, invDir;
