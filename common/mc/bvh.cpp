@@ -34,16 +34,6 @@ float floatUp(double x) {
     return double(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
 }
 
-/// A node (count and offset to be set) whose float box holds `box`.
-BvhNode nodeHolding(const Bounds3& box) {
-    BvhNode node{};
-    for (int a = 0; a < 3; ++a) {
-        node.lo[a] = floatDown(box.lo[a]);
-        node.hi[a] = floatUp(box.hi[a]);
-    }
-    return node;
-}
-
 struct Split {
     int axis = -1; ///< -1: no split found
     int bin = 0;   ///< items with bin index < bin go to the first child
@@ -66,7 +56,7 @@ public:
             centroids.extend(items_[i].centroid);
         }
         auto nodeIndex = std::uint32_t(nodes_.size());
-        nodes_.push_back(nodeHolding(box));
+        nodes_.push_back(makeNode(box));
         const std::uint32_t n = end - begin;
         if (n == 1) return makeLeaf(nodeIndex, begin, n);
 
@@ -152,6 +142,15 @@ private:
             }
         }
         return best;
+    }
+
+    static BvhNode makeNode(const Bounds3& box) {
+        BvhNode node{};
+        for (int a = 0; a < 3; ++a) {
+            node.lo[a] = floatDown(box.lo[a]);
+            node.hi[a] = floatUp(box.hi[a]);
+        }
+        return node;
     }
 
     std::uint32_t makeLeaf(std::uint32_t nodeIndex, std::uint32_t begin, std::uint32_t n) {
