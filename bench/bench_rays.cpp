@@ -387,7 +387,7 @@ void benchScene(const BenchScene& b, int reps) {
     std::vector<Ray> shadow = shadowRays(b, cam);
     std::printf("\n== %s: %zu primitives; BVH layout %s", b.name.c_str(), s.primitives.size(),
                 bvhLayoutName(s.bvh().layout()));
-    if (s.bvh().layout() == BvhLayout::Tree)
+    if (s.bvh().nodeCount() > 0)
         std::printf(", %u nodes, depth %d", s.bvh().nodeCount(), s.bvh().depth());
     std::printf("\n");
     Figures mc = traceMc(s, cam, shadow, reps);
@@ -449,17 +449,24 @@ BenchScene roomScene(std::uint32_t n) {
     return b;
 }
 
-/// Camera and shadow rays per second of each BVH layout on rooms of n primitives and on the lab
-/// scene: where one layout starts to beat another is where Bvh's thresholds belong.
+/// Camera and shadow rays per second of each BVH layout on rooms of n primitives, on the lab
+/// scene and on the other bench scenes: where one layout starts to beat another is where Bvh's
+/// thresholds belong. The wide tree differs from the tree in its shadow rays only.
 void benchLayoutThresholds(int reps) {
     std::printf("\n== BVH layouts: Mrays/s (camera, shadow) of Scene::intersect / occluded\n");
-    std::printf("  %-18s %15s %15s %15s\n", "scene", "direct loop", "flat", "tree");
+    const bool wide = Bvh::wideTreeSupported();
+    std::printf("  %-18s %15s %15s %15s %15s\n", "scene", "direct loop", "flat", "tree",
+                wide ? "wide tree" : "(no AVX2)");
     auto row = [&](BenchScene b) {
         const std::vector<Ray> cam = cameraRays(b.scene.camera);
         const std::vector<Ray> shadow = shadowRays(b, cam);
         std::printf("  %-18s", b.name.c_str());
-        for (BvhLayout layout : {BvhLayout::DirectLoop, BvhLayout::Flat, BvhLayout::Tree}) {
-            if (layout == BvhLayout::Flat && b.scene.primitives.size() > Bvh::kFlatCapacity) {
+        for (BvhLayout layout :
+             {BvhLayout::DirectLoop, BvhLayout::Flat, BvhLayout::Tree, BvhLayout::WideTree}) {
+            // Testing every item or every box is left out where it would take minutes.
+            const bool small = b.scene.primitives.size() <= Bvh::kFlatCapacity;
+            const bool isTree = layout == BvhLayout::Tree || layout == BvhLayout::WideTree;
+            if ((!small && !isTree) || (layout == BvhLayout::WideTree && !wide)) {
                 std::printf(" %15s", "-");
                 continue;
             }
@@ -478,6 +485,9 @@ void benchLayoutThresholds(int reps) {
     BenchScene sp = spheresScene();
     sp.name = "spheres (102)";
     row(std::move(sp));
+    BenchScene mesh = meshScene();
+    mesh.name = "triangles (105802)";
+    row(std::move(mesh));
 }
 
 } // namespace

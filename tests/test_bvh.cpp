@@ -133,17 +133,30 @@ BruteForce bruteForce(const Scene& scene, const Ray& ray) {
     return best;
 }
 
+/// The tree layout Bvh::build picks on this machine.
+BvhLayout automaticTree() {
+    return Bvh::wideTreeSupported() ? BvhLayout::WideTree : BvhLayout::Tree;
+}
+
 /// The layout Bvh::build picks for n items.
 BvhLayout automaticLayout(std::size_t n) {
     if (n <= Bvh::kDirectLoopMaxItems) return BvhLayout::DirectLoop;
-    return n <= Bvh::kFlatMaxItems ? BvhLayout::Flat : BvhLayout::Tree;
+    return n <= Bvh::kFlatMaxItems ? BvhLayout::Flat : automaticTree();
 }
 
-/// The layouts a BVH over n items is checked in: all three where Flat is allowed; a tree only
-/// for more items (a forced direct loop is the brute-force loop itself, and slow there).
+/// The tree layouts this machine runs: Tree, and WideTree where the CPU has AVX2.
+std::vector<BvhLayout> treeLayouts() {
+    if (!Bvh::wideTreeSupported()) return {BvhLayout::Tree};
+    return {BvhLayout::Tree, BvhLayout::WideTree};
+}
+
+/// The layouts a BVH over n items is checked in: all of them where Flat is allowed; the trees
+/// only for more items (a forced direct loop is the brute-force loop itself, and slow there).
 std::vector<BvhLayout> layoutsFor(std::size_t n) {
-    if (n <= Bvh::kFlatCapacity) return {BvhLayout::DirectLoop, BvhLayout::Flat, BvhLayout::Tree};
-    return {BvhLayout::Tree};
+    std::vector<BvhLayout> layouts = treeLayouts();
+    if (n <= Bvh::kFlatCapacity)
+        layouts.insert(layouts.begin(), {BvhLayout::DirectLoop, BvhLayout::Flat});
+    return layouts;
 }
 
 /// Checks Scene::intersect / occluded and `tree` (a BVH over the scene's primitive boxes, in
@@ -223,7 +236,7 @@ void checkStructure(const Bvh& bvh, const std::vector<Bounds3>& bounds) {
         ++seen[item];
     }
     CHECK(std::all_of(seen.begin(), seen.end(), [](int s) { return s == 1; }));
-    if (bvh.layout() != BvhLayout::Tree) {
+    if (bvh.layout() != BvhLayout::Tree && bvh.layout() != BvhLayout::WideTree) {
         CHECK(bvh.nodeCount() == 0);
         CHECK(bvh.depth() == 0);
         return;
@@ -371,9 +384,11 @@ TEST_CASE("BVH never culls an item whose box the ray enters, for degenerate boxe
                                 Vec3(q.x + 0.1 * scale, q.y + 0.1 * scale, 0.0));
             bounds.emplace_back(Vec3(-0.01 * scale), Vec3(0.01 * scale)); // identical
         }
-        Bvh bvh;
-        bvh.build(bounds);
-        checkStructure(bvh, bounds);
+        std::vector<Bvh> trees(treeLayouts().size());
+        for (std::size_t k = 0; k < trees.size(); ++k) {
+            trees[k].build(bounds, treeLayouts()[k]);
+            checkStructure(trees[k], bounds);
+        }
         // The flat layout over boxes of each kind: 42 points, 42 flat boxes, 42 identical
         // ones (the first 126 boxes) and the first point twice more.
         std::vector<Bounds3> flatBounds(bounds.begin(), bounds.begin() + 126);
@@ -392,7 +407,10 @@ TEST_CASE("BVH never culls an item whose box the ray enters, for degenerate boxe
                 if (ray.d == Vec3(0.0)) continue;
             }
             INFO("scale " << scale << " ray " << r);
-            REQUIRE(culledBoxes(bvh, bounds, ray) == 0);
+            for (const Bvh& tree : trees) {
+                INFO("layout " << bvhLayoutName(tree.layout()));
+                REQUIRE(culledBoxes(tree, bounds, ray) == 0);
+            }
             REQUIRE(culledBoxes(flat, flatBounds, ray) == 0);
         }
     }
@@ -412,8 +430,9 @@ TEST_CASE("BVH never culls a box the ray enters: extreme directions, far origins
         if (i % 4 == 0) size[i % 3] = 0.0; // flat boxes
         bounds.emplace_back(p, p + size);
     }
-    Bvh bvh;
-    bvh.build(bounds, BvhLayout::Tree);
+    std::vector<Bvh> trees(treeLayouts().size());
+    for (std::size_t k = 0; k < trees.size(); ++k)
+        trees[k].build(bounds, treeLayouts()[k]);
     // The flat layout's box tests, on the first kFlatCapacity boxes.
     const std::vector<Bounds3> flatBounds(bounds.begin(), bounds.begin() + Bvh::kFlatCapacity);
     Bvh flat;
@@ -453,7 +472,10 @@ TEST_CASE("BVH never culls a box the ray enters: extreme directions, far origins
         if (!isTraceable(ray)) continue;
         INFO("ray " << r << " o = (" << ray.o.x << ", " << ray.o.y << ", " << ray.o.z << ") d = ("
                     << ray.d.x << ", " << ray.d.y << ", " << ray.d.z << ") tMax " << ray.tMax);
-        REQUIRE(culledBoxes(bvh, bounds, ray) == 0);
+        for (const Bvh& tree : trees) {
+            INFO("layout " << bvhLayoutName(tree.layout()));
+            REQUIRE(culledBoxes(tree, bounds, ray) == 0);
+        }
         REQUIRE(culledBoxes(flat, flatBounds, ray) == 0);
     }
 }
@@ -462,16 +484,21 @@ TEST_CASE("BVH any-hit stops at the first blocker", "[bvh]") {
     std::vector<Bounds3> bounds;
     for (int i = 0; i < 1000; ++i)
         bounds.emplace_back(Vec3(i, 0, 0), Vec3(i + 1, 1, 1));
+    Ray ray{Vec3(-1, 0.5, 0.5), Vec3(1, 0, 0), kInfinity};
+    for (BvhLayout layout : treeLayouts()) {
+        Bvh tree;
+        tree.build(bounds, layout);
+        INFO("layout " << bvhLayoutName(layout));
+        int calls = 0;
+        CHECK(tree.anyHit(ray, [&](std::uint32_t) { return ++calls, true; }));
+        CHECK(calls == 1);
+    }
     Bvh bvh;
     bvh.build(bounds);
-    REQUIRE(bvh.layout() == BvhLayout::Tree);
-    Ray ray{Vec3(-1, 0.5, 0.5), Vec3(1, 0, 0), kInfinity};
-    int calls = 0;
-    CHECK(bvh.anyHit(ray, [&](std::uint32_t) { return ++calls, true; }));
-    CHECK(calls == 1);
+    REQUIRE(bvh.layout() == automaticTree());
     // Closest hit visits the nearer child first: with hits at the item's entry distance, the
     // first item tested along +x is among the first leaf's, so few items are tested.
-    calls = 0;
+    int calls = 0;
     std::uint32_t item = 0;
     double t = bvh.closestHit(
         ray, kInfinity,
@@ -572,6 +599,13 @@ TEST_CASE("BVH layout: picked by item count, forced on request, Flat bounded", "
         bvh.build(bounds, BvhLayout::Tree);
         CHECK(bvh.layout() == BvhLayout::Tree);
         CHECK(bvh.nodeCount() > 0);
+        if (Bvh::wideTreeSupported()) {
+            bvh.build(bounds, BvhLayout::WideTree);
+            CHECK(bvh.layout() == BvhLayout::WideTree);
+            CHECK(bvh.nodeCount() > 0);
+        } else {
+            CHECK_THROWS_WITH(bvh.build(bounds, BvhLayout::WideTree), Catch::Contains("AVX2"));
+        }
         bvh.build(bounds, BvhLayout::DirectLoop);
         CHECK(bvh.layout() == BvhLayout::DirectLoop);
         CHECK(bvh.nodeCount() == 0);
@@ -623,7 +657,7 @@ TEST_CASE("Every layout agrees with the shapes' own tests on rays grazing a box 
     // may still report a tangent hit by rounding. The layouts' boxes must leave room for that.
     Rng rng(31);
     int grazingHits = 0;
-    for (BvhLayout layout : {BvhLayout::DirectLoop, BvhLayout::Flat, BvhLayout::Tree}) {
+    for (BvhLayout layout : layoutsFor(3)) {
         int mismatches = 0;
         for (int trial = 0; trial < 3000; ++trial) {
             Scene scene;

@@ -159,7 +159,9 @@ TEST_CASE("Scene queries sharing per-ray shape data equal each shape's own test,
 
 TEST_CASE("Scene queries equal each shape's own test in every BVH layout, bit for bit",
           "[shapes][scene]") {
-    for (BvhLayout layout : {BvhLayout::DirectLoop, BvhLayout::Flat, BvhLayout::Tree}) {
+    std::vector<BvhLayout> layouts = {BvhLayout::DirectLoop, BvhLayout::Flat, BvhLayout::Tree};
+    if (Bvh::wideTreeSupported()) layouts.push_back(BvhLayout::WideTree);
+    for (BvhLayout layout : layouts) {
         for (double scale : {1e-6, 1.0, 1e6}) {
             const Scene s = roomScene(scale, layout);
             REQUIRE(s.bvh().layout() == layout);

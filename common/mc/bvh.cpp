@@ -176,6 +176,8 @@ const char* bvhLayoutName(BvhLayout layout) {
         return "flat";
     case BvhLayout::Tree:
         return "tree";
+    case BvhLayout::WideTree:
+        return "wide tree";
     }
     return "?";
 }
@@ -186,21 +188,53 @@ void Bvh::build(const std::vector<Bounds3>& bounds, BvhLayout layout) {
         throw std::invalid_argument("Bvh: the flat layout holds at most " +
                                     std::to_string(kFlatCapacity) + " items, not " +
                                     std::to_string(n));
+    if (layout == BvhLayout::WideTree && !wideTreeSupported())
+        throw std::invalid_argument("Bvh: the wide tree layout needs an x86-64 CPU with AVX2");
     if (layout == BvhLayout::Automatic)
         layout = n <= kDirectLoopMaxItems ? BvhLayout::DirectLoop
                  : n <= kFlatMaxItems     ? BvhLayout::Flat
+                 : wideTreeSupported()    ? BvhLayout::WideTree
                                           : BvhLayout::Tree;
     if (n == 0) layout = BvhLayout::DirectLoop;
     layout_ = layout;
     nodes_.clear();
     wide_.clear();
+    wide8_.clear();
     flat_.clear();
     depth_ = 0;
     items_.resize(n);
     for (std::uint32_t i = 0; i < n; ++i)
         items_[i] = i;
     if (layout == BvhLayout::Flat) buildFlat(bounds);
-    if (layout == BvhLayout::Tree) buildTree(bounds);
+    if (layout == BvhLayout::Tree || layout == BvhLayout::WideTree) buildTree(bounds);
+    if (layout == BvhLayout::Tree || layout == BvhLayout::WideTree)
+        buildWide(layout == BvhLayout::WideTree);
+}
+
+#if MC_BVH_AVX2
+namespace {
+constexpr std::array<std::array<std::uint8_t, 8>, 256> makePushLanes() {
+    std::array<std::array<std::uint8_t, 8>, 256> table{};
+    for (int lanes = 0; lanes < 256; ++lanes) {
+        int count = 0;
+        for (int k = 0; k < 8 && count < 7; ++k)
+            if (lanes >> k & 1) table[lanes][count++] = std::uint8_t(k);
+        table[lanes][7] = std::uint8_t(count);
+    }
+    return table;
+}
+} // namespace
+alignas(64) const std::array<std::array<std::uint8_t, 8>, 256> Bvh::kPushLanes = makePushLanes();
+#endif
+
+bool Bvh::wideTreeSupported() {
+#if MC_BVH_AVX2
+    // Also checks that the OS saves the AVX registers (XGETBV), not only the CPUID bit.
+    static const bool supported = __builtin_cpu_supports("avx2");
+    return supported;
+#else
+    return false;
+#endif
 }
 
 void Bvh::buildTree(const std::vector<Bounds3>& bounds) {
@@ -214,7 +248,6 @@ void Bvh::buildTree(const std::vector<Bounds3>& bounds) {
     nodes_.shrink_to_fit();
     for (std::uint32_t i = 0; i < work.size(); ++i)
         items_[i] = work[i].index;
-    buildWide();
 }
 
 namespace {
@@ -225,7 +258,9 @@ double floatBoxArea(const BvhNode& n) {
     return dx * dy + dy * dz + dz * dx;
 }
 
-void setLane(Bvh4Node& wide, int k, const BvhNode& box, std::uint32_t child, std::uint32_t count) {
+template <int Width>
+void setLane(BvhWideNode<Width>& wide, int k, const BvhNode& box, std::uint32_t child,
+             std::uint32_t count) {
     for (int a = 0; a < 3; ++a) {
         wide.box[a][0][k] = box.lo[a];
         wide.box[a][1][k] = box.hi[a];
@@ -234,54 +269,62 @@ void setLane(Bvh4Node& wide, int k, const BvhNode& box, std::uint32_t child, std
     wide.count[k] = count;
 }
 
-Bvh4Node emptyWideNode() {
-    Bvh4Node n{};
+template <int Width>
+BvhWideNode<Width> emptyWideNode() {
+    BvhWideNode<Width> n{};
     for (int a = 0; a < 3; ++a)
-        for (int k = 0; k < 4; ++k) {
+        for (int k = 0; k < Width; ++k) {
             n.box[a][0][k] = std::numeric_limits<float>::infinity();
             n.box[a][1][k] = -std::numeric_limits<float>::infinity();
         }
     return n;
 }
 
-} // namespace
-
-std::uint32_t Bvh::collapse(std::uint32_t binaryNode) {
-    // Up to four descendants: open the largest interior one until there are four or only
+/// Appends the Width-wide node of the subtree at interior `binaryNode` (and, after it, its
+/// descendants' nodes, depth first) to `wide`; returns its index.
+template <int Width>
+std::uint32_t collapse(const std::vector<BvhNode>& nodes, std::uint32_t binaryNode,
+                       std::vector<BvhWideNode<Width>>& wide) {
+    // Up to Width descendants: open the largest interior one until there are Width or only
     // leaves are left, so the big boxes (the ones most rays enter) are tested together.
-    std::uint32_t kids[4] = {binaryNode + 1, nodes_[binaryNode].offset, 0, 0};
+    std::uint32_t kids[Width] = {binaryNode + 1, nodes[binaryNode].offset};
     int kidCount = 2;
-    while (kidCount < 4) {
+    while (kidCount < Width) {
         int open = -1;
         for (int k = 0; k < kidCount; ++k)
-            if (nodes_[kids[k]].count == 0 &&
-                (open < 0 || floatBoxArea(nodes_[kids[k]]) > floatBoxArea(nodes_[kids[open]])))
+            if (nodes[kids[k]].count == 0 &&
+                (open < 0 || floatBoxArea(nodes[kids[k]]) > floatBoxArea(nodes[kids[open]])))
                 open = k;
         if (open < 0) break;
         const std::uint32_t opened = kids[open];
         kids[open] = opened + 1;
-        kids[kidCount++] = nodes_[opened].offset;
+        kids[kidCount++] = nodes[opened].offset;
     }
-    const auto index = std::uint32_t(wide_.size());
-    wide_.push_back(emptyWideNode());
+    const auto index = std::uint32_t(wide.size());
+    wide.push_back(emptyWideNode<Width>());
     for (int k = 0; k < kidCount; ++k) {
-        const BvhNode& kid = nodes_[kids[k]];
-        // collapse() grows wide_: index it afresh after the recursion.
-        std::uint32_t child = kid.count == 0 ? collapse(kids[k]) : kid.offset;
-        setLane(wide_[index], k, kid, child, kid.count);
+        const BvhNode& kid = nodes[kids[k]];
+        // collapse() grows `wide`: index it afresh after the recursion.
+        std::uint32_t child = kid.count == 0 ? collapse(nodes, kids[k], wide) : kid.offset;
+        setLane(wide[index], k, kid, child, kid.count);
     }
     return index;
 }
 
-void Bvh::buildWide() {
-    wide_.clear();
+} // namespace
+
+void Bvh::buildWide(bool eightWide) {
     wide_.reserve(nodes_.size() / 2 + 1);
-    rootNode_ = emptyWideNode();
+    rootNode_ = emptyWideNode<4>();
     const BvhNode& root = nodes_[0];
-    std::uint32_t child = root.count == 0 ? collapse(0) : root.offset;
+    std::uint32_t child = root.count == 0 ? collapse(nodes_, 0, wide_) : root.offset;
     setLane(rootNode_, 0, nodes_[0], child, nodes_[0].count);
     rootStart_ = {child, nodes_[0].count};
     wide_.shrink_to_fit();
+    if (eightWide && root.count == 0) {
+        collapse(nodes_, 0, wide8_);
+        wide8_.shrink_to_fit();
+    }
 }
 
 void Bvh::buildFlat(const std::vector<Bounds3>& bounds) {

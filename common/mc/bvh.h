@@ -2,7 +2,8 @@
 // with the binned surface area heuristic, flattened into 32-byte nodes in depth-first order.
 // Queries walk a 4-wide copy of the tree (each node: up to four children's boxes, collapsed from
 // two levels of the binary tree), so one 4-lane slab test decides four boxes and a ray takes
-// about half as many dependent steps from root to leaf.
+// about half as many dependent steps from root to leaf. Where the CPU has AVX2, any-hit queries
+// walk an 8-wide copy instead (BvhLayout::WideTree).
 //
 // Small scenes get no tree (BvhLayout): a query over a dozen items either tests them all
 // (DirectLoop) or tests all their boxes in double precision, two per slab test, and then the
@@ -19,6 +20,18 @@
 #include <emmintrin.h>
 #endif
 
+// The 8-wide any-hit walk (BvhLayout::WideTree) is compiled for AVX2 on x86-64 whatever the
+// build's target, and chosen at run time where the CPU has it (Bvh::wideTreeSupported). It
+// has no fused multiply-add (target avx2, not fma), so each lane rounds as the SSE2 code does.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define MC_BVH_AVX2 1
+#include <immintrin.h>
+#define MC_TARGET_AVX2 __attribute__((target("avx2")))
+#else
+#define MC_BVH_AVX2 0
+#endif
+
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -41,17 +54,21 @@ struct BvhNode {
 };
 static_assert(sizeof(BvhNode) == 32, "BvhNode should be 32 bytes");
 
-/// What queries walk: up to four children of one node, boxes in structure-of-arrays form
-/// (box[axis][0: lo, 1: hi][child]), so a ray tests all four with one 4-lane slab test per axis.
-/// An unused lane has an empty box (lo = +inf, hi = -inf), which every ray misses.
-struct alignas(64) Bvh4Node {
-    alignas(16) float box[3][2][4];
-    /// Child k: a node's index into the 4-wide nodes when count[k] == 0, else a leaf's first
-    /// position in Bvh::items() and its item count.
-    std::uint32_t child[4];
-    std::uint32_t count[4];
+/// What queries walk: up to Width children of one node, boxes in structure-of-arrays form
+/// (box[axis][0: lo, 1: hi][child]), so a ray tests all of them with one Width-lane slab test
+/// per axis. An unused lane has an empty box (lo = +inf, hi = -inf), which every ray misses.
+template <int Width>
+struct alignas(64) BvhWideNode {
+    alignas(16) float box[3][2][Width];
+    /// Child k: a node's index into the nodes of this width when count[k] == 0, else a leaf's
+    /// first position in Bvh::items() and its item count (1 to Bvh::kMaxLeafItems).
+    std::uint32_t child[Width];
+    std::uint32_t count[Width];
 };
+using Bvh4Node = BvhWideNode<4>; ///< walked with SSE2 (or its scalar form) by every query
+using Bvh8Node = BvhWideNode<8>; ///< walked with AVX2 by any-hit (BvhLayout::WideTree)
 static_assert(sizeof(Bvh4Node) == 128, "Bvh4Node should be two cache lines");
+static_assert(sizeof(Bvh8Node) == 256, "Bvh8Node should be four cache lines");
 
 /// How a Bvh arranges its items for queries. Every layout gives the same answers (ties aside:
 /// which of several items hit at exactly the same t is reported may differ).
@@ -62,6 +79,10 @@ enum class BvhLayout {
                 ///< boxes the ray enters (closest hit: nearest entry first); at most
                 ///< Bvh::kFlatCapacity items
     Tree,       ///< the binned-SAH tree, walked 4-wide
+    WideTree,   ///< Tree, and an 8-wide copy of it that any-hit queries walk with AVX2 (fewer,
+                ///< wider steps; an any-hit answer does not depend on the order). Closest hit
+                ///< walks the 4-wide one, so it reports the same item on an exact tie as on a
+                ///< machine without AVX2 (Bvh::wideTreeSupported).
 };
 const char* bvhLayoutName(BvhLayout layout);
 
@@ -71,7 +92,7 @@ public:
     /// docs/performance.md). Up to kDirectLoopMaxItems items a plain loop is as fast as testing
     /// their boxes first (about equal at 2, slower from 3). Up to kFlatMaxItems, testing every box
     /// beats walking a tree: measured on cluttered rooms up to 48 items, while a tree wins from 64
-    /// and on a grid of 100 spheres.
+    /// and on a grid of 100 spheres. Beyond, the tree is a WideTree where the CPU supports it.
     static constexpr std::uint32_t kDirectLoopMaxItems = 2;
     static constexpr std::uint32_t kFlatMaxItems = 32;
     /// The most items a forced Flat layout may hold (benchmarks compare it with a tree beyond
@@ -88,7 +109,7 @@ public:
     /// boxes may be degenerate: zero-size, flat, all identical). Replaces any previous build.
     /// `layout` forces a layout (tests and benchmarks do); with no items there is nothing to
     /// arrange and the layout is DirectLoop. Throws std::invalid_argument for Flat with more
-    /// than kFlatCapacity items.
+    /// than kFlatCapacity items, and for WideTree where wideTreeSupported() is false.
     void build(const std::vector<Bounds3>& bounds, BvhLayout layout = BvhLayout::Automatic);
 
     /// Visit the items whose boxes `ray` may enter before tMax, nearer boxes first.
@@ -117,6 +138,8 @@ public:
 
     /// The layout built (never Automatic).
     BvhLayout layout() const { return layout_; }
+    /// Whether this build and this CPU can run the WideTree layout (x86-64 with AVX2).
+    static bool wideTreeSupported();
     /// Nodes of the binary tree (0 without a tree).
     std::uint32_t nodeCount() const { return std::uint32_t(nodes_.size()); }
     /// Levels of the tree: 1 for a single leaf, 0 without a tree.
@@ -318,6 +341,31 @@ private:
             return mask;
 #endif
         }
+#if MC_BVH_AVX2
+        /// hits() for the eight children of an 8-wide node (bit k for child k), with the same
+        /// arithmetic in each lane, hence the same answer per box. Neither entry distances
+        /// (any-hit needs no order) nor the near-limit mask: see anyHitWideSigned.
+        template <int Signs>
+        MC_TARGET_AVX2 int hits8(const Bvh8Node& node, float tLimit) const {
+            __m256 t0 = _mm256_setzero_ps(), t1 = _mm256_set1_ps(tLimit);
+            for (int a = 0; a < 3; ++a) {
+                const __m256 inv = _mm256_broadcast_ss(&invDir[a][0]);
+                const __m256 tNear =
+                    _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.box[a][nearSide(Signs, a)]),
+                                                _mm256_broadcast_ss(&oNear[a][0])),
+                                  inv);
+                const __m256 tFar =
+                    _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.box[a][farSide(Signs, a)]),
+                                                _mm256_broadcast_ss(&oFar[a][0])),
+                                  inv);
+                // vmaxps / vminps return the second operand when either is NaN, as maxps.
+                t0 = _mm256_max_ps(tNear, t0);
+                t1 = _mm256_min_ps(tFar, t1);
+            }
+            return _mm256_movemask_ps(
+                _mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(kFloatExitSlack)), _CMP_LE_OQ));
+        }
+#endif
 
         /// `mask` from hits() without the leaf children among `nearLimit` (entry and exit, by
         /// the float test, too close to tell) that a double test as Bounds3::hit shows the
@@ -400,6 +448,34 @@ private:
                             std::uint32_t& hitPosition) const;
     template <int Signs, class Blocks>
     bool anyHitSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const;
+#if MC_BVH_AVX2
+    /// Any-hit over the 8-wide tree (WideTree with an interior root).
+    template <int Signs, class Blocks>
+    MC_TARGET_AVX2 bool anyHitWideSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const;
+    /// Bit k set when child k of `node` is a leaf.
+    MC_TARGET_AVX2 static int leafLanes(const Bvh8Node& node) {
+        const __m256i count = _mm256_load_si256(reinterpret_cast<const __m256i*>(node.count));
+        return ~_mm256_movemask_ps(
+                   _mm256_castsi256_ps(_mm256_cmpeq_epi32(count, _mm256_setzero_si256()))) &
+               0xff;
+    }
+    /// Pushes the children of `node` in the lanes of `lanes` (at most 7 lanes) onto `stack`
+    /// in one store: kPushLanes[lanes] holds the lanes in order in bytes 0-6, their count in
+    /// byte 7. Eight entries are written from `top`, at most 7 of them pushed.
+    MC_TARGET_AVX2 static void pushLanes(const Bvh8Node& node, int lanes, std::uint32_t* stack,
+                                         int& top) {
+        const __m256i children = _mm256_load_si256(reinterpret_cast<const __m256i*>(node.child));
+        const __m256i order = _mm256_cvtepu8_epi32(
+            _mm_loadl_epi64(reinterpret_cast<const __m128i*>(kPushLanes[lanes].data())));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(stack + top),
+                            _mm256_permutevar8x32_epi32(children, order));
+        top += kPushLanes[lanes][7];
+    }
+    static const std::array<std::array<std::uint8_t, 8>, 256> kPushLanes;
+    /// A step pushes at most 7 children; an 8-wide level spans at least one binary level.
+    /// One entry more for the write past the last push.
+    static constexpr int kWideStackSize = 7 * kMaxDepth + 1;
+#endif
     /// Two items' boxes of the Flat layout, box[axis][0: lo, 1: hi][lane], in double: the test
     /// needs no per-ray rounding set-up, and it culls what float cannot tell apart (the light a
     /// shadow segment stops 1e-7 short of). Each box is widened by kFlatBoxPad of its largest
@@ -452,13 +528,14 @@ private:
     template <class F>
     static auto withSigns(int signs, F&& f);
     void buildTree(const std::vector<Bounds3>& bounds);
-    void buildWide();
+    void buildWide(bool eightWide);
     void buildFlat(const std::vector<Bounds3>& bounds);
-    std::uint32_t collapse(std::uint32_t binaryNode);
 
     std::vector<BvhNode> nodes_;
     BvhLayout layout_ = BvhLayout::DirectLoop;
     std::vector<Bvh4Node> wide_; ///< Tree: the 4-wide tree; wide_[0]: the root's children
+    /// WideTree with an interior root: the 8-wide tree; wide8_[0]: the root's children
+    std::vector<Bvh8Node> wide8_;
     std::vector<FlatPair> flat_; ///< Flat: item position 2·g + k in lane k of flat_[g]
     NodeRef rootStart_{0, 0};    ///< where queries start: the root's 4-wide node, or its leaf
     Bvh4Node rootNode_{};        ///< the root's own box and child in lane 0, for enterRoot
@@ -703,6 +780,12 @@ bool Bvh::anyHitByPosition(const Ray& ray, Blocks&& blocks) const {
         return anyHitFlat(flatRay, ray.tMax, blocks);
     }
     const RayBoxTest box(ray);
+#if MC_BVH_AVX2
+    if (!wide8_.empty())
+        return withSigns(box.signs, [&](auto signs) {
+            return anyHitWideSigned<decltype(signs)::value>(box, ray.tMax, blocks);
+        });
+#endif
     return withSigns(box.signs, [&](auto signs) {
         return anyHitSigned<decltype(signs)::value>(box, ray.tMax, blocks);
     });
@@ -750,5 +833,41 @@ bool Bvh::anyHitSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const
         node = stack[--top];
     }
 }
+
+#if MC_BVH_AVX2
+template <int Signs, class Blocks>
+bool Bvh::anyHitWideSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const {
+    const float tLimit = box.limit(tMax);
+    std::uint32_t stack[kWideStackSize];
+    int top = 0;
+    std::uint32_t node = 0; // the root's 8-wide node
+    for (;;) {
+        const Bvh8Node& n = wide8_[node];
+        // No double re-test of the leaves float cannot tell (refineLeaves): it would spare the
+        // test of a shadow segment's target and of the flat surface the ray leaves, which
+        // here costs less than working out which leaves those are at every step
+        // (instructions per shadow ray: 105,800 triangles -5%, 100 spheres -2%).
+        const int mask = box.hits8<Signs>(n, tLimit);
+        // The leaves the ray enters are tested at once, so the walk steps only through
+        // interior nodes: no step, push or pop per leaf, and no branch on a popped entry's
+        // kind, which is close to random.
+        const int leaves = mask & leafLanes(n);
+        for (int m = leaves; m != 0; m &= m - 1) {
+            const int k = __builtin_ctz(unsigned(m));
+            for (std::uint32_t i = n.child[k], end = i + n.count[k]; i < end; ++i)
+                if (blocks(i)) return true;
+        }
+        // As in anyHitSigned: the lowest interior lane next, the others pushed, branch-free.
+        int interior = mask & ~leaves;
+        if (interior != 0) {
+            node = n.child[__builtin_ctz(unsigned(interior))];
+            pushLanes(n, interior & (interior - 1), stack, top);
+            continue;
+        }
+        if (top == 0) return false;
+        node = stack[--top];
+    }
+}
+#endif
 
 } // namespace mc
