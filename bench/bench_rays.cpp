@@ -385,8 +385,8 @@ void benchScene(const BenchScene& b, int reps) {
     const Scene& s = b.scene;
     std::vector<Ray> cam = cameraRays(s.camera);
     std::vector<Ray> shadow = shadowRays(b, cam);
-    std::printf("\n== %s: %zu primitives; BVH layout %s", b.name.c_str(), s.primitives.size(),
-                bvhLayoutName(s.bvh().layout()));
+    std::printf("\n== %s: %zu primitives; BVH layout %s, %s", b.name.c_str(), s.primitives.size(),
+                bvhLayoutName(s.bvh().layout()), bvhIsaName(s.bvh().isa()));
     if (s.bvh().nodeCount() > 0)
         std::printf(", %u nodes, depth %d", s.bvh().nodeCount(), s.bvh().depth());
     std::printf("\n");
@@ -449,28 +449,39 @@ BenchScene roomScene(std::uint32_t n) {
     return b;
 }
 
-/// Camera and shadow rays per second of each BVH layout on rooms of n primitives, on the lab
-/// scene and on the other bench scenes: where one layout starts to beat another is where Bvh's
-/// thresholds belong. The wide tree differs from the tree in its shadow rays only.
+/// Camera and shadow rays per second of each BVH layout (the flat layout and the tree with
+/// each instruction set) on rooms of n primitives, on the lab scene and on the other bench
+/// scenes: where one layout starts to beat another is where Bvh's thresholds belong.
 void benchLayoutThresholds(int reps) {
     std::printf("\n== BVH layouts: Mrays/s (camera, shadow) of Scene::intersect / occluded\n");
-    const bool wide = Bvh::wideTreeSupported();
-    std::printf("  %-18s %15s %15s %15s %15s\n", "scene", "direct loop", "flat", "tree",
-                wide ? "wide tree" : "(no AVX2)");
+    const bool avx2 = Bvh::avx2Supported();
+    if (!avx2) std::printf("  (no AVX2 on this CPU: its columns are left out)\n");
+    struct Column {
+        BvhLayout layout;
+        BvhIsa isa;
+        const char* name;
+    };
+    const Column columns[] = {{BvhLayout::DirectLoop, BvhIsa::Sse2, "direct loop"},
+                              {BvhLayout::Flat, BvhIsa::Sse2, "flat, SSE2"},
+                              {BvhLayout::Flat, BvhIsa::Avx2, "flat, AVX2"},
+                              {BvhLayout::Tree, BvhIsa::Sse2, "tree, SSE2"},
+                              {BvhLayout::Tree, BvhIsa::Avx2, "tree, AVX2"}};
+    std::printf("  %-18s", "scene");
+    for (const Column& c : columns)
+        std::printf(" %15s", c.name);
+    std::printf("\n");
     auto row = [&](BenchScene b) {
         const std::vector<Ray> cam = cameraRays(b.scene.camera);
         const std::vector<Ray> shadow = shadowRays(b, cam);
         std::printf("  %-18s", b.name.c_str());
-        for (BvhLayout layout :
-             {BvhLayout::DirectLoop, BvhLayout::Flat, BvhLayout::Tree, BvhLayout::WideTree}) {
+        for (const Column& c : columns) {
             // Testing every item or every box is left out where it would take minutes.
             const bool small = b.scene.primitives.size() <= Bvh::kFlatCapacity;
-            const bool isTree = layout == BvhLayout::Tree || layout == BvhLayout::WideTree;
-            if ((!small && !isTree) || (layout == BvhLayout::WideTree && !wide)) {
+            if ((!small && c.layout != BvhLayout::Tree) || (c.isa == BvhIsa::Avx2 && !avx2)) {
                 std::printf(" %15s", "-");
                 continue;
             }
-            b.scene.build(layout);
+            b.scene.build(c.layout, c.isa);
             const Figures f = traceMc(b.scene, cam, shadow, reps);
             std::printf("    %5.2f  %5.2f", double(cam.size()) / f.cameraSeconds / 1e6,
                         double(shadow.size()) / f.shadowSeconds / 1e6);

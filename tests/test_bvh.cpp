@@ -133,30 +133,49 @@ BruteForce bruteForce(const Scene& scene, const Ray& ray) {
     return best;
 }
 
-/// The tree layout Bvh::build picks on this machine.
-BvhLayout automaticTree() {
-    return Bvh::wideTreeSupported() ? BvhLayout::WideTree : BvhLayout::Tree;
-}
-
 /// The layout Bvh::build picks for n items.
 BvhLayout automaticLayout(std::size_t n) {
     if (n <= Bvh::kDirectLoopMaxItems) return BvhLayout::DirectLoop;
-    return n <= Bvh::kFlatMaxItems ? BvhLayout::Flat : automaticTree();
+    return n <= Bvh::kFlatMaxItems ? BvhLayout::Flat : BvhLayout::Tree;
 }
 
-/// The tree layouts this machine runs: Tree, and WideTree where the CPU has AVX2.
-std::vector<BvhLayout> treeLayouts() {
-    if (!Bvh::wideTreeSupported()) return {BvhLayout::Tree};
-    return {BvhLayout::Tree, BvhLayout::WideTree};
+/// The instruction set Bvh::build picks on this machine.
+BvhIsa automaticIsa() {
+    return Bvh::avx2Supported() ? BvhIsa::Avx2 : BvhIsa::Sse2;
 }
 
-/// The layouts a BVH over n items is checked in: all of them where Flat is allowed; the trees
-/// only for more items (a forced direct loop is the brute-force loop itself, and slow there).
-std::vector<BvhLayout> layoutsFor(std::size_t n) {
-    std::vector<BvhLayout> layouts = treeLayouts();
-    if (n <= Bvh::kFlatCapacity)
-        layouts.insert(layouts.begin(), {BvhLayout::DirectLoop, BvhLayout::Flat});
-    return layouts;
+/// The instruction sets this machine runs: SSE2, and AVX2 where the CPU has it.
+std::vector<BvhIsa> isas() {
+    if (!Bvh::avx2Supported()) return {BvhIsa::Sse2};
+    return {BvhIsa::Sse2, BvhIsa::Avx2};
+}
+
+/// A layout and the instruction set its queries run with.
+struct Config {
+    BvhLayout layout;
+    BvhIsa isa;
+};
+
+/// The configurations a BVH over n items is checked in: every layout where Flat is allowed, a
+/// tree only for more items (a forced direct loop is the brute-force loop itself, and slow
+/// there); Flat and Tree in each instruction set (the direct loop has one form).
+std::vector<Config> configsFor(std::size_t n) {
+    std::vector<Config> configs;
+    if (n <= Bvh::kFlatCapacity) {
+        configs.push_back({BvhLayout::DirectLoop, BvhIsa::Sse2});
+        for (BvhIsa isa : isas())
+            configs.push_back({BvhLayout::Flat, isa});
+    }
+    for (BvhIsa isa : isas())
+        configs.push_back({BvhLayout::Tree, isa});
+    return configs;
+}
+
+/// A BVH over `bounds` forced to `config`.
+Bvh buildBvh(const std::vector<Bounds3>& bounds, Config config) {
+    Bvh bvh;
+    bvh.build(bounds, config.layout, config.isa);
+    return bvh;
 }
 
 /// Checks Scene::intersect / occluded and `tree` (a BVH over the scene's primitive boxes, in
@@ -218,10 +237,9 @@ void checkAgainstBruteForce(const Scene& scene, int rays, std::uint64_t seed) {
     std::vector<Bounds3> bounds(scene.primitives.size());
     for (std::uint32_t i = 0; i < bounds.size(); ++i)
         bounds[i] = scene.primitiveBounds(i);
-    for (BvhLayout layout : layoutsFor(bounds.size())) {
-        Bvh forced;
-        forced.build(bounds, layout);
-        INFO("forced layout: " << bvhLayoutName(layout));
+    for (Config config : configsFor(bounds.size())) {
+        const Bvh forced = buildBvh(bounds, config);
+        INFO("forced layout: " << bvhLayoutName(config.layout) << ", " << bvhIsaName(config.isa));
         checkAgainstBruteForce(scene, forced, rays, seed);
     }
 }
@@ -236,7 +254,7 @@ void checkStructure(const Bvh& bvh, const std::vector<Bounds3>& bounds) {
         ++seen[item];
     }
     CHECK(std::all_of(seen.begin(), seen.end(), [](int s) { return s == 1; }));
-    if (bvh.layout() != BvhLayout::Tree && bvh.layout() != BvhLayout::WideTree) {
+    if (bvh.layout() != BvhLayout::Tree) {
         CHECK(bvh.nodeCount() == 0);
         CHECK(bvh.depth() == 0);
         return;
@@ -317,6 +335,7 @@ TEST_CASE("BVH closest hit and any-hit equal brute force on random scenes", "[bv
         DYNAMIC_SECTION(n << " primitives") {
             Scene scene = randomScene(n, 1000 + n);
             CHECK(scene.bvh().layout() == automaticLayout(n));
+            CHECK(scene.bvh().isa() == automaticIsa());
             checkStructure(scene.bvh(), sceneBoxes(scene));
             checkAgainstBruteForce(scene, n >= 20000 ? 2000 : 4000, 7 + n);
         }
@@ -384,19 +403,19 @@ TEST_CASE("BVH never culls an item whose box the ray enters, for degenerate boxe
                                 Vec3(q.x + 0.1 * scale, q.y + 0.1 * scale, 0.0));
             bounds.emplace_back(Vec3(-0.01 * scale), Vec3(0.01 * scale)); // identical
         }
-        std::vector<Bvh> trees(treeLayouts().size());
-        for (std::size_t k = 0; k < trees.size(); ++k) {
-            trees[k].build(bounds, treeLayouts()[k]);
-            checkStructure(trees[k], bounds);
-        }
-        // The flat layout over boxes of each kind: 42 points, 42 flat boxes, 42 identical
-        // ones (the first 126 boxes) and the first point twice more.
+        // A tree, and the flat layout over boxes of each kind: 42 points, 42 flat boxes, 42
+        // identical ones (the first 126 boxes) and the first point twice more; in each
+        // instruction set.
         std::vector<Bounds3> flatBounds(bounds.begin(), bounds.begin() + 126);
         flatBounds.push_back(bounds[0]);
         flatBounds.push_back(bounds[0]);
-        Bvh flat;
-        flat.build(flatBounds, BvhLayout::Flat);
-        checkStructure(flat, flatBounds);
+        std::vector<Bvh> trees, flats;
+        for (BvhIsa isa : isas()) {
+            trees.push_back(buildBvh(bounds, {BvhLayout::Tree, isa}));
+            flats.push_back(buildBvh(flatBounds, {BvhLayout::Flat, isa}));
+            checkStructure(trees.back(), bounds);
+            checkStructure(flats.back(), flatBounds);
+        }
         Bounds3 box(Vec3(-scale), Vec3(scale));
         for (int r = 0; r < 2000; ++r) {
             Ray ray = randomRay(rng, box);
@@ -407,11 +426,11 @@ TEST_CASE("BVH never culls an item whose box the ray enters, for degenerate boxe
                 if (ray.d == Vec3(0.0)) continue;
             }
             INFO("scale " << scale << " ray " << r);
-            for (const Bvh& tree : trees) {
-                INFO("layout " << bvhLayoutName(tree.layout()));
-                REQUIRE(culledBoxes(tree, bounds, ray) == 0);
+            for (std::size_t k = 0; k < trees.size(); ++k) {
+                INFO(bvhIsaName(trees[k].isa()));
+                REQUIRE(culledBoxes(trees[k], bounds, ray) == 0);
+                REQUIRE(culledBoxes(flats[k], flatBounds, ray) == 0);
             }
-            REQUIRE(culledBoxes(flat, flatBounds, ray) == 0);
         }
     }
 }
@@ -430,13 +449,14 @@ TEST_CASE("BVH never culls a box the ray enters: extreme directions, far origins
         if (i % 4 == 0) size[i % 3] = 0.0; // flat boxes
         bounds.emplace_back(p, p + size);
     }
-    std::vector<Bvh> trees(treeLayouts().size());
-    for (std::size_t k = 0; k < trees.size(); ++k)
-        trees[k].build(bounds, treeLayouts()[k]);
-    // The flat layout's box tests, on the first kFlatCapacity boxes.
+    // A tree, and the flat layout's box tests on the first kFlatCapacity boxes, in each
+    // instruction set.
     const std::vector<Bounds3> flatBounds(bounds.begin(), bounds.begin() + Bvh::kFlatCapacity);
-    Bvh flat;
-    flat.build(flatBounds, BvhLayout::Flat);
+    std::vector<Bvh> trees, flats;
+    for (BvhIsa isa : isas()) {
+        trees.push_back(buildBvh(bounds, {BvhLayout::Tree, isa}));
+        flats.push_back(buildBvh(flatBounds, {BvhLayout::Flat, isa}));
+    }
     const double magnitudes[] = {0.0, -0.0, 1e-30, 1e-12, 1.0, 1e12, 1e30};
     for (int r = 0; r < 6000; ++r) {
         Ray ray;
@@ -472,11 +492,11 @@ TEST_CASE("BVH never culls a box the ray enters: extreme directions, far origins
         if (!isTraceable(ray)) continue;
         INFO("ray " << r << " o = (" << ray.o.x << ", " << ray.o.y << ", " << ray.o.z << ") d = ("
                     << ray.d.x << ", " << ray.d.y << ", " << ray.d.z << ") tMax " << ray.tMax);
-        for (const Bvh& tree : trees) {
-            INFO("layout " << bvhLayoutName(tree.layout()));
-            REQUIRE(culledBoxes(tree, bounds, ray) == 0);
+        for (std::size_t k = 0; k < trees.size(); ++k) {
+            INFO(bvhIsaName(trees[k].isa()));
+            REQUIRE(culledBoxes(trees[k], bounds, ray) == 0);
+            REQUIRE(culledBoxes(flats[k], flatBounds, ray) == 0);
         }
-        REQUIRE(culledBoxes(flat, flatBounds, ray) == 0);
     }
 }
 
@@ -485,20 +505,20 @@ TEST_CASE("BVH any-hit stops at the first blocker", "[bvh]") {
     for (int i = 0; i < 1000; ++i)
         bounds.emplace_back(Vec3(i, 0, 0), Vec3(i + 1, 1, 1));
     Ray ray{Vec3(-1, 0.5, 0.5), Vec3(1, 0, 0), kInfinity};
-    for (BvhLayout layout : treeLayouts()) {
-        Bvh tree;
-        tree.build(bounds, layout);
-        INFO("layout " << bvhLayoutName(layout));
+    for (BvhIsa isa : isas()) {
+        const Bvh tree = buildBvh(bounds, {BvhLayout::Tree, isa});
+        INFO(bvhIsaName(isa));
         int calls = 0;
         CHECK(tree.anyHit(ray, [&](std::uint32_t) { return ++calls, true; }));
         CHECK(calls == 1);
     }
     Bvh bvh;
     bvh.build(bounds);
-    REQUIRE(bvh.layout() == automaticTree());
+    REQUIRE(bvh.layout() == BvhLayout::Tree);
+    int calls = 0;
     // Closest hit visits the nearer child first: with hits at the item's entry distance, the
     // first item tested along +x is among the first leaf's, so few items are tested.
-    int calls = 0;
+    calls = 0;
     std::uint32_t item = 0;
     double t = bvh.closestHit(
         ray, kInfinity,
@@ -587,7 +607,9 @@ TEST_CASE("BVH queries by leaf position visit and return what the item queries d
     }
 }
 
-TEST_CASE("BVH layout: picked by item count, forced on request, Flat bounded", "[bvh]") {
+TEST_CASE("BVH layout and instruction set: picked by item count and CPU, forced on request, "
+          "Flat bounded",
+          "[bvh]") {
     for (std::uint32_t n : {0u, 1u, 2u, 3u, 4u, 32u, 33u, 128u, 129u}) {
         std::vector<Bounds3> bounds;
         for (std::uint32_t i = 0; i < n; ++i)
@@ -595,17 +617,20 @@ TEST_CASE("BVH layout: picked by item count, forced on request, Flat bounded", "
         Bvh bvh;
         bvh.build(bounds);
         CHECK(bvh.layout() == automaticLayout(n));
+        CHECK(bvh.isa() == automaticIsa());
+        bvh.build(bounds, BvhLayout::Automatic, BvhIsa::Sse2);
+        CHECK(bvh.isa() == BvhIsa::Sse2);
+        if (Bvh::avx2Supported()) {
+            bvh.build(bounds, BvhLayout::Automatic, BvhIsa::Avx2);
+            CHECK(bvh.isa() == BvhIsa::Avx2);
+        } else {
+            CHECK_THROWS_WITH(bvh.build(bounds, BvhLayout::Automatic, BvhIsa::Avx2),
+                              Catch::Contains("AVX2"));
+        }
         if (n == 0) continue;
         bvh.build(bounds, BvhLayout::Tree);
         CHECK(bvh.layout() == BvhLayout::Tree);
         CHECK(bvh.nodeCount() > 0);
-        if (Bvh::wideTreeSupported()) {
-            bvh.build(bounds, BvhLayout::WideTree);
-            CHECK(bvh.layout() == BvhLayout::WideTree);
-            CHECK(bvh.nodeCount() > 0);
-        } else {
-            CHECK_THROWS_WITH(bvh.build(bounds, BvhLayout::WideTree), Catch::Contains("AVX2"));
-        }
         bvh.build(bounds, BvhLayout::DirectLoop);
         CHECK(bvh.layout() == BvhLayout::DirectLoop);
         CHECK(bvh.nodeCount() == 0);
@@ -625,30 +650,34 @@ TEST_CASE("Flat layout: closest hit tests the nearest box first, any-hit stops a
     std::vector<Bounds3> bounds;
     for (int i = 11; i >= 0; --i)
         bounds.emplace_back(Vec3(i, 0, 0), Vec3(i + 1, 1, 1));
-    Bvh bvh;
-    bvh.build(bounds);
-    REQUIRE(bvh.layout() == BvhLayout::Flat);
-    const Ray ray{Vec3(-1, 0.5, 0.5), Vec3(1, 0, 0), kInfinity};
-    std::vector<std::uint32_t> order;
-    std::uint32_t item = 99;
-    const double t = bvh.closestHit(
-        ray, kInfinity,
-        [&](std::uint32_t i, double tMax) {
-            order.push_back(i);
-            const double entry = bounds[i].lo.x - ray.o.x;
-            return entry < tMax ? entry : tMax;
-        },
-        item);
-    CHECK(t == 1.0);
-    CHECK(item == 11);                              // the box at x = 0
-    CHECK(order == std::vector<std::uint32_t>{11}); // all others start beyond the hit
-    int calls = 0;
-    CHECK(bvh.anyHit(ray, [&](std::uint32_t) { return ++calls, true; }));
-    CHECK(calls == 1);
-    // A segment that stops before the nearest box visits nothing.
-    calls = 0;
-    CHECK_FALSE(bvh.anyHit(Ray{ray.o, ray.d, 0.5}, [&](std::uint32_t) { return ++calls, true; }));
-    CHECK(calls == 0);
+    for (BvhIsa isa : isas()) {
+        INFO(bvhIsaName(isa));
+        Bvh bvh;
+        bvh.build(bounds, BvhLayout::Automatic, isa);
+        REQUIRE(bvh.layout() == BvhLayout::Flat);
+        const Ray ray{Vec3(-1, 0.5, 0.5), Vec3(1, 0, 0), kInfinity};
+        std::vector<std::uint32_t> order;
+        std::uint32_t item = 99;
+        const double t = bvh.closestHit(
+            ray, kInfinity,
+            [&](std::uint32_t i, double tMax) {
+                order.push_back(i);
+                const double entry = bounds[i].lo.x - ray.o.x;
+                return entry < tMax ? entry : tMax;
+            },
+            item);
+        CHECK(t == 1.0);
+        CHECK(item == 11);                              // the box at x = 0
+        CHECK(order == std::vector<std::uint32_t>{11}); // all others start beyond the hit
+        int calls = 0;
+        CHECK(bvh.anyHit(ray, [&](std::uint32_t) { return ++calls, true; }));
+        CHECK(calls == 1);
+        // A segment that stops before the nearest box visits nothing.
+        calls = 0;
+        CHECK_FALSE(
+            bvh.anyHit(Ray{ray.o, ray.d, 0.5}, [&](std::uint32_t) { return ++calls, true; }));
+        CHECK(calls == 0);
+    }
 }
 
 TEST_CASE("Every layout agrees with the shapes' own tests on rays grazing a box face", "[bvh]") {
@@ -657,7 +686,7 @@ TEST_CASE("Every layout agrees with the shapes' own tests on rays grazing a box 
     // may still report a tangent hit by rounding. The layouts' boxes must leave room for that.
     Rng rng(31);
     int grazingHits = 0;
-    for (BvhLayout layout : layoutsFor(3)) {
+    for (Config config : configsFor(3)) {
         int mismatches = 0;
         for (int trial = 0; trial < 3000; ++trial) {
             Scene scene;
@@ -666,7 +695,7 @@ TEST_CASE("Every layout agrees with the shapes' own tests on rays grazing a box 
             scene.add(Sphere{c, r}, kNone);
             scene.add(Sphere{c + Vec3(10, 0, 0), 0.1}, kNone);
             scene.add(Sphere{c - Vec3(10, 0, 0), 0.1}, kNone);
-            scene.build(layout);
+            scene.build(config.layout, config.isa);
             double y = std::nextafter(std::nextafter(scene.primitiveBounds(0).hi.y, -kInfinity),
                                       -kInfinity);
             for (int k = -2; k <= 6; ++k, y = std::nextafter(y, kInfinity)) {
@@ -680,7 +709,7 @@ TEST_CASE("Every layout agrees with the shapes' own tests on rays grazing a box 
                 if (found != expected || blocked != expected) ++mismatches;
             }
         }
-        INFO("layout " << bvhLayoutName(layout));
+        INFO("layout " << bvhLayoutName(config.layout) << ", " << bvhIsaName(config.isa));
         CHECK(mismatches == 0);
     }
     CHECK(grazingHits > 1000); // the rays do graze: many of them hit the sphere

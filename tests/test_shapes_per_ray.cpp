@@ -40,7 +40,7 @@ Scene clusteredScene(double scale, const Vec3& center, std::uint64_t seed,
 
 /// A lab-sized room of `scale`: ground, wall and light quads, two spheres, two triangles, two
 /// discs and a tilted quad (11 primitives, the flat layout's range).
-Scene roomScene(double scale, BvhLayout layout) {
+Scene roomScene(double scale, BvhLayout layout, BvhIsa isa) {
     Scene s;
     const Vec3 o(0.0);
     s.add(Quad{o + scale * Vec3(-5, 0, -5), scale * Vec3(0, 0, 10), scale * Vec3(10, 0, 0)}, kNone);
@@ -61,7 +61,7 @@ Scene roomScene(double scale, BvhLayout layout) {
     s.add(Quad{scale * Vec3(2.2, 0, 0.8), scale * Vec3(0, 0.2, 1), scale * Vec3(0.1, 1.2, 0)},
           kNone);
     s.add(Sphere{scale * Vec3(0.3, 0.4, 0.8), scale * 0.4}, kNone);
-    s.build(layout);
+    s.build(layout, isa);
     return s;
 }
 
@@ -159,12 +159,18 @@ TEST_CASE("Scene queries sharing per-ray shape data equal each shape's own test,
 
 TEST_CASE("Scene queries equal each shape's own test in every BVH layout, bit for bit",
           "[shapes][scene]") {
-    std::vector<BvhLayout> layouts = {BvhLayout::DirectLoop, BvhLayout::Flat, BvhLayout::Tree};
-    if (Bvh::wideTreeSupported()) layouts.push_back(BvhLayout::WideTree);
-    for (BvhLayout layout : layouts) {
+    std::vector<std::pair<BvhLayout, BvhIsa>> configs = {{BvhLayout::DirectLoop, BvhIsa::Sse2},
+                                                         {BvhLayout::Flat, BvhIsa::Sse2},
+                                                         {BvhLayout::Tree, BvhIsa::Sse2}};
+    if (Bvh::avx2Supported()) {
+        configs.push_back({BvhLayout::Flat, BvhIsa::Avx2});
+        configs.push_back({BvhLayout::Tree, BvhIsa::Avx2});
+    }
+    for (const auto& [layout, isa] : configs) {
         for (double scale : {1e-6, 1.0, 1e6}) {
-            const Scene s = roomScene(scale, layout);
+            const Scene s = roomScene(scale, layout, isa);
             REQUIRE(s.bvh().layout() == layout);
+            REQUIRE(s.bvh().isa() == isa);
             Rng rng(23);
             const Vec3 lo = scale * Vec3(-5.0, -0.5, -5.0), hi = scale * Vec3(5.0, 4.0, 5.0);
             int failures = 0, hits = 0, shadowRays = 0;
@@ -188,7 +194,8 @@ TEST_CASE("Scene queries equal each shape's own test in every BVH layout, bit fo
                 ++shadowRays;
                 if (!checkRay(s, shadow)) ++failures;
             }
-            INFO("layout " << bvhLayoutName(layout) << ", scale " << scale);
+            INFO("layout " << bvhLayoutName(layout) << ", " << bvhIsaName(isa) << ", scale "
+                           << scale);
             CHECK(failures == 0);
             CHECK(hits > 1000);
             CHECK(shadowRays > 1000);

@@ -176,27 +176,38 @@ const char* bvhLayoutName(BvhLayout layout) {
         return "flat";
     case BvhLayout::Tree:
         return "tree";
-    case BvhLayout::WideTree:
-        return "wide tree";
     }
     return "?";
 }
 
-void Bvh::build(const std::vector<Bounds3>& bounds, BvhLayout layout) {
+const char* bvhIsaName(BvhIsa isa) {
+    switch (isa) {
+    case BvhIsa::Automatic:
+        return "automatic";
+    case BvhIsa::Sse2:
+        return "SSE2";
+    case BvhIsa::Avx2:
+        return "AVX2";
+    }
+    return "?";
+}
+
+void Bvh::build(const std::vector<Bounds3>& bounds, BvhLayout layout, BvhIsa isa) {
     const std::size_t n = bounds.size();
     if (layout == BvhLayout::Flat && n > kFlatCapacity)
         throw std::invalid_argument("Bvh: the flat layout holds at most " +
                                     std::to_string(kFlatCapacity) + " items, not " +
                                     std::to_string(n));
-    if (layout == BvhLayout::WideTree && !wideTreeSupported())
-        throw std::invalid_argument("Bvh: the wide tree layout needs an x86-64 CPU with AVX2");
+    if (isa == BvhIsa::Avx2 && !avx2Supported())
+        throw std::invalid_argument("Bvh: BvhIsa::Avx2 needs an x86-64 CPU with AVX2");
+    if (isa == BvhIsa::Automatic) isa = avx2Supported() ? BvhIsa::Avx2 : BvhIsa::Sse2;
     if (layout == BvhLayout::Automatic)
         layout = n <= kDirectLoopMaxItems ? BvhLayout::DirectLoop
                  : n <= kFlatMaxItems     ? BvhLayout::Flat
-                 : wideTreeSupported()    ? BvhLayout::WideTree
                                           : BvhLayout::Tree;
     if (n == 0) layout = BvhLayout::DirectLoop;
     layout_ = layout;
+    isa_ = isa;
     nodes_.clear();
     wide_.clear();
     wide8_.clear();
@@ -206,9 +217,7 @@ void Bvh::build(const std::vector<Bounds3>& bounds, BvhLayout layout) {
     for (std::uint32_t i = 0; i < n; ++i)
         items_[i] = i;
     if (layout == BvhLayout::Flat) buildFlat(bounds);
-    if (layout == BvhLayout::Tree || layout == BvhLayout::WideTree) buildTree(bounds);
-    if (layout == BvhLayout::Tree || layout == BvhLayout::WideTree)
-        buildWide(layout == BvhLayout::WideTree);
+    if (layout == BvhLayout::Tree) buildTree(bounds);
 }
 
 #if MC_BVH_AVX2
@@ -227,7 +236,7 @@ constexpr std::array<std::array<std::uint8_t, 8>, 256> makePushLanes() {
 alignas(64) const std::array<std::array<std::uint8_t, 8>, 256> Bvh::kPushLanes = makePushLanes();
 #endif
 
-bool Bvh::wideTreeSupported() {
+bool Bvh::avx2Supported() {
 #if MC_BVH_AVX2
     // Also checks that the OS saves the AVX registers (XGETBV), not only the CPUID bit.
     static const bool supported = __builtin_cpu_supports("avx2");
@@ -248,6 +257,7 @@ void Bvh::buildTree(const std::vector<Bounds3>& bounds) {
     nodes_.shrink_to_fit();
     for (std::uint32_t i = 0; i < work.size(); ++i)
         items_[i] = work[i].index;
+    buildWide();
 }
 
 namespace {
@@ -313,7 +323,7 @@ std::uint32_t collapse(const std::vector<BvhNode>& nodes, std::uint32_t binaryNo
 
 } // namespace
 
-void Bvh::buildWide(bool eightWide) {
+void Bvh::buildWide() {
     wide_.reserve(nodes_.size() / 2 + 1);
     rootNode_ = emptyWideNode<4>();
     const BvhNode& root = nodes_[0];
@@ -321,7 +331,7 @@ void Bvh::buildWide(bool eightWide) {
     setLane(rootNode_, 0, nodes_[0], child, nodes_[0].count);
     rootStart_ = {child, nodes_[0].count};
     wide_.shrink_to_fit();
-    if (eightWide && root.count == 0) {
+    if (isa_ == BvhIsa::Avx2 && root.count == 0) {
         collapse(nodes_, 0, wide8_);
         wide8_.shrink_to_fit();
     }
@@ -329,22 +339,22 @@ void Bvh::buildWide(bool eightWide) {
 
 void Bvh::buildFlat(const std::vector<Bounds3>& bounds) {
     constexpr double inf = std::numeric_limits<double>::infinity();
-    flat_.assign((bounds.size() + 1) / 2, FlatPair{});
-    for (std::size_t i = 0; i < 2 * flat_.size(); ++i) {
-        FlatPair& pair = flat_[i / 2];
-        const int lane = int(i % 2);
-        if (i >= bounds.size()) { // the unused lane of an odd count
+    flat_.assign((bounds.size() + 3) / 4, FlatGroup{});
+    for (std::size_t i = 0; i < 4 * flat_.size(); ++i) {
+        FlatGroup& group = flat_[i / 4];
+        const int lane = int(i % 4);
+        if (i >= bounds.size()) { // the unused lanes of the last group
             for (int a = 0; a < 3; ++a) {
-                pair.box[a][0][lane] = inf;
-                pair.box[a][1][lane] = -inf;
+                group.box[a][0][lane] = inf;
+                group.box[a][1][lane] = -inf;
             }
             continue;
         }
         const Bounds3& b = bounds[i];
         const double pad = kFlatBoxPad * maxComponent(glm::max(absVec(b.lo), absVec(b.hi)));
         for (int a = 0; a < 3; ++a) {
-            pair.box[a][0][lane] = b.lo[a] - pad;
-            pair.box[a][1][lane] = b.hi[a] + pad;
+            group.box[a][0][lane] = b.lo[a] - pad;
+            group.box[a][1][lane] = b.hi[a] + pad;
         }
     }
 }

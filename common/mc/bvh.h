@@ -3,11 +3,11 @@
 // Queries walk a 4-wide copy of the tree (each node: up to four children's boxes, collapsed from
 // two levels of the binary tree), so one 4-lane slab test decides four boxes and a ray takes
 // about half as many dependent steps from root to leaf. Where the CPU has AVX2, any-hit queries
-// walk an 8-wide copy instead (BvhLayout::WideTree).
+// walk an 8-wide copy instead (BvhIsa).
 //
 // Small scenes get no tree (BvhLayout): a query over a dozen items either tests them all
-// (DirectLoop) or tests all their boxes in double precision, two per slab test, and then the
-// items whose boxes the ray enters (Flat), with none of a tree walk's steps or stack, and none
+// (DirectLoop) or tests all their boxes in double precision, two or four per slab test, and then
+// the items whose boxes the ray enters (Flat), with none of a tree walk's steps or stack, and none
 // of the float test's per-ray set-up.
 //
 // The BVH knows only the items' boxes; the caller supplies the per-item ray test as a callback,
@@ -20,9 +20,9 @@
 #include <emmintrin.h>
 #endif
 
-// The 8-wide any-hit walk (BvhLayout::WideTree) is compiled for AVX2 on x86-64 whatever the
-// build's target, and chosen at run time where the CPU has it (Bvh::wideTreeSupported). It
-// has no fused multiply-add (target avx2, not fma), so each lane rounds as the SSE2 code does.
+// The AVX2 forms of the queries (BvhIsa::Avx2) are compiled on x86-64 whatever the build's
+// target, and chosen at run time where the CPU has AVX2 (Bvh::avx2Supported). They have no
+// fused multiply-add (target avx2, not fma), so each lane rounds as the SSE2 code does.
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define MC_BVH_AVX2 1
 #include <immintrin.h>
@@ -66,7 +66,7 @@ struct alignas(64) BvhWideNode {
     std::uint32_t count[Width];
 };
 using Bvh4Node = BvhWideNode<4>; ///< walked with SSE2 (or its scalar form) by every query
-using Bvh8Node = BvhWideNode<8>; ///< walked with AVX2 by any-hit (BvhLayout::WideTree)
+using Bvh8Node = BvhWideNode<8>; ///< walked with AVX2 by any-hit queries (BvhIsa::Avx2)
 static_assert(sizeof(Bvh4Node) == 128, "Bvh4Node should be two cache lines");
 static_assert(sizeof(Bvh8Node) == 256, "Bvh8Node should be four cache lines");
 
@@ -75,16 +75,24 @@ static_assert(sizeof(Bvh8Node) == 256, "Bvh8Node should be four cache lines");
 enum class BvhLayout {
     Automatic,  ///< by item count: DirectLoop, then Flat, then Tree (thresholds in Bvh)
     DirectLoop, ///< no boxes: every query tests every item, in item order
-    Flat,       ///< every item's box tested (in double, two per slab test), then the items whose
-                ///< boxes the ray enters (closest hit: nearest entry first); at most
+    Flat,       ///< every item's box tested (in double, 2 or 4 per slab test), then the items
+                ///< whose boxes the ray enters (closest hit: nearest entry first); at most
                 ///< Bvh::kFlatCapacity items
-    Tree,       ///< the binned-SAH tree, walked 4-wide
-    WideTree,   ///< Tree, and an 8-wide copy of it that any-hit queries walk with AVX2 (fewer,
-                ///< wider steps; an any-hit answer does not depend on the order). Closest hit
-                ///< walks the 4-wide one, so it reports the same item on an exact tie as on a
-                ///< machine without AVX2 (Bvh::wideTreeSupported).
+    Tree,       ///< the binned-SAH tree, walked 4-wide (any-hit: 8-wide with BvhIsa::Avx2)
 };
 const char* bvhLayoutName(BvhLayout layout);
+
+/// Which instructions a Bvh's queries run with. Both give the same answers, bit for bit, ties
+/// included: each SIMD lane does the same operations in both, and what differs in the order
+/// of the tree walk is any-hit's, whose answer does not depend on it.
+enum class BvhIsa {
+    Automatic, ///< Avx2 where the CPU has it (Bvh::avx2Supported), else Sse2
+    Sse2,      ///< flat boxes two per test; the tree walked 4-wide (the scalar forms of the same
+               ///< arithmetic where the build has no SSE2)
+    Avx2,      ///< flat boxes four per test; any-hit walks an 8-wide copy of the tree (fewer,
+               ///< wider steps), closest hit the 4-wide tree as Sse2 does
+};
+const char* bvhIsaName(BvhIsa isa);
 
 class Bvh {
 public:
@@ -92,7 +100,7 @@ public:
     /// docs/performance.md). Up to kDirectLoopMaxItems items a plain loop is as fast as testing
     /// their boxes first (about equal at 2, slower from 3). Up to kFlatMaxItems, testing every box
     /// beats walking a tree: measured on cluttered rooms up to 48 items, while a tree wins from 64
-    /// and on a grid of 100 spheres. Beyond, the tree is a WideTree where the CPU supports it.
+    /// and on a grid of 100 spheres.
     static constexpr std::uint32_t kDirectLoopMaxItems = 2;
     static constexpr std::uint32_t kFlatMaxItems = 32;
     /// The most items a forced Flat layout may hold (benchmarks compare it with a tree beyond
@@ -107,10 +115,12 @@ public:
 
     /// Build over items 0..bounds.size()-1 with the given finite bounds (any count, including 0;
     /// boxes may be degenerate: zero-size, flat, all identical). Replaces any previous build.
-    /// `layout` forces a layout (tests and benchmarks do); with no items there is nothing to
-    /// arrange and the layout is DirectLoop. Throws std::invalid_argument for Flat with more
-    /// than kFlatCapacity items, and for WideTree where wideTreeSupported() is false.
-    void build(const std::vector<Bounds3>& bounds, BvhLayout layout = BvhLayout::Automatic);
+    /// `layout` and `isa` force a layout and an instruction set (tests and benchmarks do); with
+    /// no items there is nothing to arrange and the layout is DirectLoop. Throws
+    /// std::invalid_argument for Flat with more than kFlatCapacity items, and for Avx2 where
+    /// avx2Supported() is false.
+    void build(const std::vector<Bounds3>& bounds, BvhLayout layout = BvhLayout::Automatic,
+               BvhIsa isa = BvhIsa::Automatic);
 
     /// Visit the items whose boxes `ray` may enter before tMax, nearer boxes first.
     /// `test(item, tMax)` returns the item's hit distance if it is hit in (0, tMax), else a value
@@ -138,8 +148,10 @@ public:
 
     /// The layout built (never Automatic).
     BvhLayout layout() const { return layout_; }
-    /// Whether this build and this CPU can run the WideTree layout (x86-64 with AVX2).
-    static bool wideTreeSupported();
+    /// The instruction set the queries run with (never Automatic).
+    BvhIsa isa() const { return isa_; }
+    /// Whether this build and this CPU can run BvhIsa::Avx2 (x86-64 with AVX2).
+    static bool avx2Supported();
     /// Nodes of the binary tree (0 without a tree).
     std::uint32_t nodeCount() const { return std::uint32_t(nodes_.size()); }
     /// Levels of the tree: 1 for a single leaf, 0 without a tree.
@@ -449,7 +461,7 @@ private:
     template <int Signs, class Blocks>
     bool anyHitSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const;
 #if MC_BVH_AVX2
-    /// Any-hit over the 8-wide tree (WideTree with an interior root).
+    /// Any-hit over the 8-wide tree (Avx2, a tree with an interior root).
     template <int Signs, class Blocks>
     MC_TARGET_AVX2 bool anyHitWideSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const;
     /// Bit k set when child k of `node` is a leaf.
@@ -476,15 +488,15 @@ private:
     /// One entry more for the write past the last push.
     static constexpr int kWideStackSize = 7 * kMaxDepth + 1;
 #endif
-    /// Two items' boxes of the Flat layout, box[axis][0: lo, 1: hi][lane], in double: the test
+    /// Four items' boxes of the Flat layout, box[axis][0: lo, 1: hi][lane], in double: the test
     /// needs no per-ray rounding set-up, and it culls what float cannot tell apart (the light a
     /// shadow segment stops 1e-7 short of). Each box is widened by kFlatBoxPad of its largest
     /// coordinate, as a shape's own test may report a hit a few ulps outside its exact box (a
     /// ray grazing a sphere's top parallel to an axis, where no slack on t can help); the tree
     /// gets that margin from rounding its boxes out to float. An unused lane has an empty box
     /// (lo = +inf, hi = -inf).
-    struct alignas(16) FlatPair {
-        double box[3][2][2];
+    struct alignas(32) FlatGroup {
+        double box[3][2][4];
     };
     /// Far above a shape test's rounding (a few ulps), far below a shadow segment's gap to its
     /// target (kShadowEpsilon).
@@ -500,45 +512,113 @@ private:
         }
         /// RayBoxTest::signs for this ray.
         int signs() const { return entrySide[0] | entrySide[1] << 1 | entrySide[2] << 2; }
-        /// Which of the pair's boxes the ray enters within [0, limit]: bit k for lane k, whose
-        /// entry distance goes to tEntry[k]. The exit is widened by the rounding of its three
-        /// operations (as Bounds3::hit); NaN (0·inf on a slab plane) leaves the running entry
-        /// and exit as they are.
-        template <int Signs>
-        int hits(const FlatPair& pair, double limit, double tEntry[2]) const;
-        /// hits() with the planes picked at run time: for any-hit, where a direction's sign
-        /// pattern varies from ray to ray, this costs fewer instructions than a jump to one
-        /// of eight compiled forms (callgrind: lab shadow rays -14%); closest hit is the
-        /// other way round.
-        int hitsAnySigns(const FlatPair& pair, double limit) const {
-            double tEntry[2];
-            return slab(pair, limit, tEntry, [this](int a) { return entrySide[a]; });
-        }
-        /// hits() with `entry(axis)` giving the plane the ray enters by.
+        /// Which of the group's boxes the ray enters within [0, limit]: bit k for lane k, whose
+        /// entry distance goes to tEntry[k]; `entry(axis)` gives the plane the ray enters by.
+        /// The exit is widened by the rounding of its three operations (as Bounds3::hit); NaN
+        /// (0·inf on a slab plane) leaves the running entry and exit as they are. Closest hit
+        /// passes the planes of a compiled sign pattern, any-hit entrySide: where a direction's
+        /// sign pattern varies from ray to ray, that costs fewer instructions than a jump to
+        /// one of eight compiled forms (callgrind: lab shadow rays -14%).
         template <class EntrySide>
-        int slab(const FlatPair& pair, double limit, double tEntry[2], EntrySide entry) const;
+        int hits(const FlatGroup& group, double limit, double tEntry[4], EntrySide entry) const {
+            const int low = slab2(group, 0, limit, tEntry, entry);
+            return low | slab2(group, 2, limit, tEntry + 2, entry) << 2;
+        }
+        /// hits() for lanes `first` and first + 1 (bits 0 and 1).
+        template <class EntrySide>
+        int slab2(const FlatGroup& group, int first, double limit, double tEntry[2],
+                  EntrySide entry) const;
+        /// The entry planes of sign pattern Signs.
+        template <int Signs>
+        struct Planes {
+            constexpr int operator()(int axis) const { return nearSide(Signs, axis); }
+        };
+        /// The entry planes of this ray, by value: a query's loop keeps them in registers.
+        struct RayPlanes {
+            int side[3];
+            int operator()(int axis) const { return side[axis]; }
+        };
+        RayPlanes planes() const { return {{entrySide[0], entrySide[1], entrySide[2]}}; }
     };
-    /// The Flat layout's queries.
+#if MC_BVH_AVX2
+    /// A FlatRay's origin and 1/d broadcast to four lanes, for the AVX2 queries: built once
+    /// per query, kept in registers through its loop over the groups.
+    struct FlatRayAvx2 {
+        __m256d o[3], invDir[3];
+        MC_TARGET_AVX2 explicit FlatRayAvx2(const FlatRay& ray) {
+            for (int a = 0; a < 3; ++a) {
+                o[a] = _mm256_set1_pd(ray.o[a]);
+                invDir[a] = _mm256_set1_pd(ray.invDir[a]);
+            }
+        }
+        /// FlatRay::hits() with the four lanes in one register: the same operations per lane,
+        /// hence the same bits.
+        template <class EntrySide>
+        MC_TARGET_AVX2 int hits(const FlatGroup& group, double limit, double tEntry[4],
+                                EntrySide entry) const;
+    };
+#endif
+    /// The boxes a closest-hit query over the Flat layout enters, kept sorted by entry distance.
+    struct FlatCandidates {
+        struct Candidate {
+            double tEntry;
+            std::uint32_t position;
+        };
+        Candidate candidate[kFlatCapacity];
+        int count = 0;
+        /// Inserts lanes `mask` of group g (entry distances tEntry) after any equal entry.
+        void add(std::uint32_t g, int mask, const double tEntry[4]) {
+            for (; mask != 0; mask &= mask - 1) {
+                const int k = __builtin_ctz(unsigned(mask));
+                int j = count++;
+                for (; j > 0 && candidate[j - 1].tEntry > tEntry[k]; --j)
+                    candidate[j] = candidate[j - 1];
+                candidate[j] = {tEntry[k], 4 * g + std::uint32_t(k)};
+            }
+        }
+        /// Tests them nearest entry first, as closestHit() does: a box entered beyond the
+        /// nearest hit so far holds no nearer one.
+        template <class Test>
+        double testNearestFirst(double tMax, Test& test, std::uint32_t& hitPosition) const {
+            for (int j = 0; j < count && candidate[j].tEntry <= tMax * kTMaxSlack; ++j) {
+                const double t = test(candidate[j].position, tMax);
+                if (t < tMax) {
+                    tMax = t;
+                    hitPosition = candidate[j].position;
+                }
+            }
+            return tMax;
+        }
+    };
+    /// The Flat layout's queries, in SSE2 (or scalar) and in AVX2 (isa() == Avx2).
     template <int Signs, class Test>
     double closestHitFlat(const FlatRay& flatRay, double tMax, Test& test,
                           std::uint32_t& hitPosition) const;
     template <class Blocks>
     bool anyHitFlat(const FlatRay& flatRay, double tMax, Blocks& blocks) const;
+#if MC_BVH_AVX2
+    template <int Signs, class Test>
+    MC_TARGET_AVX2 double closestHitFlatAvx2(const FlatRay& flatRay, double tMax, Test& test,
+                                             std::uint32_t& hitPosition) const;
+    template <class Blocks>
+    MC_TARGET_AVX2 bool anyHitFlatAvx2(const FlatRay& flatRay, double tMax, Blocks& blocks) const;
+#endif
     /// f(std::integral_constant<int, signs>{}): a run-time sign pattern to a compile-time one.
     template <class F>
     static auto withSigns(int signs, F&& f);
     void buildTree(const std::vector<Bounds3>& bounds);
-    void buildWide(bool eightWide);
+    void buildWide();
     void buildFlat(const std::vector<Bounds3>& bounds);
 
     std::vector<BvhNode> nodes_;
     BvhLayout layout_ = BvhLayout::DirectLoop;
+    BvhIsa isa_ = BvhIsa::Sse2;
     std::vector<Bvh4Node> wide_; ///< Tree: the 4-wide tree; wide_[0]: the root's children
-    /// WideTree with an interior root: the 8-wide tree; wide8_[0]: the root's children
+    /// Tree, Avx2 and an interior root: the 8-wide tree; wide8_[0]: the root's children
     std::vector<Bvh8Node> wide8_;
-    std::vector<FlatPair> flat_; ///< Flat: item position 2·g + k in lane k of flat_[g]
-    NodeRef rootStart_{0, 0};    ///< where queries start: the root's 4-wide node, or its leaf
-    Bvh4Node rootNode_{};        ///< the root's own box and child in lane 0, for enterRoot
+    std::vector<FlatGroup> flat_; ///< Flat: item position 4·g + k in lane k of flat_[g]
+    NodeRef rootStart_{0, 0};     ///< where queries start: the root's 4-wide node, or its leaf
+    Bvh4Node rootNode_{};         ///< the root's own box and child in lane 0, for enterRoot
     std::vector<std::uint32_t> items_;
     int depth_ = 0;
 };
@@ -621,7 +701,12 @@ double Bvh::closestHitByPosition(const Ray& ray, double tMax, Test&& test,
     if (layout_ == BvhLayout::Flat) {
         const FlatRay flatRay(ray);
         return withSigns(flatRay.signs(), [&](auto signs) {
-            return closestHitFlat<decltype(signs)::value>(flatRay, tMax, test, hitPosition);
+            constexpr int kSigns = decltype(signs)::value;
+#if MC_BVH_AVX2
+            if (isa_ == BvhIsa::Avx2)
+                return closestHitFlatAvx2<kSigns>(flatRay, tMax, test, hitPosition);
+#endif
+            return closestHitFlat<kSigns>(flatRay, tMax, test, hitPosition);
         });
     }
     const RayBoxTest box(ray);
@@ -630,23 +715,18 @@ double Bvh::closestHitByPosition(const Ray& ray, double tMax, Test&& test,
     });
 }
 
-template <int Signs>
-int Bvh::FlatRay::hits(const FlatPair& pair, double limit, double tEntry[2]) const {
-    return slab(pair, limit, tEntry, [](int a) { return nearSide(Signs, a); });
-}
-
 template <class EntrySide>
-int Bvh::FlatRay::slab(const FlatPair& pair, double limit, double tEntry[2],
-                       EntrySide entry) const {
+int Bvh::FlatRay::slab2(const FlatGroup& group, int first, double limit, double tEntry[2],
+                        EntrySide entry) const {
 #ifdef __SSE2__
     __m128d t0 = _mm_setzero_pd(), t1 = _mm_set1_pd(limit);
     for (int a = 0; a < 3; ++a) {
         const __m128d origin = _mm_set1_pd(o[a]), inv = _mm_set1_pd(invDir[a]);
         const __m128d tNear =
-            _mm_mul_pd(_mm_sub_pd(_mm_load_pd(pair.box[a][entry(a)]), origin), inv);
-        const __m128d tFar =
-            _mm_mul_pd(_mm_mul_pd(_mm_sub_pd(_mm_load_pd(pair.box[a][1 - entry(a)]), origin), inv),
-                       _mm_set1_pd(kDoubleExitSlack));
+            _mm_mul_pd(_mm_sub_pd(_mm_load_pd(&group.box[a][entry(a)][first]), origin), inv);
+        const __m128d tFar = _mm_mul_pd(
+            _mm_mul_pd(_mm_sub_pd(_mm_load_pd(&group.box[a][1 - entry(a)][first]), origin), inv),
+            _mm_set1_pd(kDoubleExitSlack));
         // maxpd / minpd return the second operand when either is NaN.
         t0 = _mm_max_pd(tNear, t0);
         t1 = _mm_min_pd(tFar, t1);
@@ -658,9 +738,9 @@ int Bvh::FlatRay::slab(const FlatPair& pair, double limit, double tEntry[2],
     for (int k = 0; k < 2; ++k) {
         double t0 = 0.0, t1 = limit;
         for (int a = 0; a < 3; ++a) {
-            const double tNear = (pair.box[a][entry(a)][k] - o[a]) * invDir[a];
+            const double tNear = (group.box[a][entry(a)][first + k] - o[a]) * invDir[a];
             const double tFar =
-                (pair.box[a][1 - entry(a)][k] - o[a]) * invDir[a] * kDoubleExitSlack;
+                (group.box[a][1 - entry(a)][first + k] - o[a]) * invDir[a] * kDoubleExitSlack;
             t0 = tNear > t0 ? tNear : t0; // as maxpd: t0 when tNear is NaN
             t1 = tFar < t1 ? tFar : t1;
         }
@@ -674,42 +754,75 @@ int Bvh::FlatRay::slab(const FlatPair& pair, double limit, double tEntry[2],
 template <int Signs, class Test>
 double Bvh::closestHitFlat(const FlatRay& flatRay, double tMax, Test& test,
                            std::uint32_t& hitPosition) const {
-    struct Candidate {
-        double tEntry;
-        std::uint32_t position;
-    };
-    Candidate candidates[kFlatCapacity];
-    int count = 0;
+    FlatCandidates candidates;
     const double limit = tMax * kTMaxSlack;
     for (std::uint32_t g = 0, end = std::uint32_t(flat_.size()); g < end; ++g) {
-        double tEntry[2];
-        for (int mask = flatRay.hits<Signs>(flat_[g], limit, tEntry); mask != 0; mask &= mask - 1) {
-            const int k = __builtin_ctz(unsigned(mask));
-            int j = count++; // insertion by entry distance
-            for (; j > 0 && candidates[j - 1].tEntry > tEntry[k]; --j)
-                candidates[j] = candidates[j - 1];
-            candidates[j] = {tEntry[k], 2 * g + std::uint32_t(k)};
-        }
+        double tEntry[4];
+        candidates.add(g, flatRay.hits(flat_[g], limit, tEntry, FlatRay::Planes<Signs>{}), tEntry);
     }
-    // Nearest entry first; a box entered beyond the nearest hit so far holds no nearer one.
-    for (int j = 0; j < count && candidates[j].tEntry <= tMax * kTMaxSlack; ++j) {
-        const double t = test(candidates[j].position, tMax);
-        if (t < tMax) {
-            tMax = t;
-            hitPosition = candidates[j].position;
-        }
-    }
-    return tMax;
+    return candidates.testNearestFirst(tMax, test, hitPosition);
 }
 
 template <class Blocks>
 bool Bvh::anyHitFlat(const FlatRay& flatRay, double tMax, Blocks& blocks) const {
+    const FlatRay::RayPlanes planes = flatRay.planes();
     const double limit = tMax * kTMaxSlack;
-    for (std::uint32_t g = 0, end = std::uint32_t(flat_.size()); g < end; ++g)
-        for (int mask = flatRay.hitsAnySigns(flat_[g], limit); mask != 0; mask &= mask - 1)
-            if (blocks(2 * g + std::uint32_t(__builtin_ctz(unsigned(mask))))) return true;
+    for (std::uint32_t g = 0, end = std::uint32_t(flat_.size()); g < end; ++g) {
+        double tEntry[4];
+        for (int mask = flatRay.hits(flat_[g], limit, tEntry, planes); mask != 0; mask &= mask - 1)
+            if (blocks(4 * g + std::uint32_t(__builtin_ctz(unsigned(mask))))) return true;
+    }
     return false;
 }
+
+#if MC_BVH_AVX2
+template <class EntrySide>
+int Bvh::FlatRayAvx2::hits(const FlatGroup& group, double limit, double tEntry[4],
+                           EntrySide entry) const {
+    __m256d t0 = _mm256_setzero_pd(), t1 = _mm256_set1_pd(limit);
+    for (int a = 0; a < 3; ++a) {
+        const __m256d tNear =
+            _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(group.box[a][entry(a)]), o[a]), invDir[a]);
+        const __m256d tFar = _mm256_mul_pd(
+            _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(group.box[a][1 - entry(a)]), o[a]),
+                          invDir[a]),
+            _mm256_set1_pd(kDoubleExitSlack));
+        // vmaxpd / vminpd return the second operand when either is NaN, as maxpd.
+        t0 = _mm256_max_pd(tNear, t0);
+        t1 = _mm256_min_pd(tFar, t1);
+    }
+    _mm256_storeu_pd(tEntry, t0);
+    return _mm256_movemask_pd(_mm256_cmp_pd(t0, t1, _CMP_LE_OQ));
+}
+
+// The two loops above with FlatRayAvx2::hits: a function compiled for AVX2 cannot share a loop
+// with one that is not, as the box test must be inlined into it.
+template <int Signs, class Test>
+double Bvh::closestHitFlatAvx2(const FlatRay& flatRay, double tMax, Test& test,
+                               std::uint32_t& hitPosition) const {
+    FlatCandidates candidates;
+    const FlatRayAvx2 wide(flatRay);
+    const double limit = tMax * kTMaxSlack;
+    for (std::uint32_t g = 0, end = std::uint32_t(flat_.size()); g < end; ++g) {
+        double tEntry[4];
+        candidates.add(g, wide.hits(flat_[g], limit, tEntry, FlatRay::Planes<Signs>{}), tEntry);
+    }
+    return candidates.testNearestFirst(tMax, test, hitPosition);
+}
+
+template <class Blocks>
+bool Bvh::anyHitFlatAvx2(const FlatRay& flatRay, double tMax, Blocks& blocks) const {
+    const FlatRayAvx2 wide(flatRay);
+    const FlatRay::RayPlanes planes = flatRay.planes();
+    const double limit = tMax * kTMaxSlack;
+    for (std::uint32_t g = 0, end = std::uint32_t(flat_.size()); g < end; ++g) {
+        double tEntry[4];
+        for (int mask = wide.hits(flat_[g], limit, tEntry, planes); mask != 0; mask &= mask - 1)
+            if (blocks(4 * g + std::uint32_t(__builtin_ctz(unsigned(mask))))) return true;
+    }
+    return false;
+}
+#endif
 
 template <int Signs, class Test>
 double Bvh::closestHitSigned(const RayBoxTest& box, double tMax, Test& test,
@@ -777,6 +890,9 @@ bool Bvh::anyHitByPosition(const Ray& ray, Blocks&& blocks) const {
     }
     if (layout_ == BvhLayout::Flat) {
         const FlatRay flatRay(ray);
+#if MC_BVH_AVX2
+        if (isa_ == BvhIsa::Avx2) return anyHitFlatAvx2(flatRay, ray.tMax, blocks);
+#endif
         return anyHitFlat(flatRay, ray.tMax, blocks);
     }
     const RayBoxTest box(ray);

@@ -47,11 +47,11 @@ std::uint32_t Scene::makeLight(std::uint32_t primitive, const Vec3& radiance) {
     return std::uint32_t(lights.size() - 1);
 }
 
-void Scene::build(BvhLayout layout) {
+void Scene::build(BvhLayout layout, BvhIsa isa) {
     std::vector<Bounds3> bounds(primitives.size());
     for (std::uint32_t i = 0; i < primitives.size(); ++i)
         bounds[i] = primitiveBounds(i);
-    bvh_.build(bounds, layout);
+    bvh_.build(bounds, layout, isa);
     leafShapes_.clear();
     leafShapes_.reserve(primitives.size());
     for (std::uint32_t item : bvh_.items())

@@ -68,8 +68,9 @@ public:
     std::uint32_t makeLight(std::uint32_t primitive, const Vec3& radiance);
 
     /// Build the acceleration structure. Call after the last add() and before any query.
-    /// `layout` forces the BVH's layout (tests and benchmarks compare them); see bvh.h.
-    void build(BvhLayout layout = BvhLayout::Automatic);
+    /// `layout` and `isa` force the BVH's layout and instruction set (tests and benchmarks
+    /// compare them); see bvh.h.
+    void build(BvhLayout layout = BvhLayout::Automatic, BvhIsa isa = BvhIsa::Automatic);
 
     /// The closest hit of `ray` in (0, ray.tMax). False for no hit or an untraceable ray.
     bool intersect(const Ray& ray, Hit& hit) const;
