@@ -454,10 +454,13 @@ private:
     /// same cost for a ray that misses the root and one step less for all others.
     template <int Signs>
     bool enterRoot(const RayBoxTest& box, float tLimit, double tMax, NodeRef& root) const;
-    /// The traversals, compiled for each value of RayBoxTest::signs (0-7).
+    /// The traversals, compiled for each value of RayBoxTest::signs (0-7). Closest hit is kept
+    /// out of line: inlined, its eight forms made one large function of Scene::intersect whose
+    /// code ran camera rays 10-15% slower for about as many instructions (GCC 12; measured on
+    /// the bench's tree scenes).
     template <int Signs, class Test>
-    double closestHitSigned(const RayBoxTest& box, double tMax, Test& test,
-                            std::uint32_t& hitPosition) const;
+    __attribute__((noinline)) double closestHitSigned(const RayBoxTest& box, double tMax,
+                                                      Test& test, std::uint32_t& hitPosition) const;
     template <int Signs, class Blocks>
     bool anyHitSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const;
 #if MC_BVH_AVX2
