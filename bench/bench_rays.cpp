@@ -389,6 +389,7 @@ void benchScene(const BenchScene& b, int reps) {
                 bvhLayoutName(s.bvh().layout()), bvhIsaName(s.bvh().isa()));
     if (s.bvh().nodeCount() > 0)
         std::printf(", %u nodes, depth %d", s.bvh().nodeCount(), s.bvh().depth());
+    std::printf(", %.2f MB", double(s.bvh().memoryBytes()) / (1 << 20));
     std::printf("\n");
     Figures mc = traceMc(s, cam, shadow, reps);
     std::printf("  result fingerprint: %016llx\n",

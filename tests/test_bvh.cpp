@@ -543,6 +543,14 @@ TEST_CASE("BVH records node count and depth", "[bvh]") {
     CHECK(bvh.nodeCount() >= 2 * 4096 / Bvh::kMaxLeafItems - 1);
     CHECK(bvh.depth() >= 10); // at least log2(4096 / 8) + 1
     CHECK(bvh.depth() <= 24); // uniform boxes: close to balanced
+    // The binary tree, its 4-wide copy and the item order at least; with AVX2 the 8-wide copy
+    // on top.
+    const std::size_t sse2Bytes = buildBvh(bounds, {BvhLayout::Tree, BvhIsa::Sse2}).memoryBytes();
+    CHECK(sse2Bytes >= bvh.nodeCount() * sizeof(BvhNode) + 4096 * sizeof(std::uint32_t) +
+                           (bvh.nodeCount() / 2) / 3 * sizeof(Bvh4Node));
+    if (Bvh::avx2Supported())
+        CHECK(buildBvh(bounds, {BvhLayout::Tree, BvhIsa::Avx2}).memoryBytes() >
+              sse2Bytes + (bvh.nodeCount() / 2) / 7 * sizeof(Bvh8Node));
     Bvh single;
     single.build({Bounds3(Vec3(0.0), Vec3(1.0))}, BvhLayout::Tree);
     CHECK(single.nodeCount() == 1);

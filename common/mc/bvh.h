@@ -32,6 +32,7 @@
 #endif
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -156,6 +157,13 @@ public:
     std::uint32_t nodeCount() const { return std::uint32_t(nodes_.size()); }
     /// Levels of the tree: 1 for a single leaf, 0 without a tree.
     int depth() const { return depth_; }
+    /// Bytes held for queries: the binary tree, its 4-wide and 8-wide copies, the flat boxes
+    /// and the item order.
+    std::size_t memoryBytes() const {
+        return nodes_.size() * sizeof(BvhNode) + wide_.size() * sizeof(Bvh4Node) +
+               wide8_.size() * sizeof(Bvh8Node) + flat_.size() * sizeof(FlatGroup) +
+               items_.size() * sizeof(std::uint32_t);
+    }
     /// Number of items the BVH was built over.
     std::uint32_t itemCount() const { return std::uint32_t(items_.size()); }
     const std::vector<BvhNode>& nodes() const { return nodes_; }
