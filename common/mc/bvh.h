@@ -361,31 +361,6 @@ private:
             return mask;
 #endif
         }
-#if MC_BVH_AVX2
-        /// hits() for the eight children of an 8-wide node (bit k for child k), with the same
-        /// arithmetic in each lane, hence the same answer per box. Neither entry distances
-        /// (any-hit needs no order) nor the near-limit mask: see anyHitWideSigned.
-        template <int Signs>
-        MC_TARGET_AVX2 int hits8(const Bvh8Node& node, float tLimit) const {
-            __m256 t0 = _mm256_setzero_ps(), t1 = _mm256_set1_ps(tLimit);
-            for (int a = 0; a < 3; ++a) {
-                const __m256 inv = _mm256_broadcast_ss(&invDir[a][0]);
-                const __m256 tNear =
-                    _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.box[a][nearSide(Signs, a)]),
-                                                _mm256_broadcast_ss(&oNear[a][0])),
-                                  inv);
-                const __m256 tFar =
-                    _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.box[a][farSide(Signs, a)]),
-                                                _mm256_broadcast_ss(&oFar[a][0])),
-                                  inv);
-                // vmaxps / vminps return the second operand when either is NaN, as maxps.
-                t0 = _mm256_max_ps(tNear, t0);
-                t1 = _mm256_min_ps(tFar, t1);
-            }
-            return _mm256_movemask_ps(
-                _mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(kFloatExitSlack)), _CMP_LE_OQ));
-        }
-#endif
 
         /// `mask` from hits() without the leaf children among `nearLimit` (entry and exit, by
         /// the float test, too close to tell) that a double test as Bounds3::hit shows the
@@ -472,6 +447,40 @@ private:
     template <int Signs, class Blocks>
     bool anyHitSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const;
 #if MC_BVH_AVX2
+    /// A RayBoxTest's constants broadcast to eight lanes, for the 8-wide walk: built once per
+    /// query, read from registers or the stack frame at each step, not rebuilt from the
+    /// RayBoxTest.
+    struct RayBoxTest8 {
+        __m256 oNear[3], oFar[3], invDir[3], tLimit;
+        MC_TARGET_AVX2 RayBoxTest8(const RayBoxTest& box, float limit) {
+            for (int a = 0; a < 3; ++a) {
+                oNear[a] = _mm256_set1_ps(box.oNear[a][0]);
+                oFar[a] = _mm256_set1_ps(box.oFar[a][0]);
+                invDir[a] = _mm256_set1_ps(box.invDir[a][0]);
+            }
+            tLimit = _mm256_set1_ps(limit);
+        }
+        /// RayBoxTest::hits() for the eight children of an 8-wide node (bit k for child k),
+        /// with the same arithmetic in each lane, hence the same answer per box. Neither entry
+        /// distances (any-hit needs no order) nor the near-limit mask: see anyHitWideSigned.
+        template <int Signs>
+        MC_TARGET_AVX2 int hits(const Bvh8Node& node) const {
+            __m256 t0 = _mm256_setzero_ps(), t1 = tLimit;
+            for (int a = 0; a < 3; ++a) {
+                const __m256 tNear = _mm256_mul_ps(
+                    _mm256_sub_ps(_mm256_load_ps(node.box[a][nearSide(Signs, a)]), oNear[a]),
+                    invDir[a]);
+                const __m256 tFar = _mm256_mul_ps(
+                    _mm256_sub_ps(_mm256_load_ps(node.box[a][farSide(Signs, a)]), oFar[a]),
+                    invDir[a]);
+                // vmaxps / vminps return the second operand when either is NaN, as maxps.
+                t0 = _mm256_max_ps(tNear, t0);
+                t1 = _mm256_min_ps(tFar, t1);
+            }
+            return _mm256_movemask_ps(
+                _mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(kFloatExitSlack)), _CMP_LE_OQ));
+        }
+    };
     /// Any-hit over the 8-wide tree (Avx2, a tree with an interior root).
     template <int Signs, class Blocks>
     MC_TARGET_AVX2 bool anyHitWideSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const;
@@ -964,7 +973,7 @@ bool Bvh::anyHitSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const
 #if MC_BVH_AVX2
 template <int Signs, class Blocks>
 bool Bvh::anyHitWideSigned(const RayBoxTest& box, double tMax, Blocks& blocks) const {
-    const float tLimit = box.limit(tMax);
+    const RayBoxTest8 box8(box, box.limit(tMax));
     std::uint32_t stack[kWideStackSize];
     int top = 0;
     std::uint32_t node = 0; // the root's 8-wide node
@@ -974,7 +983,7 @@ bool Bvh::anyHitWideSigned(const RayBoxTest& box, double tMax, Blocks& blocks) c
         // test of a shadow segment's target and of the flat surface the ray leaves, which
         // here costs less than working out which leaves those are at every step
         // (instructions per shadow ray: 105,800 triangles -5%, 100 spheres -2%).
-        const int mask = box.hits8<Signs>(n, tLimit);
+        const int mask = box8.hits<Signs>(n);
         // The leaves the ray enters are tested at once, so the walk steps only through
         // interior nodes: no step, push or pop per leaf, and no branch on a popped entry's
         // kind, which is close to random.

@@ -78,7 +78,10 @@ bool Triangle::intersectTraceable(const TriangleRay& ray, double tMax, ShapeHit&
     double e0 = differenceOfProducts(b.x, c.y, b.y, c.x);
     double e1 = differenceOfProducts(c.x, a.y, c.y, a.x);
     double e2 = differenceOfProducts(a.x, b.y, a.y, b.x);
-    if ((e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0)) return false;
+    // Bitwise, not short-circuit: one branch instead of a chain, each as hard to predict.
+    const bool anyNegative = (e0 < 0.0) | (e1 < 0.0) | (e2 < 0.0);
+    const bool anyPositive = (e0 > 0.0) | (e1 > 0.0) | (e2 > 0.0);
+    if (anyNegative & anyPositive) return false;
     double det = e0 + e1 + e2;
     if (det == 0.0) return false; // ray in the triangle's plane
     // A degenerate triangle has no inside; checked only here, for the few rays that get this far.
