@@ -562,7 +562,8 @@ private:
     };
 #if MC_BVH_AVX2
     /// A FlatRay's origin and 1/d broadcast to four lanes, for the AVX2 queries: built once
-    /// per query, kept in registers through its loop over the groups.
+    /// per query, read from registers or the stack frame at each group, not rebuilt from the
+    /// FlatRay.
     struct FlatRayAvx2 {
         __m256d o[3], invDir[3];
         MC_TARGET_AVX2 explicit FlatRayAvx2(const FlatRay& ray) {
