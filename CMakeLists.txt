@@ -26,10 +26,8 @@ endif()
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)
-find_path(STB_INCLUDE_DIR stb/stb_image_write.h PATHS /usr/include /usr/local/include /opt/homebrew/include)
-if(NOT STB_INCLUDE_DIR)
-  message(FATAL_ERROR "stb_image_write.h not found: install libstb-dev (Debian/Ubuntu) or stb (Homebrew)")
-endif()
+# stb_image_write.h (and stb_image.h, for the tests) are vendored: third_party/README.md.
+set(STB_INCLUDE_DIR ${PROJECT_SOURCE_DIR}/third_party)
 
 if(MCLAB_BUILD_TESTS)
   enable_testing()
