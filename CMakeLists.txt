@@ -11,7 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(MCLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(MCLAB_BUILD_TESTS "Build the Catch2 tests" ON)
+option(MCLAB_BUILD_TESTS "Build the Catch2 tests (where Catch2 3 or 2 is found)" ON)
 option(MCLAB_BUILD_BENCH "Build the benchmarks in bench/" ON)
 
 # Warnings apply to mclab's own targets only, never to system headers.
@@ -29,11 +29,40 @@ find_package(nlohmann_json 3.9 REQUIRED)
 # stb_image_write.h (and stb_image.h, for the tests) are vendored: third_party/README.md.
 set(STB_INCLUDE_DIR ${PROJECT_SOURCE_DIR}/third_party)
 
+# The tests build against Catch2 3 where the system has it, else Catch2 2; tests/catch/mclab_catch.h
+# hides the difference, and every test links mclab_catch2. Without either the rest still builds
+# (./mclab demo and ./mclab grade need no Catch2); MCLAB_TESTS_BUILT tells ./mclab which it was.
 if(MCLAB_BUILD_TESTS)
-  enable_testing()
-  find_package(Catch2 2 REQUIRED)
-  include(Catch)
+  find_package(Catch2 3 QUIET)
+  if(NOT Catch2_FOUND)
+    find_package(Catch2 2 QUIET)
+  endif()
+  if(Catch2_FOUND)
+    add_library(mclab_catch2 INTERFACE)
+    target_include_directories(mclab_catch2 INTERFACE ${PROJECT_SOURCE_DIR}/tests/catch)
+    if(Catch2_VERSION VERSION_GREATER_EQUAL 3)
+      target_link_libraries(mclab_catch2 INTERFACE Catch2::Catch2WithMain)
+    else()
+      target_link_libraries(mclab_catch2 INTERFACE Catch2::Catch2)
+    endif()
+    target_compile_definitions(mclab_catch2 INTERFACE MCLAB_CATCH2_MAJOR=${Catch2_VERSION_MAJOR})
+    # g++ 13 and newer: -Wdangling-reference misfires on a reference bound to an entry of a static
+    # table that is looked up with a temporary key (named() in
+    # autograder/labs/05_sphere_light/test_exact.cpp); off for the tests alone.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 13)
+      target_compile_options(mclab_catch2 INTERFACE -Wno-dangling-reference)
+    endif()
+    # Catch.cmake (catch_discover_tests) sits beside Catch2Config.cmake in both versions.
+    list(APPEND CMAKE_MODULE_PATH ${Catch2_DIR})
+    enable_testing()
+    include(Catch)
+    message(STATUS "Tests: Catch2 ${Catch2_VERSION} (${Catch2_DIR})")
+  else()
+    message(STATUS "Tests: not built, no Catch2 3 or 2 found (./mclab test installs it)")
+    set(MCLAB_BUILD_TESTS OFF)
+  endif()
 endif()
+set(MCLAB_TESTS_BUILT ${MCLAB_BUILD_TESTS} CACHE INTERNAL "whether this configure found Catch2 and built the tests")
 
 add_subdirectory(common)
 add_subdirectory(apps)

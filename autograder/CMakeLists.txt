@@ -49,7 +49,7 @@ if(MCLAB_BUILD_TESTS)
   add_executable(mcgrade_judge_tests report/catch_main.cpp labs/04_area_light/test_irradiance.cpp
                labs/05_sphere_light/test_exact.cpp
                labs/06_glossy/test_lobe_math.cpp)
-  target_link_libraries(mcgrade_judge_tests PRIVATE mcgrade_core Catch2::Catch2 mclab_warnings)
+  target_link_libraries(mcgrade_judge_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
   catch_discover_tests(mcgrade_judge_tests)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mistakes/CMakeLists.txt) # not in a student release
     add_subdirectory(mistakes)
@@ -62,7 +62,7 @@ if(MCLAB_BUILD_TESTS)
     # Batch grading: a temporary folder holding the solutions, the skeleton, a compile error, an
     # empty folder and a stray file.
     add_executable(mcgrade_batch_tests report/catch_main.cpp batch/test_batch.cpp)
-    target_link_libraries(mcgrade_batch_tests PRIVATE mcgrade_batch Catch2::Catch2 mclab_warnings)
+    target_link_libraries(mcgrade_batch_tests PRIVATE mcgrade_batch mclab_catch2 mclab_warnings)
     target_compile_definitions(mcgrade_batch_tests PRIVATE
                                MCLAB_GRADER="$<TARGET_FILE:mclab-grade>"
                                MCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

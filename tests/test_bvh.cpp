@@ -3,9 +3,9 @@
 #include "mc/bvh.h"
 #include "mc/rng.h"
 #include "mc/scene.h"
+#include "mclab_catch.h"
 
 #include <algorithm>
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
 

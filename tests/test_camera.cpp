@@ -1,6 +1,5 @@
 #include "mc/camera.h"
-
-#include <catch2/catch.hpp>
+#include "mclab_catch.h"
 
 using namespace mc;
 

@@ -1,7 +1,6 @@
 #include "mc/frame.h"
 #include "mc/rng.h"
-
-#include <catch2/catch.hpp>
+#include "mclab_catch.h"
 
 using namespace mc;
 

@@ -4,9 +4,9 @@
 // a correct sampler fails it for a seed chosen at random.
 #include "mc/hemisphere.h"
 #include "mc/rng.h"
+#include "mclab_catch.h"
 
 #include <boost/math/distributions/chi_squared.hpp>
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
 #include <vector>

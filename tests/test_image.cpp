@@ -1,6 +1,5 @@
 #include "mc/image.h"
-
-#include <catch2/catch.hpp>
+#include "mclab_catch.h"
 
 #if defined(__clang__)
 #pragma clang diagnostic push

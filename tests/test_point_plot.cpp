@@ -1,6 +1,6 @@
 #include "mc/point_plot.h"
+#include "mclab_catch.h"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>

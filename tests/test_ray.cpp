@@ -1,7 +1,7 @@
 #include "mc/ray.h"
 #include "mc/rng.h"
+#include "mclab_catch.h"
 
-#include <catch2/catch.hpp>
 #include <vector>
 
 using namespace mc;

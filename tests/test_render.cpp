@@ -1,7 +1,7 @@
 #include "mc/light_reach.h"
 #include "mc/render.h"
+#include "mclab_catch.h"
 
-#include <catch2/catch.hpp>
 #include <cstring>
 
 using namespace mc;

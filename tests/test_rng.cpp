@@ -1,6 +1,6 @@
 #include "mc/rng.h"
+#include "mclab_catch.h"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
 

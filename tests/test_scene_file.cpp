@@ -1,6 +1,6 @@
 #include "mc/scene_file.h"
+#include "mclab_catch.h"
 
-#include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 using namespace mc;
-using Catch::Matchers::Contains;
-using Catch::Matchers::StartsWith;
+using Catch::Contains;
+using Catch::StartsWith;
 using Json = nlohmann::json;
 
 namespace {

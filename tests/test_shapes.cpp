@@ -6,9 +6,9 @@
 #include "mc/scene.h"
 #include "mc/sphere.h"
 #include "mc/triangle.h"
+#include "mclab_catch.h"
 
 #include <boost/multiprecision/cpp_bin_float.hpp>
-#include <catch2/catch.hpp>
 #include <functional>
 #include <string>
 #include <vector>

@@ -6,8 +6,7 @@
 // for every shape, in each BVH layout.
 #include "mc/rng.h"
 #include "mc/scene.h"
-
-#include <catch2/catch.hpp>
+#include "mclab_catch.h"
 
 using namespace mc;
 

@@ -1,9 +1,9 @@
 // mclab-grade --batch: the CSV and results helpers, and whole batches graded by the real
 // mclab-grade in a temporary folder.
 #include "batch/batch.h"
+#include "mclab_catch.h"
 #include "runner/child_process.h"
 
-#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <map>

@@ -18,7 +18,7 @@ if(MCLAB_BUILD_TESTS)
 
   add_executable(mcgrade_image_tests tests/catch_main.cpp tests/test_image_compare.cpp
                                      tests/test_reference_store.cpp tests/test_image_test.cpp)
-  target_link_libraries(mcgrade_image_tests PRIVATE mcgrade_image Catch2::Catch2 mclab_warnings)
+  target_link_libraries(mcgrade_image_tests PRIVATE mcgrade_image mclab_catch2 mclab_warnings)
   target_compile_definitions(mcgrade_image_tests PRIVATE
     MCGRADE_TEST_IMAGE_PROBE="$<TARGET_FILE:test_image_probe>"
     MCGRADE_TEST_IMAGE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/tests/root"

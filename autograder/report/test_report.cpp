@@ -3,11 +3,11 @@
 #include "gradescope_json.h"
 #include "html_report.h"
 #include "junit_xml.h"
+#include "mclab_catch.h"
 #include "report_text.h"
 #include "terminal_report.h"
 
 #include <algorithm>
-#include <catch2/catch.hpp>
 #include <cctype>
 #include <cstring>
 #include <filesystem>

@@ -7,8 +7,6 @@ target_include_directories(mcgrade_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(mcgrade_runner PUBLIC mc PRIVATE mclab_warnings)
 
 if(MCLAB_BUILD_TESTS)
-  find_package(Catch2 2 REQUIRED)
-
   # Misbehaving programs standing in for student code, one per way of failing: child_<name>.
   file(GLOB RUNNER_TEST_CHILDREN CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_children/*.cpp)
   set(RUNNER_TEST_CHILD_TARGETS)
@@ -22,7 +20,7 @@ if(MCLAB_BUILD_TESTS)
   endforeach()
 
   add_executable(mcgrade_runner_tests test_main.cpp test_runner.cpp test_channel.cpp)
-  target_link_libraries(mcgrade_runner_tests PRIVATE mcgrade_runner Catch2::Catch2 mclab_warnings
+  target_link_libraries(mcgrade_runner_tests PRIVATE mcgrade_runner mclab_catch2 mclab_warnings
                                                      Threads::Threads)
   target_compile_definitions(mcgrade_runner_tests
                              PRIVATE MCGRADE_TEST_CHILDREN_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_children")

@@ -1,7 +1,7 @@
 // The data channel: writer and parser agree, and the parser survives any bytes at all.
 #include "channel.h"
+#include "mclab_catch.h"
 
-#include <catch2/catch.hpp>
 #include <cstdint>
 #include <cstring>
 #include <limits>

@@ -1,8 +1,8 @@
 // runChild against helper programs (test_children/) that misbehave the ways student code does.
 #include "child_process.h"
+#include "mclab_catch.h"
 
 #include <atomic>
-#include <catch2/catch.hpp>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>

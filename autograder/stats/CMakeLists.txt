@@ -7,7 +7,7 @@ target_link_libraries(mcgrade_stats PUBLIC Boost::headers PRIVATE mclab_warnings
 
 if(MCLAB_BUILD_TESTS)
   add_executable(mcgrade_stats_tests catch_main.cpp test_stats.cpp)
-  target_link_libraries(mcgrade_stats_tests PRIVATE mcgrade_stats mc Catch2::Catch2 mclab_warnings)
+  target_link_libraries(mcgrade_stats_tests PRIVATE mcgrade_stats mc mclab_catch2 mclab_warnings)
   include(Catch)
   catch_discover_tests(mcgrade_stats_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()

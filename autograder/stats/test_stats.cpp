@@ -4,10 +4,10 @@
 // Every random test uses a fixed seed, so a run is reproducible; the false-failure probabilities
 // stated below are the chance that a seed is unlucky, i.e. that a correct implementation fails.
 #include "mc/rng.h"
+#include "mclab_catch.h"
 #include "stats.h"
 
 #include <boost/math/distributions/binomial.hpp>
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
 #include <limits>

@@ -1,9 +1,9 @@
 #include "image/image_compare.h"
 #include "image/image_figures.h"
+#include "mclab_catch.h"
 #include "stats/stats.h"
 #include "synthetic_images.h"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 

@@ -2,10 +2,10 @@
 #include "image/image_test.h"
 #include "image/reference_generation.h"
 #include "image/reference_store.h"
+#include "mclab_catch.h"
 #include "stats/stats.h"
 #include "temp_dir.h"
 
-#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <map>
 

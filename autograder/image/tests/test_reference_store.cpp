@@ -1,7 +1,7 @@
 #include "image/reference_store.h"
+#include "mclab_catch.h"
 #include "temp_dir.h"
 
-#include <catch2/catch.hpp>
 #include <fstream>
 
 using namespace mc::grade;

@@ -2,8 +2,7 @@
 // quadrature over each light, and closed forms for simple configurations.
 #include "labs/04_area_light/irradiance.h"
 #include "labs/04_area_light/mistakes.h"
-
-#include <catch2/catch.hpp>
+#include "mclab_catch.h"
 
 using namespace mc;
 using namespace mc::grade::lab4cases;

@@ -4,8 +4,8 @@
 #include "exact.h"
 #include "mc/frame.h"
 #include "mc/rng.h"
+#include "mclab_catch.h"
 
-#include <catch2/catch.hpp>
 #include <cmath>
 
 using namespace mc;

@@ -1,8 +1,7 @@
 // Lab 6's exact answers (lobe_math.h) against independent computations: closed forms, and a
 // brute-force grid over the upper hemisphere in the normal's own coordinates.
 #include "labs/06_glossy/lobe_math.h"
-
-#include <catch2/catch.hpp>
+#include "mclab_catch.h"
 
 using namespace mc;
 using namespace mc::grade::lab6;
