@@ -1,6 +1,12 @@
 cmake_minimum_required(VERSION 3.22)
 project(mclab LANGUAGES CXX)
 
+# find_package(Boost) reads Boost's own BoostConfig.cmake (Debian, Ubuntu and Homebrew ship it), not
+# CMake's FindBoost, which CMake 3.30 and newer warn about.
+if(POLICY CMP0167)
+  cmake_policy(SET CMP0167 NEW)
+endif()
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -75,3 +81,24 @@ endif()
 if(MCLAB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# mclab-demo-programs: only what ./mclab demo runs, so a first demo builds no test, catalogue or
+# other benchmark. Each lab's driver (the reference solution's where solutions/ has it, as the
+# demo runs it), the demo app, and the time-against-error benchmarks that ./mclab demo runs
+# (run_lab_drivers in ./mclab names the same three).
+add_custom_target(mclab-demo-programs)
+add_dependencies(mclab-demo-programs mclab-demo)
+file(GLOB mclab_lab_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/labs/[0-9][0-9]_*)
+foreach(dir ${mclab_lab_dirs})
+  get_filename_component(lab ${dir} NAME)
+  if(TARGET lab${lab}_solution)
+    add_dependencies(mclab-demo-programs lab${lab}_solution)
+  elseif(TARGET lab${lab})
+    add_dependencies(mclab-demo-programs lab${lab})
+  endif()
+endforeach()
+foreach(bench mclab-bench-integrate mclab-bench-disc mclab-bench-area-light)
+  if(TARGET ${bench})
+    add_dependencies(mclab-demo-programs ${bench})
+  endif()
+endforeach()

@@ -367,8 +367,8 @@ private:
     RTCDevice device_;
     RTCScene scene_;
 };
-#endif
 
+// The share of rays on which mc and Embree agree (hit or not); only the comparison uses it.
 double agreement(const std::vector<char>& a, const std::vector<char>& b) {
     if (a.empty()) return 1.0;
     std::size_t same = 0;
@@ -376,6 +376,7 @@ double agreement(const std::vector<char>& a, const std::vector<char>& b) {
         same += (a[i] != 0) == (b[i] != 0);
     return double(same) / double(a.size());
 }
+#endif
 
 double fraction(const std::vector<char>& v) {
     return v.empty() ? 0.0 : double(std::count(v.begin(), v.end(), 1)) / double(v.size());

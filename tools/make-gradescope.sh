@@ -65,10 +65,10 @@ case $zipfile in /*) ;; *) zipfile=$PWD/$zipfile ;; esac
 mkdir -p "$(dirname "$zipfile")" || die "cannot create the folder of $zipfile"
 [ -d "$ROOT/solutions" ] || die "no solutions/ in $ROOT: the autograder needs the reference solutions (this looks like a student release)"
 
-# The Debian packages of ./mclab's dependency step, read from ./mclab itself (column 2 of DEPS),
+# The Debian packages that `./mclab grade` needs, read from ./mclab itself (command_packages),
 # so the two never disagree.
-packages=$(bash -c '. "$1" && printf "%s\n" "$DEPS"' _ "$ROOT/mclab" | cut -d'|' -f2 | tr '\n' ' ' | sed 's/ *$//')
-[ -n "$packages" ] || die "could not read the dependency list (DEPS) from $ROOT/mclab"
+packages=$(bash -c '. "$1" && command_packages grade' _ "$ROOT/mclab")
+[ -n "$packages" ] || die "could not read the grader's packages (command_packages grade) from $ROOT/mclab"
 
 STAGE=$(mktemp -d "${TMPDIR:-/tmp}/mclab-gradescope.XXXXXX")
 trap 'rm -rf "$STAGE"' EXIT

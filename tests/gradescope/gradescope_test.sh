@@ -56,7 +56,7 @@ done
 [ ! -e "$S/autograder/mistakes" ] || fail "the zip has the mistakes catalogue"
 cmp -s "$S/autograder/labs/01_integrate/lab.json" "$SRC/autograder/labs/01_integrate/lab.json" ||
   fail "the zip's lab.json is not the instructor's (hidden tests must be in it)"
-expected=$(bash -c '. "$1" && printf "%s\n" "$DEPS"' _ "$SRC/mclab" | cut -d'|' -f2 | tr '\n' ' ' | sed 's/ *$//')
+expected=$(bash -c '. "$1" && command_packages grade' _ "$SRC/mclab")
 grep -qx "MCLAB_GS_PACKAGES=\"$expected\"" "$S/gradescope.conf" || fail "setup.sh's packages are not ./mclab's: $expected"
 
 step "full marks for the solutions of labs 1-2, uploaded flat"
