@@ -15,20 +15,26 @@
 // cannot read the root-only reference solutions and hidden tests (Gradescope, docs/gradescope.md).
 // --batch grades each folder in DIR by running this program once per submission, J at once
 // (batch/batch.h says where the results go).
+// Student code is compiled and run in a sandbox (runner/sandbox.h) wherever the machine can make
+// one; a root grader without one refuses to grade unless --run-as or --trust-submission is given.
+// --sandbox-status prints what this machine offers and exits 0 when a sandbox can be made.
 //
 // Exit status: 0 when it could grade (whatever the score), 1 with --strict when a test failed,
 // 2 for a usage error or broken grading data.
 
 #include "batch/batch.h"
 #include "core/grading.h"
+#include "mc/text_file.h"
 #include "report/gradescope_json.h"
 #include "report/html_report.h"
 #include "report/junit_xml.h"
 #include "report/terminal_report.h"
 #include "stats/stats.h"
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <random>
@@ -47,8 +53,10 @@ struct Options {
     bool strict = false, keepWork = false, color = true;
     long repeat = 0;
     std::string workDir;
-    std::string batch, batchOut; ///< --batch DIR, --out OUTDIR
-    std::string runAs;           ///< --run-as USER
+    std::string batch, batchOut;  ///< --batch DIR, --out OUTDIR
+    std::string runAs;            ///< --run-as USER
+    bool trustSubmission = false; ///< --trust-submission: root may grade without a sandbox
+    bool sandboxStatus = false;   ///< --sandbox-status
     unsigned jobs = 0;
     double submissionSeconds = 0.0;
 };
@@ -57,7 +65,7 @@ const char* const kUsage =
     "usage: ./mclab grade [--submission DIR] [--lab N ...] [--seed S] [--json FILE]\n"
     "                     [--junit FILE] [--html FILE] [--time-limit SECONDS] [--strict]\n"
     "                     [--keep-work] [--work-dir DIR] [--no-color] [--repeat K]\n"
-    "                     [--run-as USER]\n"
+    "                     [--run-as USER] [--trust-submission] [--sandbox-status]\n"
     "       ./mclab grade --batch DIR [--out OUTDIR] [--jobs J] [--submission-timeout S]\n"
     "                     [--lab N ...] [--seed S] [--time-limit SECONDS] [--run-as USER]\n";
 
@@ -86,6 +94,10 @@ const char* const kUsage =
         "  --no-color          plain terminal output\n"
         "  --run-as USER       as root: compile and run student code as USER, who must not be\n"
         "                      able to read solutions/ or the hidden tests (docs/gradescope.md)\n"
+        "  --trust-submission  as root on a machine without a sandbox: grade anyway, as root\n"
+        "                      (only for code you trust, such as your own solutions)\n"
+        "  --sandbox-status    say what containment this machine offers; exit 0 if a sandbox\n"
+        "                      can be made, 1 if not\n"
         "  --repeat K          grade K consecutive seeds and count each test's failures (on the\n"
         "                      reference solutions: the grader's false-failure rate)\n"
         "  --batch DIR         grade every submission folder in DIR, J at once; results and a\n"
@@ -158,6 +170,10 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
             o.workDir = value();
         else if (a == "--run-as")
             o.runAs = value();
+        else if (a == "--trust-submission")
+            o.trustSubmission = true;
+        else if (a == "--sandbox-status")
+            o.sandboxStatus = true;
         else if (a == "--lab") {
             o.grade.labs.push_back(resolveLab(value(), labs));
             while (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0)
@@ -299,6 +315,7 @@ int gradeBatch(const Options& o) {
     b.seedGiven = o.seedGiven;
     b.seed = o.seed;
     b.runAs = o.runAs;
+    b.trustSubmission = o.trustSubmission;
     try {
         return runBatch(b);
     } catch (const std::exception& e) {
@@ -309,17 +326,83 @@ int gradeBatch(const Options& o) {
 
 } // namespace
 
+// Decides how student code is contained: in a sandbox where the machine can make one (as a
+// fresh user id when the grader is root and no --run-as user is named), else as the --run-as
+// user, else (not root, or --trust-submission) as the grader. Returns false when a root grader
+// would have to run student code as root and was not told it may.
+bool chooseContainment(Options& o) {
+    const bool root = geteuid() == 0;
+    std::optional<UserId> user = o.grade.probeUser;
+    if (root && !user) {
+        const unsigned uid = freshSandboxUid();
+        user = UserId{uid, uid, "user id " + std::to_string(uid)};
+    }
+    const SandboxSupport& support =
+        sandboxSupport(user ? user->uid : geteuid(), user ? user->gid : getegid());
+    if (o.sandboxStatus) {
+        std::printf("%s\n", support.describe().c_str());
+        std::exit(support.available() ? 0 : 1);
+    }
+    if (support.available()) {
+        o.grade.sandbox = true;
+        o.grade.probeUser = user;
+        if (!support.cgroups)
+            std::fprintf(stderr, "mclab grade: warning: %s\n", support.describe().c_str());
+        return true;
+    }
+    if (root && !o.grade.probeUser && !o.trustSubmission) {
+        std::fprintf(stderr,
+                     "mclab grade: refusing to run student code as root without a sandbox (%s). "
+                     "Install bubblewrap (apt-get install bubblewrap) on a machine that allows "
+                     "user namespaces, or pass --run-as USER (a user who owns nothing and cannot "
+                     "read solutions/), or --trust-submission for code you trust (your own "
+                     "solutions): docs/autograder.md, \"Sandbox\"\n",
+                     support.problem.c_str());
+        return false;
+    }
+    std::fprintf(stderr, "mclab grade: warning: %s%s\n", support.describe().c_str(),
+                 o.grade.probeUser ? ("; it runs as " + o.grade.probeUser->name).c_str()
+                 : root            ? "; --trust-submission: it runs as root"
+                                   : "");
+    return true;
+}
+
+// A results file that says grading did not finish, put in place before any student code runs,
+// so that a grader killed or stopped midway never leaves an earlier run's results behind.
+void writeUnfinishedJson(const std::string& path) {
+    std::string error;
+    if (!mc::writeTextFileAtomically(
+            path,
+            "{\"score\": 0, \"output\": \"grading did not finish: 0 points. The grader was "
+            "stopped before it wrote the results; grade again.\", \"tests\": []}\n",
+            &error))
+        std::fprintf(stderr, "mclab grade: %s\n", error.c_str());
+}
+
 int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     const std::vector<std::string> labs = availableLabs(suiteRoot());
     if (labs.empty()) usage("no labs found under " + suiteRoot() + "/autograder/labs");
     Options options = parse(argc, argv, labs);
-    if (!options.batch.empty()) return gradeBatch(options);
+    if (!options.json.empty()) writeUnfinishedJson(options.json);
+    if (!options.batch.empty() && !options.sandboxStatus) return gradeBatch(options);
+    if (!chooseContainment(options)) return 2;
     if (!options.seedGiven)
         options.seed = (std::uint64_t(std::random_device{}()) << 32) ^ std::random_device{}();
-    const fs::path work = options.workDir.empty() ? fs::temp_directory_path() /
-                                                        ("mclab-grade-" + std::to_string(getpid()))
-                                                  : fs::path(options.workDir);
+    fs::path work = options.workDir;
+    if (work.empty()) {
+        // A new folder of a name nobody could have made beforehand.
+        std::string pattern = (fs::temp_directory_path() / "mclab-grade-XXXXXX").string();
+        if (!mkdtemp(pattern.data())) {
+            std::fprintf(stderr, "mclab grade: cannot make a build folder in %s: %s\n",
+                         fs::temp_directory_path().c_str(), std::strerror(errno));
+            return 2;
+        }
+        work = pattern;
+        // The probes' user passes through to its own folders inside, and lists nothing.
+        fs::permissions(work, fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec,
+                        fs::perm_options::replace);
+    }
     options.grade.workDir = work.string();
     if (options.grade.probeUser) {
         // The user runs its probes from the build folder: every folder above it must let others
@@ -329,10 +412,10 @@ int main(int argc, char** argv) {
             const fs::perms perms = fs::status(p, ec).permissions();
             if (!ec && (perms & fs::perms::others_exec) == fs::perms::none) {
                 std::fprintf(stderr,
-                             "mclab grade: --run-as %s: that user cannot reach the build folder "
-                             "%s, as %s is closed to others (chmod o+x it, or give --work-dir "
-                             "a folder under /tmp)\n",
-                             options.runAs.c_str(), work.c_str(), p.c_str());
+                             "mclab grade: student code runs as %s, who cannot reach the build "
+                             "folder %s, as %s is closed to others (chmod o+x it, or give "
+                             "--work-dir a folder under /tmp)\n",
+                             options.grade.probeUser->name.c_str(), work.c_str(), p.c_str());
                 return 2;
             }
             if (p == p.root_path()) break;

@@ -127,6 +127,7 @@ void gradeOne(Submission& s, const BatchOptions& o, const std::vector<LabSpec>& 
             argv.push_back("--time-limit");
             argv.push_back(std::to_string(o.timeLimit));
         }
+        if (o.trustSubmission) argv.push_back("--trust-submission");
         if (!o.runAs.empty()) {
             argv.push_back("--run-as");
             argv.push_back(o.runAs);

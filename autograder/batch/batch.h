@@ -34,6 +34,7 @@ struct BatchOptions {
     bool seedGiven = false;         ///< every submission uses `seed` (else a random one each)
     std::uint64_t seed = 0;
     std::string runAs; ///< passed on as --run-as (""; each grader runs as this program's user)
+    bool trustSubmission = false; ///< passed on as --trust-submission
 };
 
 /// DIR's path without trailing slashes, plus "-results": "subs/" -> "subs-results".

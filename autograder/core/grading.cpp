@@ -65,9 +65,9 @@ Grader::Grader(const GradeOptions& options) : options_(options) {
     for (Lab& lab : labs_) {
         std::fprintf(stderr, "building %s from %s ...\n", lab.spec.lab.c_str(),
                      options.submission.c_str());
-        lab.build =
-            buildProbe(lab.spec, options.submission,
-                       (fs::path(options.workDir) / lab.spec.lab).string(), options.probeUser);
+        lab.build = buildProbe(lab.spec, options.submission,
+                               (fs::path(options.workDir) / lab.spec.lab).string(),
+                               options.probeUser, options.sandbox);
     }
 }
 
@@ -123,6 +123,7 @@ GradeReport Grader::run(std::uint64_t seed,
                                 perCheckAlpha_, [this, &lab] { return referenceProbe(lab); });
                 ctx.setAttachments(options_.attachmentsDir, options_.attachmentsPrefix);
                 ctx.setProbeUser(options_.probeUser);
+                if (options_.sandbox) ctx.setSandbox(probeSandbox(spec));
                 try {
                     def.body(ctx, r);
                 } catch (const ProbeFailure& f) {

@@ -34,6 +34,10 @@ struct GradeOptions {
     /// hidden tests' data, kept root-only (Gradescope; see docs/gradescope.md). nullopt: all
     /// runs as the grader's own user.
     std::optional<UserId> probeUser;
+    /// Compile the student's files and run every probe inside a sandbox (runner/sandbox.h):
+    /// private files, processes and network, limits on the whole process tree. mclab-grade sets
+    /// it wherever the machine can make one.
+    bool sandbox = false;
 };
 
 class Grader {

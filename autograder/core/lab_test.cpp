@@ -4,9 +4,12 @@
 #include "mc/rng.h"
 #include "mc/text_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <random>
 
 namespace mc::grade {
 
@@ -40,6 +43,11 @@ const ChannelData& TestContext::runWith(const std::string& probe,
     limits.wallSeconds = lab_.seconds;
     limits.memoryBytes = std::size_t(lab_.memoryMiB * 1024.0 * 1024.0);
     limits.runAs = probeUser_;
+    limits.channelNonce = freshNonce();
+    if (sandbox_) {
+        limits.sandbox = sandbox_;
+        limits.sandbox->readOnly.push_back(probe);
+    }
     last_ = runChild(argv, limits);
     seconds_ += last_.seconds;
     if (!last_.output.empty() && output_.size() < 8192) {
@@ -80,6 +88,63 @@ const std::vector<double>& TestContext::values(const std::string& name, std::siz
     return it->second;
 }
 
+std::vector<std::size_t> replayPicks(std::size_t items, std::size_t k) {
+    std::vector<std::size_t> all(items);
+    for (std::size_t i = 0; i < items; ++i)
+        all[i] = i;
+    if (items <= k) return all;
+    std::random_device device;
+    std::mt19937_64 g((std::uint64_t(device()) << 32) ^ device());
+    for (std::size_t i = 0; i < k; ++i) // a partial Fisher-Yates shuffle: k distinct indices
+        std::swap(all[i], all[i + std::uniform_int_distribution<std::size_t>(0, items - 1 - i)(g)]);
+    all.resize(k);
+    std::sort(all.begin(), all.end());
+    return all;
+}
+
+void TestContext::replayInFreshChild(const std::vector<std::string>& args,
+                                     const std::vector<ReplayArray>& arrays, std::size_t items,
+                                     std::size_t picks) {
+    const std::vector<std::size_t> chosen = replayPicks(items, picks);
+    if (chosen.empty()) return;
+    std::vector<std::string> replayArgs = args;
+    std::string list = "pick=";
+    for (std::size_t i = 0; i < chosen.size(); ++i)
+        list += (i ? "," : "") + std::to_string(chosen[i]);
+    replayArgs.push_back(list);
+    // Moving the result keeps its map's nodes, so references into the first run's values stay
+    // valid while the replay runs, and after it is moved back.
+    ChildResult first = std::move(last_);
+    struct Restore {
+        ChildResult& last;
+        ChildResult& first;
+        ~Restore() { last = std::move(first); }
+    } restore{last_, first};
+    runWith(probe_, replayArgs);
+    for (const ReplayArray& a : arrays) {
+        const auto was = first.data.values.find(a.name);
+        if (was == first.data.values.end() || was->second.size() != items * a.perItem)
+            throw std::logic_error("replayInFreshChild: the first run has no " +
+                                   std::to_string(items * a.perItem) + " '" + a.name + "' values");
+        const std::vector<double>& again = values(a.name, chosen.size() * a.perItem);
+        for (std::size_t k = 0; k < chosen.size(); ++k)
+            for (std::size_t j = 0; j < a.perItem; ++j) {
+                const double before = was->second[chosen[k] * a.perItem + j];
+                const double now = again[k * a.perItem + j];
+                if (std::memcmp(&before, &now, sizeof before) == 0) continue;
+                throw ProbeFailure(
+                    Status::Failed,
+                    "the answers are not a function of their inputs: asked again in a fresh "
+                    "process for " +
+                        std::to_string(chosen.size()) + " of the same " + std::to_string(items) +
+                        " inputs, item " + std::to_string(chosen[k]) + " of '" + a.name + "' was " +
+                        num(before) + " and is now " + num(now) +
+                        " (an answer must depend on its inputs and the generator it is given "
+                        "alone: no random source of its own, no state kept between calls)");
+            }
+    }
+}
+
 void TestContext::attachSvg(TestResult& result, const std::string& name, const std::string& title,
                             const std::string& svg) {
     if (attachmentsDir_.empty()) return;
@@ -101,6 +166,12 @@ bool TestContext::attachImage(TestResult& result, const std::string& name, const
     if (!mc::writePng(attachmentsDir_ + "/" + file, image, exposure, &error)) return false;
     result.attachments.push_back({title, attachmentsPrefix_ + file});
     return true;
+}
+
+std::string exactText(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
 }
 
 std::uint64_t testSeed(std::uint64_t runSeed, const std::string& lab, const std::string& testId) {

@@ -69,6 +69,29 @@ public:
     }
     /// Run every probe (the reference solution's too) as this user; nullopt: as the grader.
     void setProbeUser(std::optional<UserId> user) { probeUser_ = std::move(user); }
+    /// Run every probe inside a sandbox made to this spec (the probe binary is added to its
+    /// read-only paths); nullopt: without one.
+    void setSandbox(std::optional<SandboxSpec> spec) { sandbox_ = std::move(spec); }
+
+    /// CPU time (user + system) of the last probe run, the child and every descendant it waited
+    /// for, as the kernel counted it (wait4): measured by the parent, never reported by the child.
+    /// It includes the process's start-up and the probe's own work, alike for every probe.
+    double lastCpuSeconds() const { return last_.cpuSeconds; }
+
+    /// One array that replayInFreshChild compares: its name, and its entries per item (3 for RGB).
+    struct ReplayArray {
+        std::string name;
+        std::size_t perItem;
+    };
+    /// The check of answers whose draw order the contract leaves free: choose `picks` of the
+    /// `items` items of the last run (made with `args`) at random, from std::random_device, now
+    /// that the answers are in; run the probe again in a fresh child with `args` plus
+    /// "pick=i,j,..."; and require those items' entries of every array bit for bit the same.
+    /// Throws ProbeFailure (Failed) naming the first difference. The last run's values (and
+    /// references to them) stay as they were.
+    void replayInFreshChild(const std::vector<std::string>& args,
+                            const std::vector<ReplayArray>& arrays, std::size_t items,
+                            std::size_t picks = 8);
 
     /// What the student's code printed over all runs of this test (truncated).
     const std::string& studentOutput() const { return output_; }
@@ -86,6 +109,7 @@ private:
     double seconds_ = 0.0;
     std::string attachmentsDir_, attachmentsPrefix_;
     std::optional<UserId> probeUser_;
+    std::optional<SandboxSpec> sandbox_;
 };
 
 /// What a test body decides. A test passes when every check passes; no partial credit.
@@ -115,10 +139,18 @@ struct TestDefinition {
 /// The tests implemented for `lab` ("01_integrate", ...). Empty for an unknown lab.
 const std::vector<TestDefinition>& labTests(const std::string& lab);
 
+/// `k` distinct indices of [0, items), sorted (all of them when items <= k), chosen from
+/// std::random_device: a source the child cannot predict, and not the run's seed, so that which
+/// replicates are checked is decided after the child answered. (A correct solution's verdict
+/// does not depend on the choice, so --seed still reproduces every verdict.)
+std::vector<std::size_t> replayPicks(std::size_t items, std::size_t k);
+
 /// A seed for one test from the run's seed and the test's id.
 std::uint64_t testSeed(std::uint64_t runSeed, const std::string& lab, const std::string& testId);
 
 /// Format a number for a report line: 4 significant digits, or scientific when far from 1.
 std::string num(double v);
+/// Every digit of a double (%.17g), for a report line that compares values bit for bit.
+std::string exactText(double v);
 
 } // namespace mc::grade

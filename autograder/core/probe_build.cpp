@@ -6,8 +6,11 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace mc::grade {
@@ -42,33 +45,112 @@ std::string firstErrors(const std::string& log, int maxLines) {
     return out.empty() ? log.substr(0, 4000) : out;
 }
 
+// A student file's compile may take this long and this much memory, its processes together.
+constexpr double kCompileSeconds = 120;
+constexpr std::size_t kCompileMemoryBytes = std::size_t{2} << 30;
+// Largest student source or object file the grader copies.
+constexpr std::size_t kMaxCopyBytes = std::size_t{64} << 20;
+
 // One compiler run (no shell), its output appended to `log`; true when it succeeded and wrote
-// `output`. A compile that runs away (a template bomb) is stopped at the time limit.
+// `output`. A compile that runs away (a template bomb, a huge allocation) is stopped at the
+// limits, and why goes to `stopped`, which the report always shows.
 bool compile(const std::vector<std::string>& argv, const std::string& output,
-             const std::optional<UserId>& as, std::string& log) {
+             const std::optional<UserId>& as, const std::optional<SandboxSpec>& sandbox,
+             std::string& log, std::string& stopped) {
     ChildLimits limits;
-    limits.wallSeconds = 300;
-    limits.memoryBytes = 0; // the compiler needs what it needs; the machine's limits apply
+    limits.wallSeconds = kCompileSeconds;
+    // Without a sandbox, a per-process limit stands in for the tree's.
+    limits.memoryBytes = sandbox ? 0 : kCompileMemoryBytes;
     limits.keepOutputBytes = 64 << 10;
     limits.runAs = as;
+    limits.sandbox = sandbox;
     const ChildResult r = runChild(argv, limits);
     log += r.output;
     const bool exited = r.outcome == ChildResult::Outcome::ExitedWithoutResult ||
-                        r.outcome == ChildResult::Outcome::NonZeroExit;
-    if (!exited) log += "\nthe compiler " + r.explanation() + "\n";
+                        r.outcome == ChildResult::Outcome::NonZeroExit ||
+                        r.outcome == ChildResult::Outcome::ProtocolViolation;
+    if (!exited) stopped += "the compiler " + r.explanation() + "\n";
     std::error_code ec;
     return exited && r.exitCode == 0 && fs::exists(output, ec);
 }
 
-// A folder only its owner may use (0700), owned by `as` when given.
-bool makePrivateFolder(const fs::path& dir, const std::optional<UserId>& as, std::string& log) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    fs::permissions(dir, fs::perms::owner_all, fs::perm_options::replace, ec);
-    if (!ec && as && chown(dir.c_str(), as->uid, as->gid) != 0)
-        ec = std::error_code(errno, std::generic_category());
-    if (ec) log = dir.string() + ": cannot prepare the folder: " + ec.message();
-    return !ec;
+// Copies `from` into a new file `to` through descriptors: `to` must not exist (O_EXCL) and is
+// never followed as a link (O_NOFOLLOW), nor is `from` when `fromMayBeLink` is false; it must be
+// a regular file of at most kMaxCopyBytes. The copy is made owned by `owner` (fchown of the
+// descriptor, never chown by path) and readable by its owner alone. An empty string on
+// success, else what went wrong.
+std::string copyByDescriptor(const fs::path& from, const fs::path& to, bool fromMayBeLink,
+                             const std::optional<UserId>& owner) {
+    const int in = open(from.c_str(), O_RDONLY | O_CLOEXEC | (fromMayBeLink ? 0 : O_NOFOLLOW));
+    if (in < 0) return std::strerror(errno);
+    struct stat st;
+    if (fstat(in, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(in);
+        return "not a regular file";
+    }
+    if (std::size_t(st.st_size) > kMaxCopyBytes) {
+        close(in);
+        return "larger than " + std::to_string(kMaxCopyBytes >> 20) + " MiB";
+    }
+    const int out = open(to.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+    if (out < 0) {
+        const int error = errno;
+        close(in);
+        return std::strerror(error);
+    }
+    std::string problem;
+    char buffer[1 << 16];
+    for (;;) {
+        const ssize_t n = read(in, buffer, sizeof buffer);
+        if (n == 0) break;
+        if (n < 0 || write(out, buffer, std::size_t(n)) != n) {
+            problem = std::strerror(errno);
+            break;
+        }
+    }
+    if (problem.empty() && owner && fchown(out, owner->uid, owner->gid) != 0)
+        problem = std::strerror(errno);
+    close(in);
+    if (close(out) != 0 && problem.empty()) problem = std::strerror(errno);
+    return problem;
+}
+
+// What the link's "multiple definition of `X'" lines say, as one sentence for the student.
+std::string harnessClash(const std::string& log) {
+    const std::string marker = "multiple definition of `";
+    std::vector<std::string> names;
+    for (std::size_t at = log.find(marker); at != std::string::npos;
+         at = log.find(marker, at + 1)) {
+        const std::size_t begin = at + marker.size(), end = log.find('\'', begin);
+        if (end == std::string::npos) break;
+        const std::string name = log.substr(begin, end - begin);
+        if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+    if (names.empty()) return "";
+    std::string list;
+    for (std::size_t i = 0; i < names.size() && i < 5; ++i)
+        list += (i ? ", " : "") + names[i];
+    return "your file defines " + list +
+           ", which the suite or the grader's probe already defines, so the probe cannot be "
+           "linked: a lab file defines only the lab's functions (and helpers in an unnamed "
+           "namespace or marked static), never main() or the suite's own functions\n";
+}
+
+// A new folder only the grader may use (0700); it must not exist yet.
+bool makePrivateFolder(const fs::path& dir, std::string& log) {
+    if (mkdir(dir.c_str(), 0700) == 0) return true;
+    log = dir.string() + ": cannot make the folder: " + std::strerror(errno);
+    return false;
+}
+
+// Hands a folder the grader made to `as`, by descriptor.
+bool giveFolder(const fs::path& dir, const UserId& as, std::string& log) {
+    const int fd = open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    const bool ok = fd >= 0 && fchown(fd, as.uid, as.gid) == 0;
+    if (!ok)
+        log = dir.string() + ": cannot give the folder to " + as.name + ": " + std::strerror(errno);
+    if (fd >= 0) close(fd);
+    return ok;
 }
 
 } // namespace
@@ -88,26 +170,38 @@ std::string findStudentFile(const std::string& submissionDir, const std::string&
     return "";
 }
 
+SandboxSpec probeSandbox(const LabSpec& spec) {
+    SandboxSpec sandbox;
+    sandbox.readOnly = {(fs::path(suiteRoot()) / "scenes").string()};
+    sandbox.treeMemoryBytes = std::size_t(spec.memoryMiB * 1024.0 * 1024.0);
+    sandbox.maxProcesses = 32;
+    sandbox.tmpBytes = std::size_t{64} << 20;
+    sandbox.maxFileBytes = std::size_t{64} << 20;
+    return sandbox;
+}
+
 ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
-                      const std::string& workDir, const std::optional<UserId>& studentUser) {
+                      const std::string& workDir, const std::optional<UserId>& studentUser,
+                      bool sandboxed) {
     const auto start = std::chrono::steady_clock::now();
     ProbeBuild build;
     const fs::path root = suiteRoot();
     const fs::path labDir = root / "labs" / spec.lab;
-    const fs::path work = workDir, studentDir = work / "student", usesDir = work / "uses";
+    const fs::path work = workDir, studentDir = work / "student", usesDir = work / "uses",
+                   objectsDir = work / "objects";
     std::error_code ec;
     fs::remove_all(work, ec);
-    fs::create_directories(work, ec);
-    if (ec) {
-        build.log = workDir + ": cannot create the build folder: " + ec.message();
+    fs::create_directories(work.parent_path(), ec);
+    if (mkdir(work.c_str(), 0700) != 0) {
+        build.log = workDir + ": cannot create the build folder: " + std::strerror(errno);
         return build;
     }
     // Others may run the probe here but not list or read the folder; the student's files and the
     // earlier labs' reference files each get a folder of their own that only its owner can open.
     fs::permissions(work, fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec,
                     fs::perm_options::replace, ec);
-    if (!makePrivateFolder(studentDir, studentUser, build.log) ||
-        !makePrivateFolder(usesDir, std::nullopt, build.log))
+    if (!makePrivateFolder(studentDir, build.log) || !makePrivateFolder(usesDir, build.log) ||
+        !makePrivateFolder(objectsDir, build.log))
         return build;
 
     std::vector<std::pair<std::string, std::string>> copies; // (copy, the student's own path)
@@ -134,11 +228,9 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
             }
         }
         fs::path copy = studentDir / file;
-        fs::copy_file(found, copy, fs::copy_options::overwrite_existing, ec);
-        if (!ec && studentUser && chown(copy.c_str(), studentUser->uid, studentUser->gid) != 0)
-            ec = std::error_code(errno, std::generic_category());
-        if (ec) {
-            build.log = found + ": cannot copy: " + ec.message();
+        const std::string problem = copyByDescriptor(found, copy, true, studentUser);
+        if (!problem.empty()) {
+            build.log = found + ": cannot copy: " + problem;
             return build;
         }
         studentSources.push_back(copy.string());
@@ -195,16 +287,41 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
         }
 
     // Student code runs at compile time too (an #include can read any file it names), so it is
-    // compiled as the user its probe will run as.
-    std::string log;
+    // compiled as the user its probe will run as, in a sandbox that holds only the headers.
+    if (studentUser && !giveFolder(studentDir, *studentUser, build.log)) return build;
+    std::optional<SandboxSpec> compileSandbox;
+    if (sandboxed) {
+        SandboxSpec box;
+        box.readOnly = {(root / "labs").string(), (root / "common").string()};
+        for (const std::string& inc : splitList(toolchain::kIncludeDirs))
+            if (inc.rfind("/usr/", 0) != 0 && fs::is_directory(inc, ec))
+                box.readOnly.push_back(inc);
+        box.writable = studentDir.string();
+        box.workingDir = studentDir.string();
+        box.treeMemoryBytes = kCompileMemoryBytes;
+        box.tmpBytes = std::size_t{256} << 20;
+        box.maxFileBytes = kMaxCopyBytes;
+        compileSandbox = box;
+    }
+    std::string log, stopped;
     std::vector<std::string> objects;
     build.ok = true;
     for (const std::string& source : studentSources) {
         std::vector<std::string> argv = flags;
         const std::string object = source + ".o";
         argv.insert(argv.end(), {"-c", source, "-o", object});
-        build.ok = build.ok && compile(argv, object, studentUser, log);
-        objects.push_back(object);
+        build.ok = build.ok && compile(argv, object, studentUser, compileSandbox, log, stopped);
+        // The object is the student's file: the grader takes a copy it owns, never a link.
+        if (build.ok) {
+            const fs::path copy = objectsDir / fs::path(object).filename();
+            const std::string problem = copyByDescriptor(object, copy, false, std::nullopt);
+            if (!problem.empty()) {
+                stopped += "the compiled " + fs::path(object).filename().string() +
+                           " cannot be read: " + problem + "\n";
+                build.ok = false;
+            }
+            objects.push_back(copy.string());
+        }
     }
     if (build.ok) {
         std::vector<std::string> argv = flags;
@@ -213,19 +330,33 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
         argv.push_back("-I" + (root / "autograder").string());
         argv.insert(argv.end(), gradersSources.begin(), gradersSources.end());
         argv.insert(argv.end(), objects.begin(), objects.end());
+        // Every object of the suite's libraries is linked, used or not, so that a student's
+        // definition of one of their functions (the harness's runProbe, say) clashes at link
+        // time instead of silently replacing it.
+#ifdef __APPLE__
+        for (const std::string& lib : splitList(toolchain::kLibraries))
+            argv.push_back("-Wl,-force_load," + lib);
+#else
+        argv.push_back("-Wl,--whole-archive");
         for (const std::string& lib : splitList(toolchain::kLibraries))
             argv.push_back(lib);
+        argv.push_back("-Wl,--no-whole-archive");
+#endif
         build.binary = (work / "probe").string();
         argv.insert(argv.end(), {"-o", build.binary});
-        build.ok = compile(argv, build.binary, std::nullopt, log);
+        std::string linkLog;
+        build.ok = compile(argv, build.binary, std::nullopt, std::nullopt, linkLog, stopped);
+        if (!build.ok) stopped += harnessClash(linkLog);
+        log += linkLog;
     }
+
     build.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // Name the student's own file in the messages, not the scratch copy the compiler saw.
     for (const auto& [copy, original] : copies)
         for (std::size_t at = log.find(copy); at != std::string::npos;
              at = log.find(copy, at + original.size()))
             log.replace(at, copy.size(), original);
-    build.log = build.ok ? log : firstErrors(log, 24);
+    build.log = build.ok ? log : stopped + firstErrors(log, 24);
     return build;
 }
 

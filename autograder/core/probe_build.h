@@ -43,9 +43,20 @@ std::string findStudentFile(const std::string& submissionDir, const std::string&
 /// grader. In workDir, the student's copies are in student/ (owned by studentUser, mode 0700),
 /// the earlier labs' in uses/ (the grader's, 0700), and workDir itself is 0711: the probe can be
 /// run by studentUser, but not the reference files read.
+///
+/// With `sandboxed`, each student compile runs in a sandbox (runner/sandbox.h) that sees only
+/// the student-facing headers and the system's, writes only student/, and has 2 GiB of memory
+/// for the compiler's processes together. The student's files are copied in, and the objects
+/// copied out, by descriptor (O_NOFOLLOW, O_EXCL): a link put there cannot redirect the grader.
 ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
                       const std::string& workDir,
-                      const std::optional<UserId>& studentUser = std::nullopt);
+                      const std::optional<UserId>& studentUser = std::nullopt,
+                      bool sandboxed = false);
+
+/// The sandbox a lab's probe runs in: the suite's scenes read-only (the probe's binary is added
+/// by the caller), the lab's memory limit for all its processes together, no writable folder
+/// but a private 64 MiB /tmp.
+SandboxSpec probeSandbox(const LabSpec& spec);
 
 /// The root of the mclab source tree the grader was built from (or $MCLAB_ROOT).
 std::string suiteRoot();

@@ -485,7 +485,8 @@ TEST_CASE("Gradescope results.json: fields, totals, visibility", "[report]") {
     const GradeReport r = sampleReport();
     std::string error;
     REQUIRE(writeGradescopeJson((dir / "results.json").string(), r, &error));
-    CHECK_FALSE(fs::exists(dir / "results.json.tmp"));
+    // Nothing but the file itself is left in the folder.
+    CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
     const std::string text = readFile(dir / "results.json");
     CHECK(isValidUtf8(text));
     const nlohmann::json j = nlohmann::json::parse(text); // throws on invalid JSON or UTF-8
@@ -752,4 +753,21 @@ TEST_CASE("heat-map SVG: well-formed, one cell a value, shared scale, no data an
     XmlElement emptyRoot;
     CHECK(XmlChecker(emptySvg).parse(&emptyRoot, &why));
     INFO(why);
+}
+
+TEST_CASE("a results file is written past links planted beside it, never through them",
+          "[report]") {
+    const fs::path dir = tempFolder();
+    const fs::path victim = dir / "victim.txt";
+    {
+        std::ofstream(victim) << "untouched\n";
+    }
+    // The old way's temporary name, and the results file itself, as links to another file.
+    fs::create_symlink(victim, dir / "results.json.tmp");
+    fs::create_symlink(victim, dir / "results.json");
+    std::string error;
+    REQUIRE(writeGradescopeJson((dir / "results.json").string(), sampleReport(), &error));
+    CHECK(readFile(victim) == "untouched\n");
+    CHECK_FALSE(fs::is_symlink(dir / "results.json"));
+    CHECK(nlohmann::json::parse(readFile(dir / "results.json")).contains("tests"));
 }

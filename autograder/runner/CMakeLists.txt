@@ -1,6 +1,6 @@
 # The autograder's sandbox runner: runs untrusted probe programs in a child process (parent side,
 # child_process.h) and carries their results back over a data channel (channel.h).
-add_library(mcgrade_runner STATIC channel.cpp child_process.cpp)
+add_library(mcgrade_runner STATIC channel.cpp child_process.cpp sandbox.cpp)
 # Both "channel.h" and "runner/channel.h" work for users.
 target_include_directories(mcgrade_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                                  ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -19,7 +19,8 @@ if(MCLAB_BUILD_TESTS)
     list(APPEND RUNNER_TEST_CHILD_TARGETS child_${name})
   endforeach()
 
-  add_executable(mcgrade_runner_tests test_main.cpp test_runner.cpp test_channel.cpp)
+  add_executable(mcgrade_runner_tests test_main.cpp test_runner.cpp test_channel.cpp
+                                    test_sandbox.cpp)
   target_link_libraries(mcgrade_runner_tests PRIVATE mcgrade_runner mclab_catch2 mclab_warnings
                                                      Threads::Threads)
   target_compile_definitions(mcgrade_runner_tests

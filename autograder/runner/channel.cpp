@@ -13,7 +13,7 @@ namespace mc::grade {
 namespace {
 
 constexpr char kMagic[4] = {'M', 'C', 'G', 'R'};
-constexpr std::size_t kHeaderBytes = 8;
+constexpr std::size_t kHeaderBytes = 12;        // magic, version, nonce length; then the nonce
 constexpr std::size_t kRecordHeadBytes = 1 + 4; // type, name length; then name, then u64 count
 
 // Byte-wise encoding, so the format is little-endian on any host.
@@ -51,7 +51,7 @@ std::string printable(const std::string& name) {
 // ---------------------------------------------------------------------------------------------
 // ChannelWriter
 
-ChannelWriter::ChannelWriter(int fd) : fd_(fd) {
+ChannelWriter::ChannelWriter(int fd, std::string_view nonce) : fd_(fd) {
     if (fcntl(fd_, F_GETFD) == -1) {
         ok_ = false;
         std::fprintf(stderr,
@@ -60,10 +60,13 @@ ChannelWriter::ChannelWriter(int fd) : fd_(fd) {
                      fd_);
         return;
     }
+    nonce = nonce.substr(0, kMaxChannelNonceBytes);
     unsigned char header[kHeaderBytes];
     std::memcpy(header, kMagic, 4);
     storeU32(header + 4, kChannelVersion);
+    storeU32(header + 8, static_cast<std::uint32_t>(nonce.size()));
     writeAll(header, sizeof header);
+    writeAll(nonce.data(), nonce.size());
 }
 
 void ChannelWriter::writeAll(const void* data, std::size_t bytes) {
@@ -82,6 +85,7 @@ void ChannelWriter::writeAll(const void* data, std::size_t bytes) {
 
 void ChannelWriter::writeRecord(char type, std::string_view name, std::uint64_t count,
                                 const void* payload, std::size_t payloadBytes) {
+    if (type != 'E') ++records_;
     unsigned char head[kRecordHeadBytes];
     head[0] = static_cast<unsigned char>(type);
     storeU32(head + 1, static_cast<std::uint32_t>(name.size()));
@@ -126,7 +130,7 @@ void ChannelWriter::error(std::string_view kind, std::string_view message) {
 }
 
 void ChannelWriter::finish() {
-    writeRecord('E', {}, 0, nullptr, 0);
+    writeRecord('E', {}, records_, nullptr, 0);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -137,11 +141,19 @@ int runProbe(int argc, char** argv,
     // stdout into a pipe is fully buffered: a crash would lose the last lines printed, which are
     // the ones that say where it happened. Line buffering keeps them.
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
-    ChannelWriter channel;
+    // The run's nonce, from the first argument.
+    std::string_view nonce;
+    const std::string_view prefix = kChannelNonceArgument;
+    int first = 1;
+    if (argc > 1 && std::string_view(argv[1]).substr(0, prefix.size()) == prefix) {
+        nonce = std::string_view(argv[1]).substr(prefix.size());
+        first = 2;
+    }
+    ChannelWriter channel(kChannelFd, nonce);
     try {
         ProbeArgs args;
         if (argc > 0 && argv[0]) args.program = argv[0];
-        for (int i = 1; i < argc; ++i)
+        for (int i = first; i < argc; ++i)
             args.args.emplace_back(argv[i]);
         body(args, channel);
     } catch (const mc::NotImplemented& e) {
@@ -168,8 +180,9 @@ namespace {
 
 class Parser {
 public:
-    explicit Parser(const std::string& bytes)
-        : p_(reinterpret_cast<const unsigned char*>(bytes.data())), size_(bytes.size()) {}
+    Parser(const std::string& bytes, std::string_view nonce)
+        : p_(reinterpret_cast<const unsigned char*>(bytes.data())), size_(bytes.size()),
+          nonce_(nonce) {}
 
     ChannelData run() {
         if (size_ == 0)
@@ -183,7 +196,15 @@ public:
         if (version != kChannelVersion)
             return fail(4, "version " + std::to_string(version) + ", expected " +
                                std::to_string(kChannelVersion));
-        pos_ = kHeaderBytes;
+        const std::uint32_t nonceBytes = loadU32(p_ + 8);
+        if (nonceBytes > kMaxChannelNonceBytes)
+            return fail(8, "nonce length " + std::to_string(nonceBytes) + " is absurd");
+        if (size_ - kHeaderBytes < nonceBytes) return fail(8, "the nonce is cut off");
+        if (std::string_view(reinterpret_cast<const char*>(p_ + kHeaderBytes), nonceBytes) !=
+            nonce_)
+            return fail(kHeaderBytes, "the stream carries the nonce of another run");
+        pos_ = kHeaderBytes + nonceBytes;
+        std::uint64_t records = 0;
         // Every record consumes at least 13 bytes, so this loop ends.
         while (pos_ < size_) {
             std::size_t start = pos_;
@@ -203,7 +224,11 @@ public:
             pos_ += 8;
 
             if (type == 'E') {
-                if (nameBytes != 0 || count != 0) return fail(start, "malformed end marker");
+                if (nameBytes != 0) return fail(start, "malformed end marker");
+                if (count != records)
+                    return fail(start, "the end marker counts " + std::to_string(count) +
+                                           " records, but " + std::to_string(records) +
+                                           " came before it");
                 if (pos_ != size_)
                     return fail(pos_, std::to_string(size_ - pos_) + " bytes after the end marker");
                 data_.complete = true;
@@ -219,6 +244,7 @@ public:
             std::size_t payloadBytes = static_cast<std::size_t>(count * unit);
             const unsigned char* payload = p_ + pos_;
             pos_ += payloadBytes;
+            ++records;
 
             if (type == 'X') {
                 if (data_.error) return fail(start, "a second error record");
@@ -254,14 +280,15 @@ private:
 
     const unsigned char* p_;
     std::size_t size_;
+    std::string_view nonce_;
     std::size_t pos_ = 0;
     ChannelData data_;
 };
 
 } // namespace
 
-ChannelData parseChannel(const std::string& bytes) {
-    return Parser(bytes).run();
+ChannelData parseChannel(const std::string& bytes, std::string_view nonce) {
+    return Parser(bytes, nonce).run();
 }
 
 } // namespace mc::grade

@@ -5,16 +5,23 @@
 // so the student's own printing on stdout/stderr can never be mistaken for a result.
 //
 // Wire format (every integer little-endian, whatever the host):
-//   header : 4 bytes magic "MCGR", u32 version (= kChannelVersion)
+//   header : 4 bytes magic "MCGR", u32 version (= kChannelVersion), u32 nonce length, nonce
+//            bytes (the run's nonce: the parent hands it to the probe as the argument
+//            --channel-nonce=N)
 //   record : u8 type, u32 name length, name bytes, u64 count, payload
 //            type 'V' values : payload = count doubles, each the raw 8 bytes of its IEEE-754 bits
 //                              (NaN payloads, -0 and infinities survive exactly)
 //            type 'T' text   : payload = count bytes (any bytes, not necessarily UTF-8)
 //            type 'X' error  : name = kind ("not_implemented", "exception", "bad_alloc"),
 //                              payload = count bytes of message
-//            type 'E' end    : name length 0, count 0; written by finish(), must be last
+//            type 'E' end    : name length 0, count = the number of records before it; written
+//                              by finish(), must be last
 // A stream without the end marker is incomplete: the probe did not return normally (it crashed,
-// was killed, or student code called exit()).
+// was killed, or student code called exit()). The nonce and the count bind the records to one
+// run of the harness: results copied from another run, or written beside the harness's own, do
+// not parse. They prove nothing about the values themselves (student code shares the probe's
+// process and could write the same bytes): the grader checks those by replaying
+// (docs/autograder.md).
 #pragma once
 
 #include <cstddef>
@@ -28,20 +35,25 @@
 
 namespace mc::grade {
 
-inline constexpr std::uint32_t kChannelVersion = 1;
+inline constexpr std::uint32_t kChannelVersion = 2;
 /// The descriptor the channel lives on in the child.
 inline constexpr int kChannelFd = 3;
 /// Names (and error kinds) longer than this are a format error: a real probe never needs them.
 inline constexpr std::size_t kMaxChannelNameBytes = 1024;
+/// Longest nonce; the parent's are 32 hex digits.
+inline constexpr std::size_t kMaxChannelNonceBytes = 64;
+/// The probe's first argument when the parent gives it a nonce: this, then the nonce.
+inline constexpr const char* kChannelNonceArgument = "--channel-nonce=";
 
 // ---------------------------------------------------------------------------------------------
 // Child side: for probe programs only, never for student code.
 
 class ChannelWriter {
 public:
-    /// Writes the header on `fd` (the channel fd 3 when run by the autograder). If `fd` is not
-    /// open (a probe started by hand from a shell), says so once on stderr and discards results.
-    explicit ChannelWriter(int fd = kChannelFd);
+    /// Writes the header, with `nonce` (at most kMaxChannelNonceBytes), on `fd` (the channel
+    /// fd 3 when run by the autograder). If `fd` is not open (a probe started by hand from a
+    /// shell), says so once on stderr and discards results.
+    explicit ChannelWriter(int fd = kChannelFd, std::string_view nonce = {});
     ChannelWriter(const ChannelWriter&) = delete;
     ChannelWriter& operator=(const ChannelWriter&) = delete;
 
@@ -68,6 +80,7 @@ private:
 
     int fd_;
     bool ok_ = true;
+    std::uint64_t records_ = 0;
 };
 
 /// A probe's arguments: argv[0] as `program`, the rest in `args`.
@@ -82,7 +95,8 @@ inline constexpr int kProbeFailedExitCode = 1;
 /// Runs a probe's body with a ChannelWriter on fd 3 and turns every way it can fail into an
 /// error record: mc::NotImplemented → "not_implemented" (message: the function's name),
 /// std::bad_alloc → "bad_alloc", any other std::exception → "exception" (message: what()),
-/// anything else thrown → "exception". On success writes the end marker and returns 0;
+/// anything else thrown → "exception". A first argument --channel-nonce=N gives the header's
+/// nonce and is left out of ProbeArgs. On success writes the end marker and returns 0;
 /// on failure returns kProbeFailedExitCode. Makes stdout line-buffered first, so that the lines
 /// student code printed before a crash reach the report. Use as `return runProbe(argc, argv,
 /// body);` in main.
@@ -111,6 +125,8 @@ struct ChannelData {
 
 /// Parses channel bytes defensively: any input at all gives a ChannelData, never a crash, an
 /// allocation larger than the input, or a loop. Counts are checked against the bytes present.
-ChannelData parseChannel(const std::string& bytes);
+/// A header whose nonce is not `nonce` is a format error, and so is an end marker whose count
+/// is not the number of records before it.
+ChannelData parseChannel(const std::string& bytes, std::string_view nonce = {});
 
 } // namespace mc::grade

@@ -9,8 +9,10 @@
 #include <cstring>
 #include <fcntl.h>
 #include <grp.h>
+#include <memory>
 #include <poll.h>
 #include <pwd.h>
+#include <random>
 #include <stdexcept>
 #include <sys/mman.h>
 #include <sys/prctl.h>
@@ -104,6 +106,9 @@ enum ChildStep : int {
     kStepCoreLimit,
     kStepMemoryLimit,
     kStepCpuLimit,
+    kStepFileLimit,
+    kStepProcessLimit,
+    kStepCgroup,
     kStepRedirect,
     kStepExec
 };
@@ -124,6 +129,12 @@ const char* stepName(int step) {
         return "setrlimit(RLIMIT_AS)";
     case kStepCpuLimit:
         return "setrlimit(RLIMIT_CPU)";
+    case kStepFileLimit:
+        return "setrlimit(RLIMIT_FSIZE)";
+    case kStepProcessLimit:
+        return "setrlimit(RLIMIT_NPROC)";
+    case kStepCgroup:
+        return "joining the sandbox's cgroup";
     case kStepRedirect:
         return "dup2";
     case kStepExec:
@@ -151,6 +162,11 @@ struct ChildPlan {
     bool switchUser;
     uid_t uid;
     gid_t gid;
+    char* const* envp;    // nullptr: inherit the grader's environment
+    const int* cgroupFds; // cgroup.procs files to join; cgroupCount of them
+    int cgroupCount;
+    bool limitFiles, limitProcesses;
+    rlim_t fileBytes, processes;
 };
 
 [[noreturn]] void failInChild(const ChildPlan& plan, int step) {
@@ -173,6 +189,9 @@ void closeRange(unsigned first, unsigned last, int maxFd) {
 // lock (malloc's, stdio's) at the moment of fork, and the child would wait on it forever.
 [[noreturn]] void execChild(const ChildPlan& plan) {
     if (setpgid(0, 0) != 0) failInChild(plan, kStepProcessGroup);
+    // Join the run's cgroup while still the grader's user (the cgroup folders are root's).
+    for (int i = 0; i < plan.cgroupCount; ++i)
+        if (::write(plan.cgroupFds[i], "0", 1) != 1) failInChild(plan, kStepCgroup);
     // Groups first and uid last: once the uid is dropped, nothing else may be changed. Before
     // prctl, since a change of credentials clears the parent-death signal.
     if (plan.switchUser) {
@@ -203,6 +222,14 @@ void closeRange(unsigned first, unsigned last, int maxFd) {
     }
     struct rlimit cpu = {plan.cpuSoftSeconds, plan.cpuHardSeconds};
     if (setrlimit(RLIMIT_CPU, &cpu) != 0) failInChild(plan, kStepCpuLimit);
+    if (plan.limitFiles) {
+        struct rlimit fileSize = {plan.fileBytes, plan.fileBytes};
+        if (setrlimit(RLIMIT_FSIZE, &fileSize) != 0) failInChild(plan, kStepFileLimit);
+    }
+    if (plan.limitProcesses) {
+        struct rlimit processes = {plan.processes, plan.processes};
+        if (setrlimit(RLIMIT_NPROC, &processes) != 0) failInChild(plan, kStepProcessLimit);
+    }
 
     if (dup2(plan.stdinFd, 0) < 0 || dup2(plan.outputFd, 1) < 0 || dup2(plan.outputFd, 2) < 0 ||
         dup2(plan.channelFd, kChannelFd) < 0)
@@ -212,7 +239,10 @@ void closeRange(unsigned first, unsigned last, int maxFd) {
     closeRange(kChannelFd + 1, failureFd - 1, plan.maxFd);
     closeRange(failureFd + 1, ~0u, plan.maxFd);
 
-    execv(plan.path, plan.argv);
+    if (plan.envp)
+        execve(plan.path, plan.argv, plan.envp);
+    else
+        execv(plan.path, plan.argv);
     failInChild(plan, kStepExec);
 }
 
@@ -339,6 +369,8 @@ void classify(ChildResult& r, int status, bool timedOut, bool dataOverLimit) {
         r.outcome = Outcome::TimedOut;
     } else if (dataOverLimit) {
         r.outcome = Outcome::OutputTooLarge;
+    } else if (r.treeOutOfMemory) {
+        r.outcome = Outcome::OutOfMemory;
     } else if (r.data.error) {
         const std::string& kind = r.data.error->kind;
         r.outcome = kind == "bad_alloc"         ? Outcome::OutOfMemory
@@ -350,6 +382,8 @@ void classify(ChildResult& r, int status, bool timedOut, bool dataOverLimit) {
         r.outcome = Outcome::Crashed;
     } else if (r.exitCode != 0) {
         r.outcome = Outcome::NonZeroExit;
+    } else if (!r.data.formatError.empty()) {
+        r.outcome = Outcome::ProtocolViolation;
     } else {
         r.outcome = r.data.complete ? Outcome::Completed : Outcome::ExitedWithoutResult;
     }
@@ -412,6 +446,14 @@ std::string crashHint(const ChildResult& r) {
 
 // ---------------------------------------------------------------------------------------------
 
+std::string freshNonce() {
+    std::random_device source;
+    char text[33];
+    for (int i = 0; i < 4; ++i)
+        std::snprintf(text + 8 * i, 9, "%08x", unsigned(source()));
+    return std::string(text, 32);
+}
+
 bool memoryLimitEnforced() {
 #ifdef MCGRADE_ASAN
     return false;
@@ -440,6 +482,8 @@ const char* toString(Outcome outcome) {
         return "out of memory";
     case Outcome::OutputTooLarge:
         return "result data too large";
+    case Outcome::ProtocolViolation:
+        return "broke the data protocol";
     case Outcome::StartFailed:
         return "could not start";
     }
@@ -500,10 +544,11 @@ std::string ChildResult::explanation() const {
         return "threw an exception after " + elapsed(seconds) +
                (data.error ? ": " + clipped(data.error->message) : std::string());
     case Outcome::ExitedWithoutResult:
-        if (!data.formatError.empty())
-            return "exited (status 0) after " + elapsed(seconds) +
-                   " but its result data is malformed: " + data.formatError;
         return "called exit() (status 0) before handing over its result";
+    case Outcome::ProtocolViolation:
+        return "broke the grader's data protocol (" + data.formatError +
+               "): only the probe's own harness may write on the data channel (descriptor 3), "
+               "so these results are refused";
     case Outcome::NonZeroExit:
         return "exited with status " + std::to_string(exitCode) + " after " + elapsed(seconds) +
                (data.complete ? " although it handed over its result (0 means success)"
@@ -518,6 +563,11 @@ std::string ChildResult::explanation() const {
         return "did not finish within " + limitSeconds(limits.wallSeconds) +
                " (killed): an endless loop?";
     case Outcome::OutOfMemory:
+        if (treeOutOfMemory)
+            return "was killed after " + elapsed(seconds) + " when its processes together passed " +
+                   "the sandbox's memory limit of " +
+                   formatNumber("%g", double(limits.sandbox->treeMemoryBytes) / (1 << 20)) +
+                   " MiB (memory in /tmp and /dev/shm counts too)";
         return "ran out of memory (" + memoryLimitText(limits) + ") after " + elapsed(seconds);
     case Outcome::OutputTooLarge:
         return "sent more than " +
@@ -557,6 +607,31 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
         return startFailed("fcntl(F_DUPFD_CLOEXEC): " + errnoText(errno));
 
     std::vector<std::string> args = argv;
+    if (!limits.channelNonce.empty())
+        args.insert(args.begin() + 1, std::string(kChannelNonceArgument) + limits.channelNonce);
+    std::unique_ptr<RunCgroup> cgroup;
+    std::vector<std::string> environment;
+    if (limits.sandbox) {
+        if (geteuid() == 0 && !limits.runAs)
+            return startFailed("a sandboxed run needs a user to run as when the grader is root");
+        const SandboxSupport& support =
+            sandboxSupport(limits.runAs ? limits.runAs->uid : geteuid(),
+                           limits.runAs ? limits.runAs->gid : getegid());
+        if (!support.available()) return startFailed(support.describe());
+        args = sandboxedArgv(support, *limits.sandbox, args);
+        if (support.cgroups) {
+            std::string problem;
+            // bubblewrap's own two processes count too.
+            cgroup = RunCgroup::create(limits.sandbox->treeMemoryBytes,
+                                       limits.sandbox->maxProcesses + 2, problem);
+            if (!cgroup) return startFailed(problem);
+        }
+        environment = {"PATH=/usr/bin:/bin", "HOME=/tmp", "TMPDIR=/tmp", "LANG=C.UTF-8"};
+    }
+    std::vector<char*> cenv;
+    for (std::string& e : environment)
+        cenv.push_back(e.data());
+    cenv.push_back(nullptr);
     std::vector<char*> cargs;
     for (std::string& a : args)
         cargs.push_back(a.data());
@@ -586,6 +661,16 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
     plan.switchUser = limits.runAs.has_value();
     plan.uid = limits.runAs ? static_cast<uid_t>(limits.runAs->uid) : 0;
     plan.gid = limits.runAs ? static_cast<gid_t>(limits.runAs->gid) : 0;
+    plan.envp = limits.sandbox ? cenv.data() : nullptr;
+    plan.cgroupFds = cgroup ? cgroup->procsFds().data() : nullptr;
+    plan.cgroupCount = cgroup ? int(cgroup->procsFds().size()) : 0;
+    plan.limitFiles = limits.sandbox.has_value();
+    plan.fileBytes =
+        limits.sandbox ? clampToHardLimit(RLIMIT_FSIZE, double(limits.sandbox->maxFileBytes)) : 0;
+    // Without a cgroup, the process count of the user it runs as stands in (bubblewrap's two
+    // included); never for the grader's own user, whose other programs count too.
+    plan.limitProcesses = limits.sandbox && !cgroup && limits.runAs;
+    plan.processes = limits.sandbox ? limits.sandbox->maxProcesses + 2 : 0;
 
     const Clock::time_point start = Clock::now();
     const pid_t pid = fork();
@@ -680,13 +765,27 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
     // child still holds the group id, then reap the child.
     killpg(pid, SIGKILL);
     int status = 0;
+    struct rusage usage;
+    std::memset(&usage, 0, sizeof usage);
     pid_t reaped;
     do {
-        reaped = waitpid(pid, &status, 0);
+        reaped = wait4(pid, &status, 0, &usage);
     } while (reaped < 0 && errno == EINTR);
+    result.cpuSeconds = double(usage.ru_utime.tv_sec) + 1e-6 * double(usage.ru_utime.tv_usec) +
+                        double(usage.ru_stime.tv_sec) + 1e-6 * double(usage.ru_stime.tv_usec);
     if (!ended) endTime = Clock::now();
     result.seconds = std::chrono::duration<double>(endTime - start).count();
 
+    if (limits.sandbox) result.cpuSeconds = std::nan("");
+    if (cgroup) {
+        result.treeOutOfMemory = cgroup->oomKilled();
+        result.cpuSeconds = cgroup->cpuSeconds();
+        cgroup.reset(); // kills whatever is left in it, then removes it
+    }
+    // bubblewrap reports a program ended by signal N as exit status 128 + N.
+    if (limits.sandbox && WIFEXITED(status) && WEXITSTATUS(status) > 128 &&
+        WEXITSTATUS(status) < 128 + NSIG)
+        status = WEXITSTATUS(status) - 128; // the wait status of "killed by that signal"
     result.output = output.text();
     result.outputBytes = output.total();
     result.outputTruncated = output.truncated();
@@ -701,7 +800,7 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
     if (reaped != pid)
         return startFailed("waitpid: the exit status was taken by someone else (is SIGCHLD "
                            "ignored, or does another thread call waitpid(-1)?)");
-    if (!dataOverLimit) result.data = parseChannel(channelBytes);
+    if (!dataOverLimit) result.data = parseChannel(channelBytes, limits.channelNonce);
     classify(result, status, timedOut, dataOverLimit);
     return result;
 }

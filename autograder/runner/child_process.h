@@ -12,6 +12,7 @@
 #pragma once
 
 #include "channel.h"
+#include "sandbox.h"
 
 #include <cstddef>
 #include <optional>
@@ -42,13 +43,25 @@ struct ChildLimits {
     /// output. The rest is read and counted, never stored.
     std::size_t keepOutputBytes = 16 * 1024;
     /// Bytes the child may send on the data channel; past that it is killed (OutputTooLarge).
-    std::size_t maxDataBytes = std::size_t{512} << 20;
+    /// The grader holds at most twice this (the bytes and what they parse into), so the default
+    /// keeps it under 768 MiB whatever a child sends.
+    std::size_t maxDataBytes = std::size_t{192} << 20;
+    /// When not empty: the nonce the child's channel header must carry (channel.h), handed to
+    /// it as its first argument, --channel-nonce=N, which runProbe takes out. A fresh one per
+    /// run binds the records to that run.
+    std::string channelNonce;
     /// When set, the child drops every supplementary group and takes this user's gid and uid
     /// before anything else it does, so the program cannot read what that user cannot (the
     /// grader's root-only files: reference solutions, hidden tests). Needs a grader running as
     /// root; otherwise the child fails to start (StartFailed, "setgid: Operation not
     /// permitted").
     std::optional<UserId> runAs;
+    /// When set, the program runs inside a sandbox made to this spec (sandbox.h), with a clean
+    /// environment (PATH, HOME=/tmp, TMPDIR=/tmp, LANG=C.UTF-8 and nothing else), a file-size
+    /// limit, and its processes limited together by a cgroup where the machine has one (else by
+    /// RLIMIT_NPROC of runAs). Needs runAs when the grader is root, and sandboxSupport() to say
+    /// available(): otherwise the run fails to start (StartFailed) rather than run uncontained.
+    std::optional<SandboxSpec> sandbox;
 };
 
 struct ChildResult {
@@ -56,26 +69,35 @@ struct ChildResult {
         Completed,      ///< exit status 0 and a complete channel without an error record
         NotImplemented, ///< the probe reported mc::NotImplemented (data.error->message names it)
         Threw,          ///< the probe reported an exception other than bad_alloc
-        ExitedWithoutResult, ///< exit status 0 but the channel is incomplete or malformed
+        ExitedWithoutResult, ///< exit status 0 but the channel is incomplete
         NonZeroExit,         ///< exited with a status other than 0 and reported no error
         Crashed,             ///< ended by a signal (see signal, signalName)
         TimedOut,            ///< killed at the wall-time limit (or by the RLIMIT_CPU backstop)
-        OutOfMemory,         ///< the probe reported a std::bad_alloc
+        OutOfMemory,         ///< the probe reported a std::bad_alloc, or the sandbox's
+                             ///< cgroup killed a process at its memory limit
         OutputTooLarge,      ///< sent more than maxDataBytes on the data channel, killed
+        ProtocolViolation,   ///< exited 0, but its channel is malformed: another run's nonce,
+                             ///< a wrong record count, a duplicate, bytes after the end marker
         StartFailed,         ///< fork, pipe or exec failed (see startError)
     };
 
     Outcome outcome = Outcome::StartFailed;
-    int exitCode = -1;           ///< the exit status if the child exited, else -1
-    int signal = 0;              ///< the signal that ended the child, else 0 (SIGKILL if timed out)
-    std::string signalName;      ///< e.g. "SIGSEGV (segmentation fault)"; empty if no signal
-    double seconds = 0;          ///< wall time from fork until the child ended (or was killed)
-    std::string output;          ///< kept stdout+stderr as written: raw bytes, maybe not UTF-8
-    std::size_t outputBytes = 0; ///< all bytes the child wrote to stdout+stderr
+    int exitCode = -1;      ///< the exit status if the child exited, else -1
+    int signal = 0;         ///< the signal that ended the child, else 0 (SIGKILL if timed out)
+    std::string signalName; ///< e.g. "SIGSEGV (segmentation fault)"; empty if no signal
+    double seconds = 0;     ///< wall time from fork until the child ended (or was killed)
+    /// CPU time (user + system) as the kernel counted it, measured by the parent so the child
+    /// cannot misreport it: in a sandbox with a cgroup, of every process of the run; without a
+    /// sandbox, of the child and the descendants it waited for (wait4). NaN for a sandbox
+    /// without a cgroup, where the kernel keeps no such total.
+    double cpuSeconds = 0;
+    std::string output;           ///< kept stdout+stderr as written: raw bytes, maybe not UTF-8
+    std::size_t outputBytes = 0;  ///< all bytes the child wrote to stdout+stderr
     bool outputTruncated = false; ///< outputBytes > keepOutputBytes: a middle part is omitted
     ChannelData data;             ///< what the child handed over, parsed even if incomplete
     std::string startError;       ///< for StartFailed: which step failed and why
     ChildLimits limits;           ///< the limits it ran under, for the explanation
+    bool treeOutOfMemory = false; ///< the sandbox's cgroup memory limit was reached
 
     /// One sentence for the report, e.g. "crashed with SIGSEGV (segmentation fault) after
     /// 0.02 s: an invalid memory access, such as an array index out of range or a null pointer".
@@ -87,6 +109,10 @@ const char* toString(ChildResult::Outcome outcome);
 
 /// "SIGSEGV (segmentation fault)"; "signal 42" for one without a name.
 std::string describeSignal(int signal);
+
+/// A fresh random nonce for ChildLimits::channelNonce: 32 hex digits from the system's
+/// random source.
+std::string freshNonce();
 
 /// False in an AddressSanitizer build, where RLIMIT_AS is not applied: ASan reserves terabytes
 /// of address space for its shadow memory and cannot start under a limit of a few GiB.

@@ -122,7 +122,7 @@ TEST_CASE("channel: a stream cut at any byte never parses as complete", "[runner
 }
 
 TEST_CASE("channel: malformed streams give a format error", "[runner][channel]") {
-    const std::string header("MCGR\1\0\0\0", 8);
+    const std::string header("MCGR\2\0\0\0\0\0\0\0", 12);
     auto record = [](char type, const std::string& name, std::uint64_t count) {
         std::string r(1, type);
         for (int i = 0; i < 4; ++i)
@@ -140,8 +140,11 @@ TEST_CASE("channel: malformed streams give a format error", "[runner][channel]")
         const char* expected;
     };
     const Case cases[] = {
-        {"bad magic", std::string("MCGX\1\0\0\0", 8) + end, "bad magic"},
-        {"other version", std::string("MCGR\2\0\0\0", 8) + end, "version 2"},
+        {"bad magic", std::string("MCGX\2\0\0\0\0\0\0\0", 12) + end, "bad magic"},
+        {"other version", std::string("MCGR\1\0\0\0\0\0\0\0", 12) + end, "version 1"},
+        {"absurd nonce length", std::string("MCGR\2\0\0\0\xff\0\0\0", 12), "nonce length"},
+        {"nonce cut off", std::string("MCGR\2\0\0\0\5\0\0\0ab", 14), "nonce is cut off"},
+        {"end marker counting too few", header + record('T', "x", 0) + end, "counts 0 records"},
         {"header cut off", "MCG", "header is cut off"},
         {"unknown type", header + record('Q', "x", 0) + end, "unknown record type"},
         {"absurd name length", header + std::string("V\xff\xff\xff\xff", 5), "absurd"},
@@ -181,7 +184,8 @@ TEST_CASE("channel: random and mutated bytes never crash the parser", "[runner][
             for (char& b : bytes)
                 b = static_cast<char>(rng());
             if (trial % 4 == 1)
-                bytes.replace(0, std::min<std::size_t>(8, bytes.size()), "MCGR\1\0\0\0", 8);
+                bytes.replace(0, std::min<std::size_t>(12, bytes.size()), "MCGR\2\0\0\0\0\0\0\0",
+                              12);
         }
         ChannelData data = parseChannel(bytes);
         // Whatever was parsed fits in the input: nothing was invented or over-allocated.
@@ -202,4 +206,22 @@ TEST_CASE("channel: a writer on a descriptor that is not open discards quietly",
     channel.put("x", 1.0);
     channel.finish();
     CHECK_FALSE(channel.ok());
+}
+
+TEST_CASE("channel: records bound to another run's nonce do not parse", "[runner][channel]") {
+    int fd = memfd_create("channel-test", MFD_CLOEXEC);
+    REQUIRE(fd >= 0);
+    {
+        ChannelWriter channel(fd, "3f2a");
+        channel.put("x", 1.0);
+        channel.finish();
+    }
+    std::string bytes(static_cast<std::size_t>(lseek(fd, 0, SEEK_END)), '\0');
+    REQUIRE(pread(fd, bytes.data(), bytes.size(), 0) == ssize_t(bytes.size()));
+    close(fd);
+    CHECK(parseChannel(bytes, "3f2a").complete);
+    const ChannelData other = parseChannel(bytes, "9c01");
+    CHECK_FALSE(other.complete);
+    CHECK_THAT(other.formatError, Catch::Contains("nonce of another run"));
+    CHECK_FALSE(parseChannel(bytes).complete); // no nonce expected, one given
 }

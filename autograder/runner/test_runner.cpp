@@ -319,10 +319,10 @@ TEST_CASE("runner: garbage on the data channel is a format error, not a crash", 
     for (const char* mode : {"random", "huge_count", "trailing"}) {
         INFO(mode);
         ChildResult r = runChild(child("garbage_channel", {mode}), quick());
-        CHECK(r.outcome == Outcome::ExitedWithoutResult);
+        CHECK(r.outcome == Outcome::ProtocolViolation);
         CHECK_FALSE(r.data.complete);
         CHECK_FALSE(r.data.formatError.empty());
-        CHECK_THAT(r.explanation(), Catch::Contains("result data is malformed"));
+        CHECK_THAT(r.explanation(), Catch::Contains("broke the grader's data protocol"));
     }
 }
 
@@ -433,4 +433,19 @@ TEST_CASE("runner: describeSignal and toString", "[runner]") {
     CHECK(describeSignal(SIGXCPU) == "SIGXCPU (CPU time limit exceeded)");
     CHECK(describeSignal(63) == "signal 63");
     CHECK(std::string(toString(Outcome::TimedOut)) == "timed out");
+}
+
+TEST_CASE("runner: a run's nonce reaches the harness, and another run's records are refused",
+          "[runner]") {
+    ChildLimits limits = quick();
+    limits.channelNonce = freshNonce();
+    CHECK(limits.channelNonce.size() == 32);
+    CHECK(limits.channelNonce != freshNonce());
+    const ChildResult ok = runChild(child("normal"), limits);
+    INFO(ok.explanation());
+    CHECK(ok.outcome == Outcome::Completed);
+    // Records written for no nonce, or by hand for another one (garbage_channel's "trailing"
+    // mode without its junk would be complete under an empty nonce).
+    const ChildResult forged = runChild(child("garbage_channel", {"trailing"}), limits);
+    CHECK(forged.outcome == Outcome::ProtocolViolation);
 }

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
             bytes += static_cast<char>(x);
         }
     } else {
-        bytes = std::string("MCGR\1\0\0\0", 8);
+        bytes = std::string("MCGR\2\0\0\0\0\0\0\0", 12);
         if (mode == "huge_count") {
             bytes += std::string("V\1\0\0\0x", 6);
             bytes += std::string("\0\0\0\0\0\0\0\x10", 8);
