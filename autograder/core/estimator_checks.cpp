@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace mc::grade {
 
@@ -43,6 +44,59 @@ RmseSlope fitRmseSlope(const std::vector<int>& ns,
         logRmse.push_back(v > 0 ? std::log10(v) : -300.0);
     r.fit = fitLine(r.n, logRmse, r.logSd);
     return r;
+}
+
+namespace {
+
+bool within(double value, double want, double relTolerance) {
+    return std::fabs(value - want) <= relTolerance * std::fabs(want);
+}
+
+} // namespace
+
+bool checkRecomputed(TestResult& r, const std::vector<double>& handed,
+                     const std::function<Recomputed(std::size_t r)>& recompute, double relTolerance,
+                     const std::string& function, const std::string& formula, std::size_t picks) {
+    if (r.status != Status::Passed) return true;
+    const std::vector<std::size_t> chosen = replayPicks(handed.size(), picks);
+    for (std::size_t k : chosen) {
+        const Recomputed want = recompute(k);
+        bool match = false;
+        for (double w : want.conforming)
+            match = match || within(handed[k], w, relTolerance);
+        if (match) continue;
+        std::string wanted;
+        for (std::size_t i = 0; i < want.conforming.size(); ++i)
+            if (std::find(want.conforming.begin(), want.conforming.begin() + long(i),
+                          want.conforming[i]) == want.conforming.begin() + long(i))
+                wanted += (wanted.empty() ? "" : " or ") + exactText(want.conforming[i]);
+        r.status = Status::Failed;
+        r.summary = "the values handed over are not what " + function +
+                    " computes from the generator it was given: replicate " + std::to_string(k) +
+                    " gave " + exactText(handed[k]) + ", but " + formula +
+                    " from that replicate's generator is " + wanted;
+        r.details.push_back("FAIL  replay: the grader recomputed " + std::to_string(chosen.size()) +
+                            " of " + std::to_string(handed.size()) +
+                            " replicates (chosen after the answers came in) to a relative " +
+                            num(relTolerance) + "; replicate " + std::to_string(k) +
+                            " does not match");
+        r.diagnosis.clear();
+        for (const auto& [description, value] : want.mistakes)
+            if (within(handed[k], value, relTolerance)) {
+                r.diagnosis = description;
+                break;
+            }
+        if (r.diagnosis.empty())
+            r.diagnosis = function + " does not return " + formula +
+                          ": it uses a random source other than the rng argument, draws its "
+                          "numbers in another order or another number of them, or computes "
+                          "something else from them";
+        return false;
+    }
+    r.details.push_back(
+        "ok    replay: " + std::to_string(chosen.size()) + " of " + std::to_string(handed.size()) +
+        " replicates recomputed from their generators match to a relative " + num(relTolerance));
+    return true;
 }
 
 std::vector<std::string> probeArgs(const std::string& command, int n, int reps,
@@ -96,9 +150,11 @@ void checkUnbiased(TestContext& ctx, TestResult& r, const UnbiasedCheck& check) 
     std::vector<Summary> observed;
     std::vector<bool> finite;
     std::string firstNonFinite;
+    std::vector<std::vector<double>> runs;
     for (std::size_t k = 0; k < ns.size(); ++k) {
         ctx.run(probeArgs(check.command, ns[k], reps[k], ctx.seed() + k));
         const std::vector<double>& e = ctx.values("estimates", std::size_t(reps[k]));
+        if (check.replay) runs.push_back(e);
         Summary s = summarize(e);
         observed.push_back(s);
         // NaN or Inf fails this entry without a t-test (one comparison fewer than declared:
@@ -121,6 +177,8 @@ void checkUnbiased(TestContext& ctx, TestResult& r, const UnbiasedCheck& check) 
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = v.passed ? check.passed : firstNonFinite.empty() ? check.failed : firstNonFinite;
     if (!v.passed) r.diagnosis = diagnoseMeans(ns, observed, finite, check.mistakes);
+    for (std::size_t k = 0; k < runs.size() && r.status == Status::Passed; ++k)
+        check.replay(r, runs[k], ns[k], ctx.seed() + k);
 }
 
 std::string rmsePlotSvg(const std::vector<int>& ns, const RmseSlope& measured, double c,

@@ -48,6 +48,11 @@ struct UnbiasedCheck {
     std::function<double(int n)> varianceFloor;
     std::vector<MeanMistake> mistakes;
     std::string passed, failed; ///< the summary line either way
+    /// The replay check of each run's estimates (n and seed of the run), e.g. checkRecomputed,
+    /// made when the statistics passed; empty for none.
+    std::function<bool(TestResult& r, const std::vector<double>& estimates, int n,
+                       std::uint64_t seed)>
+        replay;
 };
 
 /// The unbiasedness test of an estimator lab: for each entry of params "n" (with "reps"), many
@@ -56,6 +61,26 @@ struct UnbiasedCheck {
 /// the first catalogued mistake whose predicted means fit every entry (|error| < 6 standard
 /// errors), or a deterministic estimator when every run gave the same value.
 void checkUnbiased(TestContext& ctx, TestResult& r, const UnbiasedCheck& check);
+
+/// What a conforming solution returns for one replicate (one value, or a few where the contract
+/// allows a few ways), and what known mistakes return from the same generator (to name one when
+/// the values match none of the conforming ones).
+struct Recomputed {
+    std::vector<double> conforming;
+    std::vector<std::pair<std::string, double>> mistakes;
+};
+
+/// The replay check of an estimator whose contract fixes how it uses its generator (labs 1 and
+/// 2), for a test whose other checks passed (r.status Passed; otherwise it does nothing): for
+/// replayPicks(handed.size(), picks) replicates r, `recompute(r)` recomputes from replicate r's
+/// generator, and handed[r] must be within `relTolerance` (relative) of a conforming value. On a
+/// mismatch the test fails: summary "the values handed over are not what <function> computes
+/// from the generator it was given: ...", and the diagnosis names a mistake whose value matched.
+/// Returns whether every replayed replicate matched.
+bool checkRecomputed(TestResult& r, const std::vector<double>& handed,
+                     const std::function<Recomputed(std::size_t r)>& recompute, double relTolerance,
+                     const std::string& function, const std::string& formula,
+                     std::size_t picks = 32);
 
 /// The probe arguments {command, "n=N", "reps=R", "seed=S"}.
 std::vector<std::string> probeArgs(const std::string& command, int n, int reps, std::uint64_t seed);

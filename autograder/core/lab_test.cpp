@@ -138,7 +138,7 @@ void TestContext::replayInFreshChild(const std::vector<std::string>& args,
                     "process for " +
                         std::to_string(chosen.size()) + " of the same " + std::to_string(items) +
                         " inputs, item " + std::to_string(chosen[k]) + " of '" + a.name + "' was " +
-                        num(before) + " and is now " + num(now) +
+                        exactText(before) + " and is now " + exactText(now) +
                         " (an answer must depend on its inputs and the generator it is given "
                         "alone: no random source of its own, no state kept between calls)");
             }

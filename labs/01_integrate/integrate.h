@@ -15,8 +15,11 @@
 namespace lab1 {
 
 /// The plain Monte Carlo estimate F_N of ∫₀¹ f(x) dx, f = mc::lectureIntegrand.
-/// Draw exactly one number from rng.uniform() per sample (uniform on [0, 1)), for n samples.
-/// n ≥ 1. The lecture's integrate(N), with drand48() replaced by the given generator.
+/// Draw exactly one number from rng.uniform() per sample (uniform on [0, 1)), for n samples:
+/// the i-th sample is Xᵢ = uᵢ, the i-th number drawn (1 − uᵢ will do too), and nothing else is
+/// drawn. The grader recomputes F_N from the same generator and requires your value to match it
+/// to rounding (any summation order is fine). n ≥ 1. The lecture's integrate(N), with drand48()
+/// replaced by the given generator.
 double integrate(int n, mc::Rng& rng);
 
 /// An estimate together with its estimated standard error.
@@ -25,7 +28,8 @@ struct Estimate {
     double standardError; ///< s / √N, s² the unbiased sample variance of the f(Xᵢ)
 };
 
-/// F_N and its standard error from the same n samples, one rng.uniform() each. n ≥ 2.
+/// F_N and its standard error from the same n samples, one rng.uniform() each, drawn as in
+/// integrate(): both are recomputed by the grader from the same generator. n ≥ 2.
 Estimate integrateWithError(int n, mc::Rng& rng);
 
 } // namespace lab1

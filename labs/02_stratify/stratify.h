@@ -18,12 +18,18 @@
 namespace lab2 {
 
 /// The jittered stratified estimate S_n of ∫₀¹ f(x) dx, f = mc::lectureIntegrand: n strata, one
-/// sample in each, each from its own rng.uniform(). n ≥ 1.
+/// sample in each, each from its own rng.uniform(): stratum i uses uᵢ, the i-th number drawn,
+/// as Xᵢ = (i + uᵢ)/n (visiting the strata from the last, or jittering by 1 − uᵢ, will do too),
+/// and nothing else is drawn. The grader recomputes S_n from the same generator and requires
+/// your value to match it to rounding. n ≥ 1.
 double integrateStratified(int n, mc::Rng& rng);
 
 /// A 2D jittered point set: nx·ny points in [0, 1)², exactly one in each cell
 /// [i/nx, (i+1)/nx) × [j/ny, (j+1)/ny), uniformly distributed within its cell, for
-/// i in [0, nx) and j in [0, ny). Any order. nx, ny ≥ 1. Lab 4 takes its light samples from it.
+/// i in [0, nx) and j in [0, ny). Each coordinate's jitter is its own rng.uniform(), 2·nx·ny
+/// numbers in all: x = (i + u)/nx, y = (j + v)/ny. Any order, of cells, of coordinates and of
+/// the points returned: the grader reads the jitters back from your points and requires them to
+/// be the generator's first 2·nx·ny numbers. nx, ny ≥ 1. Lab 4 takes its light samples from it.
 std::vector<mc::Vec2> jittered2D(int nx, int ny, mc::Rng& rng);
 
 } // namespace lab2

@@ -2,12 +2,17 @@
 //
 // Each test asks the probe for many independent estimates and compares them with what the
 // mathematics says they must be: mean I (unbiased), variance σ²/N, RMSE ∝ N^-1/2, a standard
-// error that matches the spread. Nothing depends on the order in which random numbers are drawn.
+// error that matches the spread. The statistics do not depend on the order in which random
+// numbers are drawn; the replay does, as the contract fixes it (sample i is the i-th number the
+// generator gives): for a random subset of each run's replicates the grader recomputes the
+// estimate itself from the same generator, so values that were not computed by integrate() from
+// the generator it was given fail (docs/autograder.md, "What the grader verifies itself").
 
 #include "core/estimator_checks.h"
 #include "core/quadrature.h"
 #include "labs/judges.h"
 #include "mc/integrand.h"
+#include "mc/rng.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +32,91 @@ double leftRiemannSum(int n) {
     return sum / n;
 }
 
+// The replay's tolerances, relative. A correct solution sums n <= 1e5 terms in [1/e, e] in some
+// order (plainly, pairwise, Kahan, backwards): its rounding error is below n·2^-53 relative even
+// in the worst case (1.1e-11 at n = 1e5), and a student's own f(x) differs from
+// mc::lectureIntegrand by a few ulps. The sample variance loses about a factor 10 more when
+// computed as (Σf² − n·F²)/(n − 1), since E[f²]/σ² is about 10. The tolerances are 90x those
+// worst cases; a forged value is off by about σ/√n (6e-3 at n = 1e4), a million times more.
+constexpr double kValueTolerance = 1e-9;
+constexpr double kErrorTolerance = 1e-8;
+
+// f(uᵢ) for the n numbers of replicate `stream`'s generator, or f(1 − uᵢ).
+std::vector<double> samples(int n, std::uint64_t seed, std::uint64_t stream, bool flipped) {
+    mc::Rng rng(seed, stream);
+    std::vector<double> f(static_cast<std::size_t>(n));
+    for (double& v : f) {
+        const double u = rng.uniform();
+        v = lectureIntegrand(flipped ? 1.0 - u : u);
+    }
+    return f;
+}
+
+double sum(const std::vector<double>& f) {
+    double s = 0.0;
+    for (double v : f)
+        s += v;
+    return s;
+}
+
+// s²: the two-pass sample variance with divisor n - 1 (0 for n < 2).
+double sampleVariance(const std::vector<double>& f) {
+    if (f.size() < 2) return 0.0;
+    const double mean = sum(f) / double(f.size());
+    double m2 = 0.0;
+    for (double v : f)
+        m2 += (v - mean) * (v - mean);
+    return m2 / double(f.size() - 1);
+}
+
+void addIfFinite(Recomputed& out, const char* description, double value) {
+    if (std::isfinite(value)) out.mistakes.emplace_back(description, value);
+}
+
+// What integrate(n, mc::Rng(seed, stream)) returns: (1/n) Σ f(uᵢ) (or with 1 − uᵢ, as uniform),
+// and what the catalogued mistakes of the mean return from the same numbers.
+Recomputed integrateReplay(int n, std::uint64_t seed, std::uint64_t stream) {
+    const std::vector<double> f = samples(n, seed, stream, false);
+    const double total = sum(f);
+    Recomputed out;
+    out.conforming = {total / n, sum(samples(n, seed, stream, true)) / n};
+    addIfFinite(out, "divides the sum by n - 1 instead of n", total / (n - 1.0));
+    addIfFinite(out, "divides the sum by n + 1 instead of n", total / (n + 1.0));
+    mc::Rng rng(seed, stream);
+    double wide = 0.0, first = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double u = rng.uniform();
+        wide += lectureIntegrand(2.0 * u);
+        if (i == 0) first = lectureIntegrand(u);
+    }
+    addIfFinite(out, "samples x over the wrong interval: x = 2u covers [0, 2], not [0, 1]",
+                wide / n);
+    addIfFinite(out, "one random number reused for every sample", first);
+    return out;
+}
+
+// What integrateWithError(n, mc::Rng(seed, stream)).standardError is: s/√n, and the catalogued
+// mistakes of it.
+Recomputed errorReplay(int n, std::uint64_t seed, std::uint64_t stream) {
+    const double s2 = sampleVariance(samples(n, seed, stream, false));
+    Recomputed out;
+    out.conforming = {std::sqrt(s2 / n),
+                      std::sqrt(sampleVariance(samples(n, seed, stream, true)) / n)};
+    addIfFinite(out, "reports the sample standard deviation s, not s / sqrt(n)", std::sqrt(s2));
+    addIfFinite(out, "reports the variance s^2 / n, not its square root", s2 / n);
+    addIfFinite(out, "the sample variance divides by n, not n - 1",
+                std::sqrt(s2 * (n - 1.0) / n / n));
+    return out;
+}
+
+// The replay of a run of `probe integrate n=N reps=R seed=S`: replicate r is mc::Rng(S, r).
+bool replayIntegrate(TestResult& r, const std::vector<double>& estimates, int n,
+                     std::uint64_t seed) {
+    return checkRecomputed(
+        r, estimates, [n, seed](std::size_t k) { return integrateReplay(n, seed, k); },
+        kValueTolerance, "integrate()", "(1/n) Σ f(uᵢ) of its first n numbers uᵢ");
+}
+
 const std::vector<MeanMistake>& meanMistakes() {
     static const double halfIntegralTo2 = 0.5 * integrate1D(lectureIntegrand, 0.0, 2.0, 256);
     static const std::vector<MeanMistake> mistakes = {
@@ -43,7 +133,8 @@ void unbiased(TestContext& ctx, TestResult& r) {
     checkUnbiased(ctx, r,
                   {"integrate", "integrate", kI, nullptr, meanMistakes(),
                    "the mean of many independent estimates is I = 1.77610 at every n",
-                   "the mean of many independent estimates is not I = 1.77610 (biased)"});
+                   "the mean of many independent estimates is not I = 1.77610 (biased)",
+                   replayIntegrate});
 }
 
 void variance(TestContext& ctx, TestResult& r) {
@@ -84,6 +175,7 @@ void variance(TestContext& ctx, TestResult& r) {
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary =
         "variance of integrate(" + std::to_string(n) + ") is " + num(ratio) + " x sigma^2/n";
+    replayIntegrate(r, e, n, ctx.seed());
 }
 
 void convergence(TestContext& ctx, TestResult& r) {
@@ -109,7 +201,11 @@ void convergence(TestContext& ctx, TestResult& r) {
             r.details);
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = "RMSE falls as n^" + num(slope.fit.slope) + " (expected n^-0.5)";
-    if (v.passed) return;
+    if (v.passed) {
+        for (std::size_t k = 0; k < ns.size(); ++k)
+            if (!replayIntegrate(r, estimates[k], ns[k], ctx.seed() + k)) break;
+        return;
+    }
     // One number reused for all n samples: every estimate is f(U), whose RMSE is sigma at any n.
     bool rmseIsSigma = true;
     for (double e : slope.rmse)
@@ -162,6 +258,15 @@ void standardError(TestContext& ctx, TestResult& r) {
             r.diagnosis = "the sample variance divides by n, not n - 1: s^2 is then biased low by "
                           "a factor (n - 1) / n";
     }
+    // The value and its standard error come from the same n numbers, as integrate() uses them.
+    const std::uint64_t seed = ctx.seed();
+    if (checkRecomputed(
+            r, values, [n, seed](std::size_t k) { return integrateReplay(n, seed, k); },
+            kValueTolerance, "integrateWithError()", "(1/n) Σ f(uᵢ) of its first n numbers uᵢ"))
+        checkRecomputed(
+            r, errors, [n, seed](std::size_t k) { return errorReplay(n, seed, k); },
+            kErrorTolerance, "integrateWithError()",
+            "the standard error s/√n of the same n samples f(uᵢ)");
 }
 
 void usesGivenRng(TestContext& ctx, TestResult& r) {
@@ -184,6 +289,12 @@ void usesGivenRng(TestContext& ctx, TestResult& r) {
     else if (other[0] == same[0])
         r.diagnosis = "ignores the random numbers: a deterministic grid, or a generator of its own "
                       "with a fixed seed";
+    // All three, from mc::Rng(seed, 0) twice and mc::Rng(seed + 1, 0).
+    const std::uint64_t seed = ctx.seed();
+    checkRecomputed(
+        r, {same[0], same[1], other[0]},
+        [n, seed](std::size_t k) { return integrateReplay(n, k < 2 ? seed : seed + 1, 0); },
+        kValueTolerance, "integrate()", "(1/n) Σ f(uᵢ) of its first n numbers uᵢ", 3);
 }
 
 void efficiency(TestContext& ctx, TestResult& r) {
@@ -197,23 +308,37 @@ void efficiency(TestContext& ctx, TestResult& r) {
         r.maxScore = 0.0;
         return;
     }
-    // Alternate student and reference runs, so that a busy machine slows both alike, and compare
-    // the fastest round of each (CPU time): interference only ever adds time.
-    double bestStudent = 1e300, bestReference = 1e300;
+    // CPU time as the kernel counted it for each probe process (measured here, never reported by
+    // the child). Alternate student and reference runs, so that a busy machine slows both alike,
+    // and compare the fastest round of each: interference only ever adds time. Each time includes
+    // the process's start-up and the probe's own work, so the fastest run of the reference probe
+    // with no replicates (reps=0: the same start-up, harness and sandbox) is subtracted from both:
+    // a trusted baseline, not the student's, which student code could slow down on purpose.
+    double bestStudent = 1e300, bestReference = 1e300, bestStartup = 1e300;
     std::vector<double> all, allRef;
+    std::vector<std::vector<double>> roundEstimates;
     for (int k = 0; k < rounds; ++k) {
         ctx.run(probeArgs("integrate", n, reps, ctx.seed() + k));
-        std::vector<double> e = ctx.values("estimates", std::size_t(reps));
-        requireFinite(e, "estimates");
-        double ts = ctx.values("seconds", 1)[0];
+        roundEstimates.push_back(ctx.values("estimates", std::size_t(reps)));
+        requireFinite(roundEstimates.back(), "estimates");
+        const double ts = ctx.lastCpuSeconds();
         ctx.runWith(reference, probeArgs("integrate", n, reps, ctx.seed() + 1000 + k));
         std::vector<double> er = ctx.values("estimates", std::size_t(reps));
-        double tr = ctx.values("seconds", 1)[0];
+        const double tr = ctx.lastCpuSeconds();
+        ctx.runWith(reference, probeArgs("integrate", n, 0, ctx.seed()));
+        bestStartup = std::min(bestStartup, ctx.lastCpuSeconds());
         bestStudent = std::min(bestStudent, ts);
         bestReference = std::min(bestReference, tr);
-        all.insert(all.end(), e.begin(), e.end());
+        all.insert(all.end(), roundEstimates.back().begin(), roundEstimates.back().end());
         allRef.insert(allRef.end(), er.begin(), er.end());
     }
+    r.details.push_back("      CPU time of the fastest round: your probe " + num(bestStudent) +
+                        " s, the reference's " + num(bestReference) + " s, the reference probe " +
+                        "with no replicates (start-up) " + num(bestStartup) + " s");
+    // A floor of 1% of the reference's time: below it the measurement says nothing more.
+    const double netReference = std::max(bestReference - bestStartup, 1e-6);
+    bestStudent = std::max(bestStudent - bestStartup, 0.01 * netReference);
+    bestReference = netReference;
     const double speed =
         bestReference / std::max(bestStudent, 1e-9); // > 1: the student's is faster
     const double varStudent = summarize(all).variance, varReference = summarize(allRef).variance;
@@ -221,7 +346,9 @@ void efficiency(TestContext& ctx, TestResult& r) {
     Verdicts v;
     v.check(ratio >= minRatio,
             "efficiency 1/(variance x time) relative to the reference: " + num(ratio) +
-                " (needs >= " + num(minRatio) + "); CPU time per estimate, fastest round " +
+                " (needs >= " + num(minRatio) +
+                "); CPU time per estimate (measured by the grader, start-up subtracted), fastest "
+                "round " +
                 num(bestStudent / reps) + " s vs " + num(bestReference / reps) + " s; variance " +
                 num(varStudent) + " vs " + num(varReference),
             r.details);
@@ -231,6 +358,8 @@ void efficiency(TestContext& ctx, TestResult& r) {
         r.diagnosis = speed < minRatio
                           ? "correct but slow: look for work repeated inside the loop"
                           : "correct but noisy: the estimate varies more than it should";
+    for (int k = 0; k < rounds; ++k)
+        if (!replayIntegrate(r, roundEstimates[std::size_t(k)], n, ctx.seed() + k)) break;
 }
 
 } // namespace

@@ -1,10 +1,10 @@
 // Lab 1 probe: runs the student's integrate() / integrateWithError() and hands the numbers over
 // the data channel. It judges nothing; the grader does.
 //
-//   probe integrate  n=N reps=R seed=S   -> "estimates" (R values), "seconds" (CPU time)
+//   probe integrate  n=N reps=R seed=S   -> "estimates" (R values); the grader times the run
 //   probe with_error n=N reps=R seed=S   -> "values", "errors" (R each)
 //   probe repeat     n=N seed=S          -> "same" (two runs, one seed), "other" (another seed)
-// Replicate r draws from mc::Rng(seed, r): independent streams.
+// Replicate r draws from mc::Rng(seed, r): independent streams, which the grader replays.
 
 #include "integrate.h"
 #include "labs/probe_args.h"
@@ -21,14 +21,11 @@ int main(int argc, char** argv) {
         if (command == "integrate") {
             const std::uint64_t reps = probeArg(args, "reps");
             std::vector<double> estimates(reps);
-            const double start = mc::threadCpuSeconds();
             for (std::uint64_t r = 0; r < reps; ++r) {
                 mc::Rng rng(seed, r);
                 estimates[r] = lab1::integrate(n, rng);
             }
-            double seconds = mc::threadCpuSeconds() - start;
             out.put("estimates", estimates);
-            out.put("seconds", seconds);
         } else if (command == "with_error") {
             const std::uint64_t reps = probeArg(args, "reps");
             std::vector<double> values(reps), errors(reps);

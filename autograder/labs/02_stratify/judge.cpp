@@ -1,12 +1,16 @@
 // Lab 2's tests: jittered stratified integration, and the 2D jittered point set.
 //
 // The exact mean and variance of the jittered estimator are computed here by quadrature, stratum
-// by stratum, so the tests hold for any correct way of drawing the jitter.
+// by stratum, so the statistics hold for any correct way of drawing the jitter. The replay then
+// recomputes a random subset of each run's replicates from the generator they were given (the
+// contract fixes which number each stratum takes), so values not computed by the student's
+// functions from that generator fail (docs/autograder.md, "What the grader verifies itself").
 
 #include "core/estimator_checks.h"
 #include "core/quadrature.h"
 #include "labs/judges.h"
 #include "mc/integrand.h"
+#include "mc/rng.h"
 
 #include <algorithm>
 #include <cmath>
@@ -47,11 +51,135 @@ double sharedJitterVariance(int n) {
     return m2 - m1 * m1;
 }
 
+// The replay's tolerance for the 1D estimate, relative: a correct solution sums n <= 1e5 terms in
+// [1/e, e] in any order, with rounding below n·2^-53 relative (1.1e-11 at n = 1e5) even in the
+// worst case, and (i + u)/n computed any way changes f by a few ulps. A forged estimate is off by
+// about its own spread, 1.16·n^-1.5 (1.2e-6 at n = 1e4), a thousand times the tolerance.
+constexpr double kValueTolerance = 1e-9;
+// The 2D set's tolerance, absolute, on each jitter read back from a point as x·nx − i: a point
+// (i + u)/nx carries a rounding error of about nx·2^-53 there (2e-15 at nx = 16); the generator's
+// numbers are 2^-32 = 2.3e-10 apart.
+constexpr double kJitterTolerance = 1e-12;
+
+// What integrateStratified(n, mc::Rng(seed, stream)) returns: stratum i takes the i-th number
+// (or, visiting the strata from the last, stratum n - 1 - i does), as (i + u)/n or (i + 1 - u)/n;
+// and what the catalogued mistakes of the mean return from the same numbers.
+Recomputed stratifiedReplay(int n, std::uint64_t seed, std::uint64_t stream) {
+    mc::Rng rng(seed, stream);
+    std::vector<double> u(static_cast<std::size_t>(n));
+    for (double& v : u)
+        v = rng.uniform();
+    auto average = [&](auto x, int from, int to) {
+        double sum = 0.0;
+        for (int i = from; i < to; ++i)
+            sum += f(x(i));
+        return sum / n;
+    };
+    Recomputed out;
+    for (bool reverse : {false, true})
+        for (bool flip : {false, true})
+            out.conforming.push_back(average(
+                [&](int i) {
+                    const double t = u[std::size_t(reverse ? n - 1 - i : i)];
+                    return (i + (flip ? 1.0 - t : t)) / n;
+                },
+                0, n));
+    const double plain = out.conforming[0];
+    auto add = [&](const char* description, double value) {
+        if (std::isfinite(value)) out.mistakes.emplace_back(description, value);
+    };
+    add("divides the sum by n - 1 instead of n", plain * n / (n - 1.0));
+    add("divides the sum by n + 1 instead of n", plain * n / (n + 1.0));
+    add("strata offset by half a cell: x = (i + 0.5 + u) / n runs past 1",
+        average([&](int i) { return (i + 0.5 + u[std::size_t(i)]) / n; }, 0, n));
+    add("a stratum skipped: the loop misses the last stratum (i < n - 1) but divides by n",
+        average([&](int i) { return (i + u[std::size_t(i)]) / n; }, 0, n - 1));
+    add("a stratum skipped: the loop starts at i = 1 but divides by n",
+        average([&](int i) { return (i + u[std::size_t(i - 1)]) / n; }, 1, n));
+    add("one random number reused for every stratum",
+        average([&](int i) { return (i + u[0]) / n; }, 0, n));
+    add("the midpoint rule x = (i + 0.5) / n (or another fixed grid) in place of a random jitter",
+        average([&](int i) { return (i + 0.5) / n; }, 0, n));
+    return out;
+}
+
+bool replayStratified(TestResult& r, const std::vector<double>& estimates, int n,
+                      std::uint64_t seed) {
+    return checkRecomputed(
+        r, estimates, [n, seed](std::size_t k) { return stratifiedReplay(n, seed, k); },
+        kValueTolerance, "integrateStratified()", "(1/n) Σ f((i + uᵢ)/n), uᵢ its i-th number,");
+}
+
+// The replay of jittered2D sets (a run with nx, ny, seed; set k drew from mc::Rng(seed, k)): the
+// jitters read back from the points, x·nx − i and y·ny − j, must be the 2·nx·ny numbers the
+// generator gave (in any order: the contract leaves the order of cells and coordinates free), or
+// all of them 1 − u. For a test whose other checks passed; fails it on a mismatch.
+void replayJittered(TestResult& r, const std::vector<double>& pts, int nx, int ny,
+                    std::uint64_t seed, std::size_t sets) {
+    if (r.status != Status::Passed) return;
+    const std::size_t perSet = std::size_t(nx) * std::size_t(ny);
+    if (pts.size() != 2 * perSet * sets) return; // a wrong count fails its own check
+    const std::vector<std::size_t> chosen = replayPicks(sets, 32);
+    for (std::size_t k : chosen) {
+        std::vector<double> jitter, drawn, flipped, xs, ys;
+        for (std::size_t p = 0; p < perSet; ++p) {
+            const double x = pts[2 * (k * perSet + p)] * nx, y = pts[2 * (k * perSet + p) + 1] * ny;
+            xs.push_back(x - std::floor(x));
+            ys.push_back(y - std::floor(y));
+        }
+        jitter = xs;
+        jitter.insert(jitter.end(), ys.begin(), ys.end());
+        mc::Rng rng(seed, k);
+        for (std::size_t i = 0; i < 2 * perSet; ++i) {
+            drawn.push_back(rng.uniform());
+            flipped.push_back(1.0 - drawn.back());
+        }
+        std::sort(jitter.begin(), jitter.end());
+        std::sort(drawn.begin(), drawn.end());
+        std::sort(flipped.begin(), flipped.end());
+        auto same = [&](const std::vector<double>& want) {
+            for (std::size_t i = 0; i < want.size(); ++i)
+                if (!(std::fabs(jitter[i] - want[i]) <= kJitterTolerance)) return false;
+            return true;
+        };
+        if (same(drawn) || same(flipped)) continue;
+        r.status = Status::Failed;
+        r.summary = "the values handed over are not what jittered2D() computes from the "
+                    "generator it was given: the jitters of set " +
+                    std::to_string(k) + " (x·nx − i and y·ny − j of its points) are not the " +
+                    std::to_string(2 * perSet) + " numbers its generator gives";
+        r.details.push_back(
+            "FAIL  replay: the grader recomputed " + std::to_string(chosen.size()) + " of " +
+            std::to_string(sets) + " sets (chosen after the answers came in), to " +
+            num(kJitterTolerance) + " per jitter; set " + std::to_string(k) + " does not match");
+        const bool centres = std::all_of(jitter.begin(), jitter.end(), [](double c) {
+            return std::fabs(c - 0.5) <= kJitterTolerance;
+        });
+        if (centres)
+            r.diagnosis = "every point at the cell centre: no jitter";
+        else if (std::equal(xs.begin(), xs.end(), ys.begin()))
+            r.diagnosis = "the same random number used for x and y: points on the cell's diagonal";
+        else
+            r.diagnosis = "the jitters are not the generator's numbers: jittered2D() uses a random "
+                          "source other than the rng argument, draws other than one number per "
+                          "coordinate, or computes something else from them";
+        return;
+    }
+    r.details.push_back("ok    replay: the jitters of " + std::to_string(chosen.size()) + " of " +
+                        std::to_string(sets) + " sets recomputed from their generators match to " +
+                        num(kJitterTolerance));
+}
+
 std::vector<std::string> args(const char* command, std::map<std::string, long long> kv) {
     std::vector<std::string> a{command};
     for (const auto& [k, v] : kv)
         a.push_back(k + "=" + std::to_string(v));
     return a;
+}
+
+// The seed of a test's k-th run, as the probe is given it.
+long long runSeed(const TestContext& ctx, std::size_t k) {
+    return (long long)(ctx.seed() % (1ULL << 62)) + (long long)k;
 }
 
 const std::vector<MeanMistake>& meanMistakes() {
@@ -74,20 +202,20 @@ void unbiased(TestContext& ctx, TestResult& r) {
                   {"stratified", "integrateStratified", kI,
                    [](int n) { return jitteredVariance(n) * 1e-6; }, meanMistakes(),
                    "the mean of many jittered estimates is I = 1.77610 at every n",
-                   "the jittered estimate is biased"});
+                   "the jittered estimate is biased", replayStratified});
 }
 
 void jittered(TestContext& ctx, TestResult& r) {
     const std::vector<int> ns = ctx.spec().params.at("n").get<std::vector<int>>();
     const int reps = ctx.param("reps");
     Verdicts v;
+    std::vector<std::vector<double>> runs;
     for (std::size_t k = 0; k < ns.size(); ++k) {
         const int n = ns[k];
-        ctx.run(args("stratified", {{"n", n},
-                                    {"reps", reps},
-                                    {"seed", (long long)(ctx.seed() % (1ULL << 62)) + long(k)}}));
+        ctx.run(args("stratified", {{"n", n}, {"reps", reps}, {"seed", runSeed(ctx, k)}}));
         const std::vector<double>& e = ctx.values("estimates", std::size_t(reps));
         requireFinite(e, "estimates");
+        runs.push_back(e);
         Summary s = summarize(e);
         const double expected = jitteredVariance(n);
         if (s.variance == 0.0) {
@@ -117,6 +245,8 @@ void jittered(TestContext& ctx, TestResult& r) {
     r.summary = v.passed
                     ? "the spread of the estimates is that of one independent jitter per stratum"
                     : "the spread of the estimates is not that of jittered sampling";
+    for (std::size_t k = 0; k < runs.size(); ++k)
+        if (!replayStratified(r, runs[k], ns[k], std::uint64_t(runSeed(ctx, k)))) break;
 }
 
 void convergence(TestContext& ctx, TestResult& r) {
@@ -126,9 +256,7 @@ void convergence(TestContext& ctx, TestResult& r) {
     const int nCheck = ctx.param("rmse_at_n");
     std::vector<std::vector<double>> estimates;
     for (std::size_t k = 0; k < ns.size(); ++k) {
-        ctx.run(args("stratified", {{"n", ns[k]},
-                                    {"reps", reps},
-                                    {"seed", (long long)(ctx.seed() % (1ULL << 62)) + long(k)}}));
+        ctx.run(args("stratified", {{"n", ns[k]}, {"reps", reps}, {"seed", runSeed(ctx, k)}}));
         estimates.push_back(ctx.values("estimates", std::size_t(reps)));
         requireFinite(estimates.back(), "estimates");
     }
@@ -155,6 +283,8 @@ void convergence(TestContext& ctx, TestResult& r) {
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = "RMSE falls as n^" + num(slope.fit.slope) + " (jittered: n^-1.5)";
+    for (std::size_t k = 0; k < ns.size(); ++k)
+        if (!replayStratified(r, estimates[k], ns[k], std::uint64_t(runSeed(ctx, k)))) break;
     if (!v.passed && std::fabs(slope.fit.slope + 1.0) < 0.15)
         r.diagnosis = "error falling as 1/n: one random number reused for every stratum (a "
                       "randomly shifted grid)";
@@ -188,17 +318,21 @@ bool swappedIndices(const std::vector<double>& pts, std::size_t count, int nx, i
 void cells(TestContext& ctx, TestResult& r) {
     const std::vector<std::vector<int>> grids =
         ctx.spec().params.at("grids").get<std::vector<std::vector<int>>>();
+    struct Set {
+        int nx, ny;
+        std::vector<double> points;
+    };
+    std::vector<Set> sets;
     Verdicts v;
     for (const std::vector<int>& g : grids) {
         const int nx = g.at(0), ny = g.at(1);
         const std::string name = std::to_string(nx) + " x " + std::to_string(ny);
-        ctx.run(args("jittered2d", {{"nx", nx},
-                                    {"ny", ny},
-                                    {"reps", 1},
-                                    {"seed", (long long)(ctx.seed() % (1ULL << 62))}}));
+        ctx.run(
+            args("jittered2d", {{"nx", nx}, {"ny", ny}, {"reps", 1}, {"seed", runSeed(ctx, 0)}}));
         const std::size_t size = std::size_t(ctx.values("sizes", 1)[0]);
         const std::vector<double>& pts = ctx.values("points");
         requireFinite(pts, "points");
+        sets.push_back({nx, ny, pts});
         const std::size_t expected = std::size_t(nx) * std::size_t(ny);
         if (size != expected) {
             v.check(false,
@@ -236,15 +370,15 @@ void cells(TestContext& ctx, TestResult& r) {
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary =
         v.passed ? "exactly one point in every cell, for every grid" : "not one point per cell";
+    for (const Set& set : sets)
+        replayJittered(r, set.points, set.nx, set.ny, std::uint64_t(runSeed(ctx, 0)), 1);
 }
 
 void withinCells(TestContext& ctx, TestResult& r) {
     const int nx = ctx.param("nx"), ny = ctx.param("ny"), reps = ctx.param("reps"),
               bins = ctx.param("bins");
-    ctx.run(args("jittered2d", {{"nx", nx},
-                                {"ny", ny},
-                                {"reps", reps},
-                                {"seed", (long long)(ctx.seed() % (1ULL << 62))}}));
+    ctx.run(
+        args("jittered2d", {{"nx", nx}, {"ny", ny}, {"reps", reps}, {"seed", runSeed(ctx, 0)}}));
     const std::vector<double>& sizes = ctx.values("sizes", std::size_t(reps));
     const std::vector<double>& pts = ctx.values("points");
     requireFinite(pts, "points");
@@ -284,6 +418,7 @@ void withinCells(TestContext& ctx, TestResult& r) {
         else if (diagonal > 0.9 * points)
             r.diagnosis = "the same random number used for x and y: points on the cell's diagonal";
     }
+    replayJittered(r, pts, nx, ny, std::uint64_t(runSeed(ctx, 0)), std::size_t(reps));
 }
 
 } // namespace

@@ -1,9 +1,9 @@
 // Lab 2 probe: runs the student's integrateStratified() / jittered2D() and hands the numbers over
 // the data channel. It judges nothing; the grader does.
 //
-//   probe stratified n=N reps=R seed=S           -> "estimates" (R values), "seconds" (CPU time)
+//   probe stratified n=N reps=R seed=S           -> "estimates" (R values)
 //   probe jittered2d nx=X ny=Y reps=R seed=S     -> "sizes" (R point counts), "points" (x, y, ...)
-// Replicate r draws from mc::Rng(seed, r): independent streams.
+// Replicate r draws from mc::Rng(seed, r): independent streams, which the grader replays.
 
 #include "labs/probe_args.h"
 #include "stratify.h"
@@ -19,13 +19,11 @@ int main(int argc, char** argv) {
         if (command == "stratified") {
             const int n = int(probeArg(args, "n"));
             std::vector<double> estimates(reps);
-            const double start = mc::threadCpuSeconds();
             for (std::uint64_t r = 0; r < reps; ++r) {
                 mc::Rng rng(seed, r);
                 estimates[r] = lab2::integrateStratified(n, rng);
             }
             out.put("estimates", estimates);
-            out.put("seconds", mc::threadCpuSeconds() - start);
         } else if (command == "jittered2d") {
             const int nx = int(probeArg(args, "nx")), ny = int(probeArg(args, "ny"));
             std::vector<double> sizes, points;

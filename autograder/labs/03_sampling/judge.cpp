@@ -224,11 +224,18 @@ void distribution(TestContext& ctx, TestResult& r, Sampler s) {
     const double domainArea = si.disc ? kPi : 0.5;
     const std::size_t n =
         std::size_t(std::llround(ctx.paramNumber("per_cell") * domainArea / g.cellArea()));
-    if (s == Sampler::Rejection)
-        ctx.run({"rejection", arg("n", n), arg("seed", ctx.seed())});
-    else
-        ctx.run({"warp", arg("map", int(si.map)), arg("n", n), arg("seed", ctx.seed())});
     const std::size_t dim = s == Sampler::TrianglePoint ? 3 : 2;
+    if (s == Sampler::Rejection) {
+        ctx.run({"rejection", arg("n", n), arg("seed", ctx.seed())});
+    } else {
+        const std::vector<std::string> args{"warp", arg("map", int(si.map)), arg("n", n),
+                                            arg("seed", ctx.seed())};
+        ctx.run(args);
+        // A warp is a function of its input: a fresh process must map a few of the same inputs
+        // to the same points, bit for bit (docs/autograder.md, "What the grader verifies
+        // itself").
+        ctx.replayInFreshChild(args, {{"points", dim}}, n);
+    }
     const std::vector<double>& raw = ctx.values("points", n * dim);
     requireFinite(raw, fn + " points");
 

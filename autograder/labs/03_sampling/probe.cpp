@@ -2,7 +2,8 @@
 // (labs/03_sampling/inputs.h) and hands the numbers over the data channel. It judges nothing.
 //
 //   probe warp map=K n=N seed=S       -> "points": the map K (inputs.h Map) at uniformInputs(S, N)
-//                                        (x, y per point; x, y, z for the triangle point)
+//                                        (x, y per point; x, y, z for the triangle point);
+//                                        "pick=i,j,...": only those inputs (the grader's replay)
 //   probe rejection n=N seed=S        -> "points" (x, y), "draws": the numbers each call drew
 //                                        (-1 once a call drew more than the cap, and after it)
 //   probe jacobian map=K n=N seed=S   -> "points": the map at the 5 stencil inputs of each of
@@ -78,8 +79,10 @@ int main(int argc, char** argv) {
         std::vector<double> points, extra;
         if (command == "warp") {
             const Map map = mapArg(args);
-            for (const mc::Vec2& u : uniformInputs(probeArg(args, "seed"), probeArg(args, "n")))
-                evaluate(map, u, tri, points);
+            const std::vector<mc::Vec2> us =
+                uniformInputs(probeArg(args, "seed"), probeArg(args, "n"));
+            for (std::uint64_t i : probePicks(args, us.size()))
+                evaluate(map, us[i], tri, points);
             out.put("points", points);
         } else if (command == "rejection") {
             const std::uint64_t n = probeArg(args, "n");

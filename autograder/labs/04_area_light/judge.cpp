@@ -41,6 +41,10 @@ CaseRun runCase(TestContext& ctx, const std::string& name, int samples, int reps
     run.exact = exactRadiance(*run.c);
     ctx.run(directArgs(index, samples, reps, seed));
     const std::vector<double>& e = ctx.values("estimates", 3 * std::size_t(reps));
+    // The contract leaves the draw order free: a fresh process must give the same answers for
+    // a few of the same replicates (docs/autograder.md, "What the grader verifies itself").
+    ctx.replayInFreshChild(directArgs(index, samples, reps, seed), {{"estimates", 3}},
+                           std::size_t(reps));
     run.nonFinite = describeNonFinite(e, "estimates");
     std::vector<double> channel[3];
     for (std::size_t i = 0; i < e.size(); ++i)

@@ -1,11 +1,12 @@
 // Lab 4 probe: runs the student's directLight() at the probe cases of cases.h and hands the
 // estimates over the data channel. It judges nothing; the grader does.
 //
-//   probe direct case=C samples=N reps=R seed=S  -> "estimates" (R × RGB), "seconds" (CPU time)
+//   probe direct case=C samples=N reps=R seed=S  -> "estimates" (R × RGB)
 //   probe render scene=NAME light_samples=N width=W spp=S seed=X
 //       -> the image of scenes/NAME.json at W pixels wide (its aspect kept), through the lab's
 //          given integrator (labs/04_area_light/integrators.h), for image_test.h
-// Replicate r draws from mc::Rng(seed, r): independent streams.
+// Replicate r draws from mc::Rng(seed, r): independent streams. "pick=i,j,..." computes only those
+// replicates (the grader's replay in a fresh process).
 
 #include "area_light.h"
 #include "integrators.h"
@@ -79,13 +80,11 @@ int main(int argc, char** argv) {
         std::vector<double> estimates;
         estimates.reserve(3 * reps);
         mc::Tracer tracer(scene);
-        const double start = mc::threadCpuSeconds();
-        for (std::uint64_t r = 0; r < reps; ++r) {
+        for (std::uint64_t r : probePicks(args, reps)) {
             mc::Rng rng(seed, r);
             mc::Vec3 e = lab4::directLight(x, c.albedo, samples, tracer, rng);
             estimates.insert(estimates.end(), {e.x, e.y, e.z});
         }
-        out.put("seconds", mc::threadCpuSeconds() - start);
         out.put("estimates", estimates);
     });
 }

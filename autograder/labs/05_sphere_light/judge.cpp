@@ -42,10 +42,17 @@ CaseRun runCase(TestContext& ctx, const std::string& name, const std::string& st
     run.c = &allCases()[std::size_t(index)];
     run.strategy = strategy;
     run.exact = exactRadiance(*run.c);
-    ctx.run({"direct", "case=" + std::to_string(index), "strategy=" + strategy,
-             "samples=" + std::to_string(samples), "reps=" + std::to_string(reps),
-             "seed=" + std::to_string(seed % (1ULL << 62))});
+    const std::vector<std::string> args{"direct",
+                                        "case=" + std::to_string(index),
+                                        "strategy=" + strategy,
+                                        "samples=" + std::to_string(samples),
+                                        "reps=" + std::to_string(reps),
+                                        "seed=" + std::to_string(seed % (1ULL << 62))};
+    ctx.run(args);
     const std::vector<double>& e = ctx.values("estimates", 3 * std::size_t(reps));
+    // The contract leaves the draw order free: a fresh process must give the same answers for
+    // a few of the same replicates (docs/autograder.md, "What the grader verifies itself").
+    ctx.replayInFreshChild(args, {{"estimates", 3}}, std::size_t(reps));
     run.nonFinite = describeNonFinite(e, fn(strategy) + " estimates");
     std::vector<double> channel[3];
     for (std::size_t i = 0; i < e.size(); ++i)
@@ -335,9 +342,12 @@ void coneDistribution(TestContext& ctx, TestResult& r) {
     Verdicts v;
     for (std::size_t i = 0; i < coneCosines().size(); ++i) {
         const double cm = coneCosines()[i];
-        ctx.run({"cone", "cos=" + std::to_string(i), "n=" + std::to_string(n),
-                 "seed=" + std::to_string((ctx.seed() + i) % (1ULL << 62))});
+        const std::vector<std::string> args{
+            "cone", "cos=" + std::to_string(i), "n=" + std::to_string(n),
+            "seed=" + std::to_string((ctx.seed() + i) % (1ULL << 62))};
+        ctx.run(args);
         const std::vector<double>& d = ctx.values("directions", 3 * std::size_t(n));
+        ctx.replayInFreshChild(args, {{"directions", 3}}, std::size_t(n));
         const std::string where = "squareToCone(u, " + num(cm) + "): ";
         const std::string bad = describeNonFinite(d, "directions");
         if (!bad.empty()) {

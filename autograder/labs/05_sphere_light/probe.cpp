@@ -3,6 +3,8 @@
 //
 //   probe direct case=C strategy=naive|area|cone samples=N reps=R seed=S
 //       -> "estimates" (R × RGB); replicate r draws from mc::Rng(seed, r)
+//   (direct and cone take "pick=i,j,...": only those replicates or inputs, for the grader's
+//   replay in a fresh process)
 //   probe cone cos=I n=N seed=S   -> "directions" (N × xyz) of squareToCone at coneCosines()[I]
 //   probe cone_pdf                -> "pdf": conePdf at each of coneCosines()
 //   probe cos_max                 -> "cos": coneCosThetaMax at each of precisionInputs()
@@ -68,7 +70,7 @@ void direct(const ProbeArgs& args, ChannelWriter& out) {
     std::vector<double> estimates;
     estimates.reserve(3 * reps);
     mc::Tracer tracer(scene);
-    for (std::uint64_t r = 0; r < reps; ++r) {
+    for (std::uint64_t r : probePicks(args, reps)) {
         mc::Rng rng(seed, r);
         mc::Vec3 e(0.0);
         switch (strategy) {
@@ -92,12 +94,15 @@ void cone(const ProbeArgs& args, ChannelWriter& out) {
     if (i >= coneCosines().size()) throw std::runtime_error("probe: no cone " + std::to_string(i));
     const std::uint64_t n = probeArg(args, "n");
     mc::Rng rng(probeArg(args, "seed"), 7);
+    std::vector<mc::Vec2> us(n);
+    for (mc::Vec2& u : us) {
+        u.x = rng.uniform();
+        u.y = rng.uniform();
+    }
     std::vector<double> dirs;
     dirs.reserve(3 * n);
-    for (std::uint64_t k = 0; k < n; ++k) {
-        const double a = rng.uniform();
-        const double b = rng.uniform();
-        const mc::Vec3 w = lab5::squareToCone({a, b}, coneCosines()[i]);
+    for (std::uint64_t k : probePicks(args, n)) {
+        const mc::Vec3 w = lab5::squareToCone(us[k], coneCosines()[i]);
         dirs.insert(dirs.end(), {w.x, w.y, w.z});
     }
     out.put("directions", dirs);

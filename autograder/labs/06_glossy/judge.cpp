@@ -78,8 +78,13 @@ void lobeDistribution(TestContext& ctx, TestResult& r) {
     Verdicts v;
     for (std::size_t k = 0; k < lobeExponents().size(); ++k) {
         const double e = lobeExponents()[k];
-        ctx.run({"lobe", arg("exponent", k), arg("n", n), arg("seed", ctx.seed())});
+        const std::vector<std::string> args{"lobe", arg("exponent", k), arg("n", n),
+                                            arg("seed", ctx.seed())};
+        ctx.run(args);
         const std::vector<double>& d = ctx.values("directions", 3 * n);
+        // A function of its input: a fresh process must map a few of the same inputs to the same
+        // directions, bit for bit (docs/autograder.md, "What the grader verifies itself").
+        ctx.replayInFreshChild(args, {{"directions", 3}}, n);
         const std::string where = "n = " + num(e) + ": ";
         const std::string bad = describeNonFinite(d, "directions");
         if (!bad.empty()) {
@@ -456,9 +461,12 @@ void furnaceTest(TestContext& ctx, TestResult& r) {
         FurnaceRun run;
         run.c = &furnaceCases()[index];
         run.exact = exactMean(*run.c);
-        ctx.run({"furnace", arg("case", index), arg("samples", std::uint64_t(samples)),
-                 arg("reps", std::uint64_t(reps)), arg("seed", (ctx.seed() + i) % (1ULL << 62))});
+        const std::vector<std::string> args{
+            "furnace", arg("case", index), arg("samples", std::uint64_t(samples)),
+            arg("reps", std::uint64_t(reps)), arg("seed", (ctx.seed() + i) % (1ULL << 62))};
+        ctx.run(args);
         const std::vector<double>& e = ctx.values("estimates", 3 * std::size_t(reps));
+        ctx.replayInFreshChild(args, {{"estimates", 3}}, std::size_t(reps));
         run.nonFinite = describeNonFinite(e, "estimates");
         std::vector<double> channel[3];
         for (std::size_t j = 0; j < e.size(); ++j)

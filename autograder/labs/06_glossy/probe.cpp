@@ -17,6 +17,8 @@
 //   probe furnace case=C samples=N reps=R seed=S -> "estimates": R × RGB glossyReflection()
 //                                        inside the furnace box; replicate r uses Rng(S, r)
 //   probe render scene=NAME samples=N width=W spp=S seed=X -> the scene's image (image_test.h)
+//   (lobe and furnace take "pick=i,j,...": only those inputs or replicates, for the grader's
+//   replay in a fresh process)
 
 #include "glossy.h"
 #include "integrators.h"
@@ -82,7 +84,7 @@ void furnace(const ProbeArgs& args, ChannelWriter& out) {
     mc::Tracer tracer(scene);
     std::vector<double> estimates;
     estimates.reserve(3 * reps);
-    for (std::uint64_t r = 0; r < reps; ++r) {
+    for (std::uint64_t r : probePicks(args, reps)) {
         mc::Rng rng(seed, r);
         append(estimates, ::lab6::glossyReflection(x, wo, m, samples, 1, tracer, rng));
     }
@@ -100,8 +102,10 @@ int main(int argc, char** argv) {
         if (command == "lobe") {
             const double e = exponentArg(args);
             const std::uint64_t k = probeArg(args, "exponent");
-            for (const mc::Vec2& u : uniformInputs(probeArg(args, "seed"), k, probeArg(args, "n")))
-                append(a, ::lab6::squareToPhongLobe(u, e));
+            const std::vector<mc::Vec2> us =
+                uniformInputs(probeArg(args, "seed"), k, probeArg(args, "n"));
+            for (std::uint64_t i : probePicks(args, us.size()))
+                append(a, ::lab6::squareToPhongLobe(us[i], e));
             out.put("directions", a);
         } else if (command == "jacobian") {
             const std::vector<mc::Vec2> us =
