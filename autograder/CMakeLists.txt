@@ -58,7 +58,8 @@ if(MCLAB_BUILD_TESTS)
   # solution with probability at most 1e-4; a failure prints its seed to reproduce it).
   if(EXISTS ${PROJECT_SOURCE_DIR}/solutions AND TARGET mclab-grade)
     add_test(NAME grade/solutions_full_marks
-             COMMAND mclab-grade --submission ${PROJECT_SOURCE_DIR}/solutions --repeat 2 --strict)
+             COMMAND mclab-grade --submission ${PROJECT_SOURCE_DIR}/solutions --repeat 2 --strict
+                     --trust-submission)
     # Batch grading: a temporary folder holding the solutions, the skeleton, a compile error, an
     # empty folder and a stray file.
     add_executable(mcgrade_batch_tests report/catch_main.cpp batch/test_batch.cpp)

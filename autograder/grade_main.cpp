@@ -17,7 +17,8 @@
 // (batch/batch.h says where the results go).
 // Student code is compiled and run in a sandbox (runner/sandbox.h) wherever the machine can make
 // one; a root grader without one refuses to grade unless --run-as or --trust-submission is given.
-// --sandbox-status prints what this machine offers and exits 0 when a sandbox can be made.
+// --sandbox-status prints what this machine offers and exits 0 for a sandbox with a cgroup, 3
+// for one without a cgroup, 1 for none.
 //
 // Exit status: 0 when it could grade (whatever the score), 1 with --strict when a test failed,
 // 2 for a usage error or broken grading data.
@@ -96,8 +97,8 @@ const char* const kUsage =
         "                      able to read solutions/ or the hidden tests (docs/gradescope.md)\n"
         "  --trust-submission  as root on a machine without a sandbox: grade anyway, as root\n"
         "                      (only for code you trust, such as your own solutions)\n"
-        "  --sandbox-status    say what containment this machine offers; exit 0 if a sandbox\n"
-        "                      can be made, 1 if not\n"
+        "  --sandbox-status    say what containment this machine offers; exit 0 for a sandbox\n"
+        "                      with a cgroup, 3 for one without, 1 for none\n"
         "  --repeat K          grade K consecutive seeds and count each test's failures (on the\n"
         "                      reference solutions: the grader's false-failure rate)\n"
         "  --batch DIR         grade every submission folder in DIR, J at once; results and a\n"
@@ -341,7 +342,7 @@ bool chooseContainment(Options& o) {
         sandboxSupport(user ? user->uid : geteuid(), user ? user->gid : getegid());
     if (o.sandboxStatus) {
         std::printf("%s\n", support.describe().c_str());
-        std::exit(support.available() ? 0 : 1);
+        std::exit(!support.available() ? 1 : support.cgroups ? 0 : 3);
     }
     if (support.available()) {
         o.grade.sandbox = true;

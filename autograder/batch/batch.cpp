@@ -7,14 +7,17 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <random>
+#include <stdexcept>
 #include <thread>
 #include <unistd.h>
 
@@ -359,8 +362,15 @@ int runBatch(const BatchOptions& options) {
     std::fflush(stdout);
 
     const auto start = std::chrono::steady_clock::now();
-    const fs::path workRoot =
-        fs::temp_directory_path() / ("mclab-batch-" + std::to_string(getpid()));
+    // A new folder of a name nobody could have made beforehand; each submission's graders pass
+    // through it to a folder of their own.
+    std::string pattern = (fs::temp_directory_path() / "mclab-batch-XXXXXX").string();
+    if (!mkdtemp(pattern.data()))
+        throw std::runtime_error("cannot make a work folder in " +
+                                 fs::temp_directory_path().string() + ": " + std::strerror(errno));
+    const fs::path workRoot = pattern;
+    fs::permissions(workRoot, fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec,
+                    fs::perm_options::replace);
     std::atomic<std::size_t> next{0};
     std::size_t done = 0;
     std::mutex printing;

@@ -91,7 +91,8 @@ struct TempDir {
 };
 
 ChildResult runGrader(const std::vector<std::string>& args) {
-    std::vector<std::string> argv = {MCLAB_GRADER};
+    // The suite's own fixtures: graded even as root where no sandbox can be made.
+    std::vector<std::string> argv = {MCLAB_GRADER, "--trust-submission"};
     argv.insert(argv.end(), args.begin(), args.end());
     ChildLimits limits;
     limits.wallSeconds = 500;

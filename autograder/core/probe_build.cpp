@@ -176,7 +176,7 @@ SandboxSpec probeSandbox(const LabSpec& spec) {
     sandbox.treeMemoryBytes = std::size_t(spec.memoryMiB * 1024.0 * 1024.0);
     sandbox.maxProcesses = 32;
     sandbox.tmpBytes = std::size_t{64} << 20;
-    sandbox.maxFileBytes = std::size_t{64} << 20;
+    sandbox.maxFileBytes = std::size_t{32} << 20; // below /tmp's size: a big file is SIGXFSZ
     return sandbox;
 }
 

@@ -13,6 +13,7 @@ if(TARGET mclab-grade)
              COMMAND check_submission --grader $<TARGET_FILE:mclab-grade> --root ${PROJECT_SOURCE_DIR}
                      --case ${case_dir} --seed 1)
     # The grader must finish: a hung grader fails the test instead of stalling the suite.
-    set_tests_properties(catalogue/${case_name} PROPERTIES TIMEOUT 120 LABELS catalogue)
+    set_tests_properties(catalogue/${case_name} PROPERTIES TIMEOUT 120 LABELS catalogue
+                                                           SKIP_RETURN_CODE 77)
   endforeach()
 endif()

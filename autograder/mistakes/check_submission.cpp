@@ -20,11 +20,21 @@
 //   "max_output_bytes" optional: no test's output may be longer
 //   "submission"   optional: grade this folder (relative to SRC) instead of DIR, e.g. "labs" for
 //                  the untouched skeleton
+//   "sandbox"      optional: true for a hostile submission that only the sandbox contains; it is
+//                  graded without --trust-submission, and skipped (exit 77) on a machine where
+//                  mclab-grade --sandbox-status says no sandbox with a cgroup can be made
+//   "after_seconds" optional: wait this long after grading, then require results.json unchanged
+//                  (nothing the submission left behind may rewrite it)
+//   "output_lacks" optional: a substring that no part of results.json may contain
+//   "no_file"      optional: paths that must not exist after grading (and after_seconds), e.g.
+//                  what a submission tried to write outside its sandbox
+// Every entry: no probe process may be left running once mclab-grade has exited.
 // Whatever expect.json says, results.json must be valid and complete: every test of every
 // graded lab present once, a finite score no larger than max_score, 0 for a failed test, and a
 // total that is the sum.
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -39,6 +49,7 @@
 #include <spawn.h>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
@@ -77,6 +88,20 @@ std::string labFolder(const fs::path& root, const std::string& lab) {
 }
 
 // Runs argv with stdout and stderr into logPath; returns the exit status (-1 for a signal).
+// The probe processes still running from the build folder `work`.
+std::vector<std::string> probesLeft(const std::string& work) {
+    std::vector<std::string> left;
+    for (const auto& e : fs::directory_iterator("/proc")) {
+        const std::string pid = e.path().filename().string();
+        if (pid.empty() || !std::isdigit(static_cast<unsigned char>(pid[0]))) continue;
+        std::ifstream in(e.path() / "cmdline", std::ios::binary);
+        std::string argv0;
+        std::getline(in, argv0, '\0');
+        if (argv0.rfind(work + "/", 0) == 0) left.push_back(pid + " " + argv0);
+    }
+    return left;
+}
+
 int runLogged(const std::vector<std::string>& argv, const std::string& logPath) {
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
@@ -183,6 +208,17 @@ int main(int argc, char** argv) {
             nameOf[lab + "/" + id] = name;
         }
     }
+    const bool sandboxed = expect.value("sandbox", false);
+    if (sandboxed) {
+        if (runLogged({grader, "--sandbox-status"}, "/dev/null") != 0) {
+            std::printf("skipped: this machine cannot make a sandbox (mclab-grade "
+                        "--sandbox-status), and this submission is contained by nothing else\n");
+            return 77;
+        }
+    } else {
+        // The catalogue's own files: graded even as root where no sandbox can be made.
+        gradeArgs.push_back("--trust-submission");
+    }
     if (expect.contains("time_limit")) {
         gradeArgs.push_back("--time-limit");
         gradeArgs.push_back(expect["time_limit"].dump());
@@ -192,9 +228,15 @@ int main(int argc, char** argv) {
     int fd = mkstemp(jsonTemplate);
     if (fd < 0) die("cannot create a temporary file in /tmp");
     close(fd);
-    const std::string resultsPath = jsonTemplate, logPath = resultsPath + ".log";
+    const std::string resultsPath = jsonTemplate, logPath = resultsPath + ".log",
+                      workPath = resultsPath + ".work";
     gradeArgs.push_back("--json");
     gradeArgs.push_back(resultsPath);
+    // The probes' own build folder, so that what is left of them can be told from other runs'.
+    if (mkdir(workPath.c_str(), 0711) != 0 || chmod(workPath.c_str(), 0711) != 0)
+        die("cannot create " + workPath);
+    gradeArgs.push_back("--work-dir");
+    gradeArgs.push_back(workPath + "/probes");
     std::string command;
     for (const std::string& a : gradeArgs)
         command += a + " ";
@@ -207,13 +249,32 @@ int main(int argc, char** argv) {
         problems.push_back("mclab-grade exited with status " + std::to_string(status) +
                            " (0 expected)");
     json results;
+    const std::string resultsText = readText(resultsPath);
     try {
-        results = json::parse(readText(resultsPath));
+        results = json::parse(resultsText);
     } catch (const json::exception& e) {
         problems.push_back(std::string("results.json is not valid JSON: ") + e.what());
     }
+    if (expect.contains("output_lacks") &&
+        resultsText.find(expect["output_lacks"].get<std::string>()) != std::string::npos)
+        problems.push_back("results.json contains \"" + expect["output_lacks"].get<std::string>() +
+                           "\"");
+    if (expect.contains("after_seconds")) {
+        usleep(useconds_t(expect["after_seconds"].get<double>() * 1e6));
+        if (readText(resultsPath) != resultsText)
+            problems.push_back("results.json changed after mclab-grade had exited");
+    }
+    for (const std::string& p : probesLeft(workPath))
+        problems.push_back("a probe process is still running after grading: " + p);
+    for (const std::string& path : strings(expect, "no_file"))
+        if (fs::exists(fs::symlink_status(path))) {
+            problems.push_back(path + " exists: the submission wrote outside its sandbox");
+            std::remove(path.c_str());
+        }
     std::remove(resultsPath.c_str());
     std::remove(logPath.c_str());
+    std::error_code ignored;
+    fs::remove_all(workPath, ignored);
 
     // Completeness and consistency of results.json.
     std::map<std::string, const json*> found; // by test id

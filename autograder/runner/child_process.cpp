@@ -437,6 +437,12 @@ std::string crashHint(const ChildResult& r) {
         return "killed from outside the grader, perhaps by the system's out-of-memory killer";
     case SIGPIPE:
         return "it wrote to a pipe that was closed";
+    case SIGXFSZ:
+        return r.limits.sandbox
+                   ? "it wrote a file larger than the sandbox allows (" +
+                         formatNumber("%g", double(r.limits.sandbox->maxFileBytes) / (1 << 20)) +
+                         " MiB)"
+                   : "it wrote a file larger than the system allows";
     default:
         return "the signal ended the program";
     }
