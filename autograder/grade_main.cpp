@@ -58,6 +58,7 @@ struct Options {
     std::string runAs;            ///< --run-as USER
     bool trustSubmission = false; ///< --trust-submission: root may grade without a sandbox
     bool sandboxStatus = false;   ///< --sandbox-status
+    bool noSandbox = false;       ///< --no-sandbox
     unsigned jobs = 0;
     double submissionSeconds = 0.0;
 };
@@ -66,7 +67,8 @@ const char* const kUsage =
     "usage: ./mclab grade [--submission DIR] [--lab N ...] [--seed S] [--json FILE]\n"
     "                     [--junit FILE] [--html FILE] [--time-limit SECONDS] [--strict]\n"
     "                     [--keep-work] [--work-dir DIR] [--no-color] [--repeat K]\n"
-    "                     [--run-as USER] [--trust-submission] [--sandbox-status]\n"
+    "                     [--run-as USER] [--trust-submission] [--no-sandbox]\n"
+    "                     [--sandbox-status]\n"
     "       ./mclab grade --batch DIR [--out OUTDIR] [--jobs J] [--submission-timeout S]\n"
     "                     [--lab N ...] [--seed S] [--time-limit SECONDS] [--run-as USER]\n";
 
@@ -97,6 +99,8 @@ const char* const kUsage =
         "                      able to read solutions/ or the hidden tests (docs/gradescope.md)\n"
         "  --trust-submission  as root on a machine without a sandbox: grade anyway, as root\n"
         "                      (only for code you trust, such as your own solutions)\n"
+        "  --no-sandbox        contain student code by per-process limits only (to compare);\n"
+        "                      as root this too needs --run-as or --trust-submission\n"
         "  --sandbox-status    say what containment this machine offers; exit 0 for a sandbox\n"
         "                      with a cgroup, 3 for one without, 1 for none\n"
         "  --repeat K          grade K consecutive seeds and count each test's failures (on the\n"
@@ -175,6 +179,8 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
             o.trustSubmission = true;
         else if (a == "--sandbox-status")
             o.sandboxStatus = true;
+        else if (a == "--no-sandbox")
+            o.noSandbox = true;
         else if (a == "--lab") {
             o.grade.labs.push_back(resolveLab(value(), labs));
             while (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0)
@@ -344,13 +350,14 @@ bool chooseContainment(Options& o) {
         std::printf("%s\n", support.describe().c_str());
         std::exit(!support.available() ? 1 : support.cgroups ? 0 : 3);
     }
-    if (support.available()) {
+    if (support.available() && !o.noSandbox) {
         o.grade.sandbox = true;
         o.grade.probeUser = user;
         if (!support.cgroups)
             std::fprintf(stderr, "mclab grade: warning: %s\n", support.describe().c_str());
         return true;
     }
+    const std::string why = o.noSandbox ? "--no-sandbox" : support.problem;
     if (root && !o.grade.probeUser && !o.trustSubmission) {
         std::fprintf(stderr,
                      "mclab grade: refusing to run student code as root without a sandbox (%s). "
@@ -358,10 +365,13 @@ bool chooseContainment(Options& o) {
                      "user namespaces, or pass --run-as USER (a user who owns nothing and cannot "
                      "read solutions/), or --trust-submission for code you trust (your own "
                      "solutions): docs/autograder.md, \"Sandbox\"\n",
-                     support.problem.c_str());
+                     why.c_str());
         return false;
     }
-    std::fprintf(stderr, "mclab grade: warning: %s%s\n", support.describe().c_str(),
+    std::fprintf(stderr, "mclab grade: warning: %s%s\n",
+                 o.noSandbox ? "no sandbox (--no-sandbox): student code runs under per-process "
+                               "limits only"
+                             : support.describe().c_str(),
                  o.grade.probeUser ? ("; it runs as " + o.grade.probeUser->name).c_str()
                  : root            ? "; --trust-submission: it runs as root"
                                    : "");
@@ -372,11 +382,12 @@ bool chooseContainment(Options& o) {
 // so that a grader killed or stopped midway never leaves an earlier run's results behind.
 void writeUnfinishedJson(const std::string& path) {
     std::string error;
-    if (!mc::writeTextFileAtomically(
-            path,
-            "{\"score\": 0, \"output\": \"grading did not finish: 0 points. The grader was "
-            "stopped before it wrote the results; grade again.\", \"tests\": []}\n",
-            &error))
+    if (!mc::writeTextFileAtomically(path,
+                                     std::string("{\"score\": 0, \"output\": \"") +
+                                         kUnfinishedOutput +
+                                         " The grader was stopped before it wrote the results; "
+                                         "grade again.\", \"tests\": []}\n",
+                                     &error))
         std::fprintf(stderr, "mclab grade: %s\n", error.c_str());
 }
 

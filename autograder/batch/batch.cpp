@@ -216,7 +216,11 @@ std::string csvField(const std::string& value) {
 
 json completeResults(const json& partial, const std::vector<LabSpec>& labs, const std::string& note,
                      std::uint64_t seed) {
-    json results = partial.is_object() ? partial : json::object();
+    // mclab-grade's placeholder, put in place before grading began, holds nothing of the run.
+    const bool placeholder = partial.is_object() && partial.contains("output") &&
+                             partial["output"].is_string() &&
+                             partial["output"].get<std::string>().rfind(kUnfinishedOutput, 0) == 0;
+    json results = partial.is_object() && !placeholder ? partial : json::object();
     json tests = json::array();
     if (results.contains("tests") && results["tests"].is_array())
         for (const json& t : results["tests"])

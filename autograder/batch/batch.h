@@ -49,9 +49,13 @@ double defaultSubmissionSeconds(const std::vector<LabSpec>& labs, double timeLim
 /// spreadsheet does not run it as a formula (student folder names are untrusted).
 std::string csvField(const std::string& text);
 
+/// How the results file that mclab-grade puts in place before grading begins starts its output.
+inline constexpr const char* kUnfinishedOutput = "grading did not finish: 0 points.";
+
 /// Complete a results.json: every test of `labs` present once (a missing one is added as failed,
 /// 0 points, its output `note`), the total score recomputed, and `note` (when not empty) put
-/// first in the top-level output. `partial` may be null or not an object (no usable file).
+/// first in the top-level output. `partial` may be null or not an object (no usable file), or
+/// mclab-grade's placeholder (kUnfinishedOutput), which counts as none.
 nlohmann::json completeResults(const nlohmann::json& partial, const std::vector<LabSpec>& labs,
                                const std::string& note, std::uint64_t seed);
 

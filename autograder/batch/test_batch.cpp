@@ -332,10 +332,16 @@ TEST_CASE("with --run-as, a link to a reference solution is refused", "[batch][u
     const std::string refused = readFile(tmp.path / "user" / "linker" / "results.json");
     CHECK(refused.find("leads out of the submission folder") != std::string::npos);
     CHECK(parseCsv(readFile(tmp.path / "user" / "summary.csv"))[1][2] == "0");
-    // The control: without the switch the link is followed and the solution gets full marks,
-    // which is what the refusal prevents.
     const ChildResult asGrader = runGrader(withOut("plain", {}));
     REQUIRE(asGrader.exitCode == 0);
     const auto rows = parseCsv(readFile(tmp.path / "plain" / "summary.csv"));
-    CHECK(rows[1][2] == rows[1][3]);
+    if (runChild({MCLAB_GRADER, "--sandbox-status"}, ChildLimits{}).exitCode != 1) {
+        // Where a sandbox can be made, a root grader never grades as itself: without --run-as
+        // it takes a sandbox user of its own, and the link is refused all the same.
+        CHECK(rows[1][2] == "0");
+    } else {
+        // The control: graded as root (--trust-submission), the link is followed and the
+        // solution gets full marks, which is what the refusal prevents.
+        CHECK(rows[1][2] == rows[1][3]);
+    }
 }

@@ -101,8 +101,12 @@ GradeReport Grader::run(std::uint64_t seed,
     report.startedAt = isoTimeNow();
     for (Lab& lab : labs_) {
         const LabSpec& spec = lab.spec;
-        LabSummary summary{spec.lab, spec.title, lab.build.ok, lab.build.ok ? "" : lab.build.log,
-                           0.0,      0.0};
+        LabSummary summary;
+        summary.lab = spec.lab;
+        summary.title = spec.title;
+        summary.built = lab.build.ok;
+        summary.buildLog = lab.build.ok ? "" : lab.build.log;
+        summary.notes = lab.build.notes;
         for (const TestSpec& t : spec.tests) {
             const TestDefinition& def = definition(spec.lab, t.id);
             TestResult r;

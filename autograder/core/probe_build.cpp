@@ -9,6 +9,8 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -113,6 +115,42 @@ std::string copyByDescriptor(const fs::path& from, const fs::path& to, bool from
     close(in);
     if (close(out) != 0 && problem.empty()) problem = std::strerror(errno);
     return problem;
+}
+
+// The section names of an ELF64 little-endian object file (empty for anything else).
+std::vector<std::string> elfSectionNames(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto u = [&](std::size_t at, int size) -> std::uint64_t {
+        std::uint64_t v = 0;
+        for (int i = 0; i < size && at + std::size_t(i) < bytes.size(); ++i)
+            v |= std::uint64_t(static_cast<unsigned char>(bytes[at + std::size_t(i)])) << (8 * i);
+        return v;
+    };
+    std::vector<std::string> names;
+    if (bytes.size() < 64 ||
+        bytes.compare(0, 4,
+                      "\x7f"
+                      "ELF") != 0 ||
+        bytes[4] != 2 || bytes[5] != 1)
+        return names;
+    const std::uint64_t offset = u(0x28, 8), entry = u(0x3A, 2), count = u(0x3C, 2),
+                        strings = u(0x3E, 2);
+    if (entry < 64 || count > 65535 || offset > bytes.size() || strings >= count ||
+        (bytes.size() - offset) / entry < count)
+        return names;
+    const std::uint64_t table = u(offset + strings * entry + 0x18, 8),
+                        tableSize = u(offset + strings * entry + 0x20, 8);
+    if (table > bytes.size() || tableSize > bytes.size() - table) return names;
+    for (std::uint64_t i = 0; i < count; ++i) {
+        const std::uint64_t name = u(offset + i * entry, 4);
+        if (name >= tableSize) continue;
+        const std::size_t begin = std::size_t(table + name);
+        const std::size_t end = bytes.find('\0', begin);
+        names.push_back(
+            bytes.substr(begin, (end == std::string::npos ? bytes.size() : end) - begin));
+    }
+    return names;
 }
 
 // What the link's "multiple definition of `X'" lines say, as one sentence for the student.
@@ -321,6 +359,15 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
                 build.ok = false;
             }
             objects.push_back(copy.string());
+            for (const std::string& section : elfSectionNames(copy.string()))
+                if (section.rfind(".init_array", 0) == 0 || section.rfind(".ctors", 0) == 0) {
+                    build.notes.push_back(
+                        fs::path(source).filename().string() +
+                        " runs code before main (a constructor function, or a global object "
+                        "with a constructor): allowed, and shown because that code runs before "
+                        "the grader's harness starts");
+                    break;
+                }
         }
     }
     if (build.ok) {

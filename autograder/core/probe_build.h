@@ -20,6 +20,9 @@ struct ProbeBuild {
     std::string missing; ///< a student file that was not found, if that is why it failed
     /// One line per earlier lab's file linked in (LabSpec::uses), saying whose copy it was.
     std::vector<std::string> reliedOn;
+    /// Lines for LabSummary::notes: a student file that runs code before main (a constructor
+    /// function or a global object with a constructor: an ELF .init_array or .ctors section).
+    std::vector<std::string> notes;
     double seconds = 0.0;
 };
 

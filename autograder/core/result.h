@@ -54,6 +54,9 @@ struct LabSummary {
     std::string title;
     bool built = false;
     std::string buildLog; ///< the compiler's first errors when the build failed
+    /// What the build noticed that costs no points but an instructor may want to see, one line
+    /// each (e.g. student code that runs before main).
+    std::vector<std::string> notes;
     double score = 0.0, maxScore = 0.0;
 };
 

@@ -35,6 +35,10 @@ std::string runOutput(const GradeReport& report, const std::vector<LabGroup>& gr
                       std::to_string(report.totalChecks) + " statistical checks at \xCE\xB1 = " +
                       formatProbability(report.perCheckAlpha) + " each).\n";
     for (const LabGroup& g : groups) {
+        if (g.summary)
+            for (const std::string& note : g.summary->notes)
+                out += "\nLab " + oneLine(g.lab, kLineBytes) + ": " +
+                       oneLine(note, 4 * kLineBytes) + "\n";
         if (!g.buildFailed()) continue;
         out += "\nLab " + oneLine(g.lab, kLineBytes) + " did not build:\n" +
                firstLines(cleanText(g.summary->buildLog), kBuildLogLines, kLineBytes);

@@ -205,6 +205,9 @@ std::string labSection(const LabGroup& g, std::size_t* anchorCounter) {
                             : escape(truncateText(log, kBuildLogBytes))) +
                "</pre></div>\n";
     }
+    if (g.summary)
+        for (const std::string& note : g.summary->notes)
+            out += "<p class=\"note\">" + h(note) + "</p>\n";
     if (g.tests.empty())
         return out + "<p class=\"empty\">No tests ran for this lab.</p>\n</section>\n";
 

@@ -109,6 +109,9 @@ std::string terminalReport(const GradeReport& report, bool color) {
             else
                 out += indentLines(firstLines(log, kBuildLogLines, kColumns), "| ");
         }
+        if (g.summary)
+            for (const std::string& note : g.summary->notes)
+                out += kIndent + p.dim("note: " + oneLine(note, 4 * kLineBytes)) + "\n";
         if (g.tests.empty() && !g.buildFailed()) out += kIndent + p.dim("(no tests)") + "\n";
         for (const TestResult* t : g.tests)
             out += testLines(*t, p);

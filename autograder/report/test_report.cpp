@@ -759,9 +759,7 @@ TEST_CASE("a results file is written past links planted beside it, never through
           "[report]") {
     const fs::path dir = tempFolder();
     const fs::path victim = dir / "victim.txt";
-    {
-        std::ofstream(victim) << "untouched\n";
-    }
+    { std::ofstream(victim) << "untouched\n"; }
     // The old way's temporary name, and the results file itself, as links to another file.
     fs::create_symlink(victim, dir / "results.json.tmp");
     fs::create_symlink(victim, dir / "results.json");
