@@ -2,7 +2,9 @@
 // folder's expect.json. Exit status 0 when it matches, 1 (with the reasons) when it does not, 2
 // for a usage error or a broken catalogue folder.
 //
-//   check_submission --grader PATH --root SRC --case DIR [--seed S]
+//   check_submission --grader PATH --root SRC --case DIR [--seed S] [--run-as USER]
+//
+// --run-as USER grades as Gradescope does (the grader as root, student code as USER).
 //
 // expect.json:
 //   "description"  what the submission does (for people)
@@ -143,7 +145,7 @@ struct TestInfo {
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string grader, caseDir, seed = "1";
+    std::string grader, caseDir, seed = "1", runAs;
     fs::path root;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
@@ -157,6 +159,8 @@ int main(int argc, char** argv) {
             caseDir = argv[++i];
         else if (a == "--seed")
             seed = argv[++i];
+        else if (a == "--run-as")
+            runAs = argv[++i];
         else
             die("unknown option '" + a + "'");
     }
@@ -207,6 +211,10 @@ int main(int argc, char** argv) {
             byName[name] = {lab, id};
             nameOf[lab + "/" + id] = name;
         }
+    }
+    if (!runAs.empty()) {
+        gradeArgs.push_back("--run-as");
+        gradeArgs.push_back(runAs);
     }
     const bool sandboxed = expect.value("sandbox", false);
     if (sandboxed) {
