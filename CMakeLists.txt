@@ -32,8 +32,12 @@ endif()
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)
-# stb_image_write.h (and stb_image.h, for the tests) are vendored: third_party/README.md.
-set(STB_INCLUDE_DIR ${PROJECT_SOURCE_DIR}/third_party)
+# stb_image_write.h (and stb_image.h, for the tests) are vendored in third_party/stb/
+# (third_party/README.md); mc puts third_party/ on its include path. STB_INCLUDE_DIR, which
+# autograder/CMakeLists.txt lists among the include folders of the probes the grader compiles,
+# stays empty: no probe includes stb, and the user that student code is compiled as may not be
+# able to search the source tree (the compiler stops at an include folder it cannot search).
+set(STB_INCLUDE_DIR "")
 
 # The tests build against Catch2 3 where the system has it, else Catch2 2; tests/catch/mclab_catch.h
 # hides the difference, and every test links mclab_catch2. Without either the rest still builds
