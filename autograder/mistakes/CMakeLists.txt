@@ -12,8 +12,9 @@ if(TARGET mclab-grade)
     add_test(NAME catalogue/${case_name}
              COMMAND check_submission --grader $<TARGET_FILE:mclab-grade> --root ${PROJECT_SOURCE_DIR}
                      --case ${case_dir} --seed 1)
-    # The grader must finish: a hung grader fails the test instead of stalling the suite.
-    set_tests_properties(catalogue/${case_name} PROPERTIES TIMEOUT 120 LABELS catalogue
+    # The grader must finish: a hung grader fails the test instead of stalling the suite (the
+    # whole-run entries grade all six labs, which takes a minute or two on a loaded machine).
+    set_tests_properties(catalogue/${case_name} PROPERTIES TIMEOUT 300 LABELS catalogue
                                                            SKIP_RETURN_CODE 77)
   endforeach()
 endif()

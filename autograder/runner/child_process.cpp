@@ -43,6 +43,8 @@ constexpr auto kLinger = std::chrono::milliseconds(200);
 constexpr auto kDrainAfterKill = std::chrono::milliseconds(1000);
 // Without a pidfd (kernel < 5.3), the child's exit is noticed by polling at this interval.
 constexpr int kExitPollMs = 10;
+// Open descriptors a sandboxed program may hold at once: a compiler needs a few dozen.
+constexpr rlim_t kSandboxOpenFiles = 256;
 
 std::string errnoText(int error) {
     return std::error_code(error, std::generic_category()).message();
@@ -130,7 +132,7 @@ const char* stepName(int step) {
     case kStepCpuLimit:
         return "setrlimit(RLIMIT_CPU)";
     case kStepFileLimit:
-        return "setrlimit(RLIMIT_FSIZE)";
+        return "setrlimit(RLIMIT_FSIZE or RLIMIT_NOFILE)";
     case kStepProcessLimit:
         return "setrlimit(RLIMIT_NPROC)";
     case kStepCgroup:
@@ -224,7 +226,9 @@ void closeRange(unsigned first, unsigned last, int maxFd) {
     if (setrlimit(RLIMIT_CPU, &cpu) != 0) failInChild(plan, kStepCpuLimit);
     if (plan.limitFiles) {
         struct rlimit fileSize = {plan.fileBytes, plan.fileBytes};
-        if (setrlimit(RLIMIT_FSIZE, &fileSize) != 0) failInChild(plan, kStepFileLimit);
+        struct rlimit openFiles = {kSandboxOpenFiles, kSandboxOpenFiles};
+        if (setrlimit(RLIMIT_FSIZE, &fileSize) != 0 || setrlimit(RLIMIT_NOFILE, &openFiles) != 0)
+            failInChild(plan, kStepFileLimit);
     }
     if (plan.limitProcesses) {
         struct rlimit processes = {plan.processes, plan.processes};

@@ -4,7 +4,8 @@
 // child does (segfault, endless loop, 50 GB allocation, megabytes of printing, exit(0), throw),
 // runChild returns a ChildResult with one Outcome and a one-sentence explanation, within the
 // wall-time limit plus about a second, and leaves no child, zombie or process of the child's
-// process group behind. Linux only.
+// process group behind; in a sandbox (sandbox.h), no process the child started at all, a
+// setsid() one included. Linux only.
 //
 // Thread safety: runChild may be called from several threads at once. The caller's process must
 // not set SIGCHLD to SIG_IGN nor reap children with waitpid(-1, ...), which would take the exit
@@ -58,9 +59,10 @@ struct ChildLimits {
     std::optional<UserId> runAs;
     /// When set, the program runs inside a sandbox made to this spec (sandbox.h), with a clean
     /// environment (PATH, HOME=/tmp, TMPDIR=/tmp, LANG=C.UTF-8 and nothing else), a file-size
-    /// limit, and its processes limited together by a cgroup where the machine has one (else by
-    /// RLIMIT_NPROC of runAs). Needs runAs when the grader is root, and sandboxSupport() to say
-    /// available(): otherwise the run fails to start (StartFailed) rather than run uncontained.
+    /// limit, at most 256 open descriptors, and its processes limited together by a cgroup where
+    /// the machine has one (else by RLIMIT_NPROC of runAs). Needs runAs when the grader is root,
+    /// and sandboxSupport() to say available(): otherwise the run fails to start (StartFailed)
+    /// rather than run uncontained.
     std::optional<SandboxSpec> sandbox;
 };
 
@@ -121,9 +123,10 @@ bool memoryLimitEnforced();
 /// Runs argv[0] (a path; PATH is not searched, no shell is involved) with arguments argv[1..].
 /// The child gets: its own process group, the limits above, RLIMIT_CORE = 0, stdin holding
 /// exactly stdinText (then EOF; empty text = /dev/null), stdout and stderr into one pipe, the data
-/// channel on fd 3, and no other open descriptor. It inherits the environment and the working
-/// directory. Throws std::invalid_argument for an empty argv
-/// or a wallSeconds that is not finite and > 0; every other failure is a ChildResult.
+/// channel on fd 3, and no other open descriptor. Without a sandbox it inherits the environment
+/// and the working directory; with one, see ChildLimits::sandbox. Throws std::invalid_argument
+/// for an empty argv or a wallSeconds that is not finite and > 0; every other failure is a
+/// ChildResult.
 ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& limits,
                      const std::string& stdinText = "");
 

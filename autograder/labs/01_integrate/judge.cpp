@@ -326,6 +326,14 @@ void efficiency(TestContext& ctx, TestResult& r) {
         std::vector<double> er = ctx.values("estimates", std::size_t(reps));
         const double tr = ctx.lastCpuSeconds();
         ctx.runWith(reference, probeArgs("integrate", n, 0, ctx.seed()));
+        if (!std::isfinite(ts) || !std::isfinite(tr) || !std::isfinite(ctx.lastCpuSeconds())) {
+            // A sandbox without a cgroup: the kernel keeps no CPU total for the run.
+            r.summary = "skipped: this machine cannot measure a sandboxed probe's CPU time (no "
+                        "cgroup; mclab-grade --sandbox-status)";
+            r.status = Status::Passed;
+            r.maxScore = 0.0;
+            return;
+        }
         bestStartup = std::min(bestStartup, ctx.lastCpuSeconds());
         bestStudent = std::min(bestStudent, ts);
         bestReference = std::min(bestReference, tr);
