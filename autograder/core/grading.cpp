@@ -67,7 +67,7 @@ Grader::Grader(const GradeOptions& options) : options_(options) {
                      options.submission.c_str());
         lab.build = buildProbe(lab.spec, options.submission,
                                (fs::path(options.workDir) / lab.spec.lab).string(),
-                               options.probeUser, options.sandbox);
+                               options.probeUser, options.sandbox, options.compileSeconds);
     }
 }
 

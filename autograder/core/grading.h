@@ -20,7 +20,8 @@ struct GradeOptions {
     std::string submission;        ///< the student's folder (laid out like labs/, or flat)
     std::vector<std::string> labs; ///< lab folder names to grade, in order
     double timeLimit = 0.0;        ///< seconds per probe run; 0: each lab's own limit
-    double familyAlpha = 1e-4;     ///< family-wise false-failure probability of one run
+    double compileSeconds = kCompileSeconds; ///< wall-clock limit of one student file's compile
+    double familyAlpha = 1e-4;               ///< family-wise false-failure probability of one run
     /// Run only these test ids (empty: every test). The per-check α is still that of the full
     /// run, so a test judges exactly as it does in a full grade; the others are left out of the
     /// report. For the catalogue of mistakes, whose entries only need the tests they must fail.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
@@ -47,20 +48,25 @@ std::string firstErrors(const std::string& log, int maxLines) {
     return out.empty() ? log.substr(0, 4000) : out;
 }
 
-// A student file's compile may take this long and this much memory, its processes together.
-constexpr double kCompileSeconds = 120;
+// A student file's compile may use this much memory, its processes together.
 constexpr std::size_t kCompileMemoryBytes = std::size_t{2} << 30;
 // Largest student source or object file the grader copies.
 constexpr std::size_t kMaxCopyBytes = std::size_t{64} << 20;
+
+std::string secondsText(double s) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g s", s);
+    return text;
+}
 
 // One compiler run (no shell), its output appended to `log`; true when it succeeded and wrote
 // `output`. A compile that runs away (a template bomb, a huge allocation) is stopped at the
 // limits, and why goes to `stopped`, which the report always shows.
 bool compile(const std::vector<std::string>& argv, const std::string& output,
              const std::optional<UserId>& as, const std::optional<SandboxSpec>& sandbox,
-             std::string& log, std::string& stopped) {
+             double seconds, std::string& log, std::string& stopped) {
     ChildLimits limits;
-    limits.wallSeconds = kCompileSeconds;
+    limits.wallSeconds = seconds;
     // Without a sandbox, a per-process limit stands in for the tree's.
     limits.memoryBytes = sandbox ? 0 : kCompileMemoryBytes;
     limits.keepOutputBytes = 64 << 10;
@@ -71,7 +77,12 @@ bool compile(const std::vector<std::string>& argv, const std::string& output,
     const bool exited = r.outcome == ChildResult::Outcome::ExitedWithoutResult ||
                         r.outcome == ChildResult::Outcome::NonZeroExit ||
                         r.outcome == ChildResult::Outcome::ProtocolViolation;
-    if (!exited) stopped += "the compiler " + r.explanation() + "\n";
+    if (r.outcome == ChildResult::Outcome::TimedOut)
+        stopped += "the compiler did not finish within " + secondsText(seconds) +
+                   " and was stopped: something in the file makes it work that long (a huge "
+                   "constant expression, a deep template recursion, an enormous array)\n";
+    else if (!exited)
+        stopped += "the compiler " + r.explanation() + "\n";
     std::error_code ec;
     return exited && r.exitCode == 0 && fs::exists(output, ec);
 }
@@ -220,7 +231,7 @@ SandboxSpec probeSandbox(const LabSpec& spec) {
 
 ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
                       const std::string& workDir, const std::optional<UserId>& studentUser,
-                      bool sandboxed) {
+                      bool sandboxed, double compileSeconds) {
     const auto start = std::chrono::steady_clock::now();
     ProbeBuild build;
     const fs::path root = suiteRoot();
@@ -348,7 +359,8 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
         std::vector<std::string> argv = flags;
         const std::string object = source + ".o";
         argv.insert(argv.end(), {"-c", source, "-o", object});
-        build.ok = build.ok && compile(argv, object, studentUser, compileSandbox, log, stopped);
+        build.ok = build.ok &&
+                   compile(argv, object, studentUser, compileSandbox, compileSeconds, log, stopped);
         // The object is the student's file: the grader takes a copy it owns, never a link.
         if (build.ok) {
             const fs::path copy = objectsDir / fs::path(object).filename();
@@ -392,7 +404,8 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
         build.binary = (work / "probe").string();
         argv.insert(argv.end(), {"-o", build.binary});
         std::string linkLog;
-        build.ok = compile(argv, build.binary, std::nullopt, std::nullopt, linkLog, stopped);
+        build.ok = compile(argv, build.binary, std::nullopt, std::nullopt, kCompileSeconds, linkLog,
+                           stopped);
         if (!build.ok) stopped += harnessClash(linkLog);
         log += linkLog;
     }

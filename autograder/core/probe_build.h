@@ -13,6 +13,9 @@
 
 namespace mc::grade {
 
+/// How long one compile of a student file may take (wall clock) unless the caller says.
+inline constexpr double kCompileSeconds = 120;
+
 struct ProbeBuild {
     bool ok = false;
     std::string binary;  ///< the probe's path when ok
@@ -54,7 +57,7 @@ std::string findStudentFile(const std::string& submissionDir, const std::string&
 ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
                       const std::string& workDir,
                       const std::optional<UserId>& studentUser = std::nullopt,
-                      bool sandboxed = false);
+                      bool sandboxed = false, double compileSeconds = kCompileSeconds);
 
 /// The sandbox a lab's probe runs in: the suite's scenes read-only (the probe's binary is added
 /// by the caller), the lab's memory limit for all its processes together, no writable folder

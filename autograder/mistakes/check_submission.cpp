@@ -17,6 +17,7 @@
 //   "labs"         optional: the labs to grade ("1", "2"); default the lab named by DIR's parent
 //                  folder (autograder/mistakes/01_integrate/<id> grades lab 1)
 //   "time_limit"   optional: seconds per probe run, passed as mclab-grade --time-limit
+//   "compile_time_limit" optional: seconds per compile, passed as --compile-time-limit
 //   "run_output"   optional: a substring of results.json's top-level output (e.g. a build log)
 //   "output_contains" optional: a substring of some test's output
 //   "max_output_bytes" optional: no test's output may be longer
@@ -226,6 +227,10 @@ int main(int argc, char** argv) {
     } else {
         // The catalogue's own files: graded even as root where no sandbox can be made.
         gradeArgs.push_back("--trust-submission");
+    }
+    if (expect.contains("compile_time_limit")) {
+        gradeArgs.push_back("--compile-time-limit");
+        gradeArgs.push_back(expect["compile_time_limit"].dump());
     }
     if (expect.contains("time_limit")) {
         gradeArgs.push_back("--time-limit");
