@@ -49,7 +49,7 @@ int indexIn(const std::vector<ProbeCase>& cases, const std::string& name) {
 }
 
 std::vector<ProbeCase> makeCases() {
-    const Vec3 up(0, 0, 1), white(1, 1, 1);
+    const Vec3 up(0, 0, 1);
     std::vector<ProbeCase> cases;
     auto add = [&](ProbeCase c) { cases.push_back(std::move(c)); };
 
