@@ -11,6 +11,12 @@
 // Warps take u rather than a generator so that stratified (lab 2) or quasi-random inputs can be
 // pushed through them. Your warps must accept every u in [0, 1)², including 0 and values just
 // below 1, and return points inside the domain.
+//
+// What each contract fixes: for sampleDiscRejection, the procedure (two draws a try); for the
+// warps squareToDiscPolar, squareToDiscConcentric, squareToTriangle and sampleTrianglePoint,
+// the DISTRIBUTION of the points (the map named below is the one to write, but any piecewise
+// smooth map with that distribution passes, a many-to-one one such as the fold of the square
+// onto the triangle included); for the pdfs, the exact function.
 #pragma once
 
 #include "mc/math.h"

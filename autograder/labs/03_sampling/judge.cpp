@@ -12,6 +12,7 @@
 #include "labs/judges.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 namespace mc::grade {
@@ -375,6 +376,52 @@ void acceptance(TestContext& ctx, TestResult& r) {
 // ---------------------------------------------------------------------------------------------
 // The Jacobian of the warps
 
+// The chi-square of a warp's points against the uniform density (the distribution tests' method:
+// `cells` x `cells` cells, about `perCell` points expected in a whole one), at the test's α. For
+// the Jacobian test of a many-to-one map, whose density the Jacobian alone does not fix.
+HypothesisTest warpUniformity(TestContext& ctx, Map map, int cells, double perCell,
+                              std::uint64_t seed) {
+    const bool disc = map == Map::Polar || map == Map::Concentric;
+    const Grid g = disc ? discGrid(cells) : triangleGrid(cells);
+    const std::size_t n = std::size_t(std::llround(perCell * (disc ? kPi : 0.5) / g.cellArea()));
+    const std::size_t dim = map == Map::TrianglePoint ? 3 : 2;
+    ctx.run({"warp", arg("map", int(map)), arg("n", n), arg("seed", seed)});
+    const std::vector<double>& raw = ctx.values("points", n * dim);
+    requireFinite(raw, std::string(mapFunction(map)) + " points");
+    const TestTriangle tri = distributionTriangle();
+    std::vector<double> xy;
+    xy.reserve(2 * n);
+    for (std::size_t k = 0; k < n; ++k) {
+        if (dim == 3) {
+            const Barycentric b = barycentric(tri, {raw[3 * k], raw[3 * k + 1], raw[3 * k + 2]});
+            xy.push_back(b.b0);
+            xy.push_back(b.b1);
+        } else {
+            xy.push_back(raw[2 * k]);
+            xy.push_back(raw[2 * k + 1]);
+        }
+    }
+    ChiSquareResult chi = chiSquareGoodnessOfFit(
+        histogram(xy, g), expectedCounts(disc ? uniformDisc() : uniformTriangle(), g, double(n)));
+    chi.label = str(n) + " points in " + str(std::size_t(cells)) + " x " + str(std::size_t(cells)) +
+                " cells";
+    return chi;
+}
+
+// The probability a catalogued density puts outside the domain (the cells the uniform density
+// leaves empty, and beyond the grid): a mistake that puts much there is contradicted by a map
+// whose images all lie inside.
+double massOutside(const PlaneDensity& m, const PlaneDensity& uniform, const Grid& g) {
+    const std::vector<double> pm = expectedCounts(m, g, 1.0), pu = expectedCounts(uniform, g, 1.0);
+    double out = 0.0;
+    for (std::size_t c = 0; c < pm.size(); ++c)
+        if (pu[c] == 0.0) out += pm[c];
+    double total = 0.0;
+    for (double q : pm)
+        total += q;
+    return out + std::max(0.0, 1.0 - total);
+}
+
 void jacobian(TestContext& ctx, TestResult& r, const std::vector<Map>& maps) {
     const std::size_t n = std::size_t(ctx.param("n"));
     const double tolerance = ctx.paramNumber("tolerance");
@@ -398,8 +445,12 @@ void jacobian(TestContext& ctx, TestResult& r, const std::vector<Map>& maps) {
         requireFinite(pdf, pdfFn + " values");
         const std::vector<PlaneDensity>& mistakes = disc ? discMistakes() : triangleMistakes();
         std::vector<bool> fits(mistakes.size(), true);
-        std::size_t seams = 0, used = 0, inside = 0;
+        std::size_t seams = 0, used = 0, inside = 0, imagesOutside = 0;
         double worst = 0.0, pdfLow = HUGE_VAL, pdfHigh = -HUGE_VAL;
+        // pdf(warp(u)) |det J(u)| is the number of preimages of warp(u) for a uniform map that is
+        // one-to-one almost everywhere on each piece: 1 for a bijection, k for a k-to-1 map (the
+        // fold of the square onto the triangle gives 2). Its smallest and largest integer values.
+        long kLow = LONG_MAX, kHigh = 0;
         std::string worstAt;
         for (std::size_t i = 0; i < n; ++i) {
             auto P = [&](int k) {
@@ -426,9 +477,16 @@ void jacobian(TestContext& ctx, TestResult& r, const std::vector<Map>& maps) {
             }
             ++used;
             const double ratio = pdf[i] * central;
-            if (!(std::fabs(ratio - 1.0) <= worst)) {
-                worst = std::fabs(ratio - 1.0);
+            // Its distance from the nearest positive integer k, relative to k.
+            const long k = std::isfinite(ratio) ? std::max(1L, std::lround(ratio)) : 1L;
+            const double off = std::fabs(ratio - double(k)) / double(k);
+            if (!(off <= worst)) {
+                worst = off;
                 worstAt = "u = " + point(u) + ": " + num(ratio);
+            }
+            if (off <= tolerance) {
+                kLow = std::min(kLow, k);
+                kHigh = std::max(kHigh, k);
             }
             // The image in the plane of the catalogue's densities.
             Vec2 image{P(0).x, P(0).y};
@@ -439,6 +497,7 @@ void jacobian(TestContext& ctx, TestResult& r, const std::vector<Map>& maps) {
                 toPlane = 1.0 / (2.0 * area);
             }
             const double truth = (disc ? uniformDisc() : uniformTriangle()).at(image) * toPlane;
+            if (!(truth > 0.0)) ++imagesOutside;
             if (truth > 0.0) {
                 ++inside;
                 pdfLow = std::min(pdfLow, pdf[i] / uniform);
@@ -451,15 +510,61 @@ void jacobian(TestContext& ctx, TestResult& r, const std::vector<Map>& maps) {
                     fits[m] = false;
             }
         }
-        const bool ok = seams * 10 <= n && worst <= tolerance;
-        v.check(ok,
-                fn + " with " + pdfFn + ": pdf(warp(u)) |det J(u)| at " + str(used) +
-                    " random u (central differences" +
-                    (seams ? ", " + str(seams) + " skipped beside a seam" : std::string()) +
-                    "): largest |value - 1| = " + num(worst) + " (needs <= " + num(tolerance) +
-                    ")" + (ok || worstAt.empty() ? "" : ", at " + worstAt),
-                r.details);
-        if (ok || !r.diagnosis.empty()) continue;
+        const bool integral = seams * 10 <= n && worst <= tolerance && used > 0;
+        const bool oneToOne = integral && kHigh == 1;
+        v.check(
+            integral,
+            fn + " with " + pdfFn + ": pdf(warp(u)) |det J(u)| at " + str(used) +
+                " random u (central differences" +
+                (seams ? ", " + str(seams) + " skipped beside a seam" : std::string()) + "): " +
+                (oneToOne   ? "1 at every u, a one-to-one map; largest |value - 1| = " + num(worst)
+                 : integral ? (kLow == kHigh ? str(std::size_t(kHigh)) + " at every u"
+                                             : "an integer from " + str(std::size_t(kLow)) +
+                                                   " to " + str(std::size_t(kHigh))) +
+                                  ": a many-to-one map, each point reached from that many u"
+                            : "largest distance from an integer (the number of u that reach the "
+                              "point) = " +
+                                  num(worst) + ", relative; needs <= " + num(tolerance)) +
+                (integral || worstAt.empty() ? "" : ", at " + worstAt),
+            r.details);
+        if (integral && !oneToOne) {
+            // A k-to-1 map has the uniform density only if every point has k preimages, which
+            // the Jacobian cannot see: its own points must pass the distribution test, and the
+            // pdf must be the uniform density at them (a pdf k times too large with a one-to-one
+            // map gives the same products).
+            const bool pdfUniform = inside == used && std::fabs(pdfLow - 1.0) <= 1e-9 &&
+                                    std::fabs(pdfHigh - 1.0) <= 1e-9;
+            v.check(pdfUniform,
+                    pdfFn + " at the " + str(used) + " images: " +
+                        (pdfUniform ? "the uniform density " + num(uniform)
+                                    : "from " + num(pdfLow) + " to " + num(pdfHigh) +
+                                          " times the uniform density, " + str(used - inside) +
+                                          " images outside the domain"),
+                    r.details);
+            const Verdict t =
+                judge(warpUniformity(ctx, map, ctx.param("chi_cells"),
+                                     ctx.paramNumber("chi_per_cell"), ctx.seed() ^ 0x6a09e667ULL),
+                      ctx.alpha());
+            v.check(t.pass,
+                    fn +
+                        " as a many-to-one map: chi-square of its points against the uniform "
+                        "density: " +
+                        t.text,
+                    r.details);
+            if (!pdfUniform && inside == used && std::fabs(pdfHigh / pdfLow - 1.0) < 1e-9) {
+                r.diagnosis = pdfMistake(kind, pdfLow);
+                r.details.push_back("diagnosis: " + pdfFn + " is " + num(pdfLow) +
+                                    " times the uniform density" +
+                                    (r.diagnosis.empty() ? "" : ": " + r.diagnosis));
+            } else if (!t.pass && r.diagnosis.empty()) {
+                r.details.push_back(
+                    "diagnosis: pdf(warp(u)) |det J(u)| is a whole number at every u, but " + fn +
+                    "'s points are not uniform: it reaches some parts of the domain from more u "
+                    "than others (the histogram of the distribution test shows where)");
+            }
+            continue;
+        }
+        if (integral || !r.diagnosis.empty()) continue;
         if (seams * 10 > n) {
             r.details.push_back("diagnosis: " + fn +
                                 " is not smooth: its one-sided differences disagree at " +
@@ -475,6 +580,15 @@ void jacobian(TestContext& ctx, TestResult& r, const std::vector<Map>& maps) {
                                 (r.diagnosis.empty() ? "" : ": " + r.diagnosis));
             continue;
         }
+        // A mistake that puts a share q of its points outside the domain is contradicted when
+        // none of the images is outside and (1 - q)^used < 1e-6.
+        const Grid fitGrid = disc ? discGrid(30) : triangleGrid(30);
+        const PlaneDensity& uniformDensity = disc ? uniformDisc() : uniformTriangle();
+        for (std::size_t m = 0; m < mistakes.size(); ++m)
+            if (fits[m] && imagesOutside == 0 &&
+                std::pow(1.0 - massOutside(mistakes[m], uniformDensity, fitGrid), double(used)) <
+                    1e-6)
+                fits[m] = false;
         for (std::size_t m = 0; m < mistakes.size() && used > 0; ++m)
             if (fits[m]) {
                 r.diagnosis = mistakes[m].description;
@@ -487,8 +601,12 @@ void jacobian(TestContext& ctx, TestResult& r, const std::vector<Map>& maps) {
             r.details.push_back("diagnosis: matches none of the catalogued mistakes");
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
-    r.summary = v.passed ? "pdf(warp(u)) |det J(u)| = 1: each warp's pdf is its density"
-                         : "pdf(warp(u)) |det J(u)| is not 1: the warp or its pdf is wrong";
+    r.summary =
+        v.passed
+            ? "pdf(warp(u)) |det J(u)| counts the u that reach each point: each "
+              "warp's pdf is its density"
+            : "pdf(warp(u)) |det J(u)| does not fit the warp's density: the warp or its pdf is "
+              "wrong";
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -720,7 +838,7 @@ std::vector<TestDefinition> lab03Tests() {
         {"disc_concentric_uniform", fixedChecks(1),
          [](TestContext& c, TestResult& r) { distribution(c, r, S::Concentric); }},
         {"disc_pdf", fixedChecks(0), [](TestContext& c, TestResult& r) { planePdf(c, r, true); }},
-        {"disc_jacobian", fixedChecks(0),
+        {"disc_jacobian", fixedChecks(2),
          [](TestContext& c, TestResult& r) {
              jacobian(c, r, {Map::Polar, Map::Concentric});
          }},
@@ -728,7 +846,7 @@ std::vector<TestDefinition> lab03Tests() {
          [](TestContext& c, TestResult& r) { distribution(c, r, S::Triangle); }},
         {"triangle_pdf", fixedChecks(0),
          [](TestContext& c, TestResult& r) { planePdf(c, r, false); }},
-        {"triangle_jacobian", fixedChecks(0),
+        {"triangle_jacobian", fixedChecks(2),
          [](TestContext& c, TestResult& r) {
              jacobian(c, r, {Map::Triangle, Map::TrianglePoint});
          }},
