@@ -52,6 +52,7 @@ struct Options {
     std::uint64_t seed = 0;
     std::string json, junit, html;
     bool strict = false, keepWork = false, color = true;
+    bool verbose = false, failuresOnly = false; ///< --verbose, --failures
     long repeat = 0;
     std::string workDir;
     std::string batch, batchOut;  ///< --batch DIR, --out OUTDIR
@@ -66,7 +67,8 @@ struct Options {
 const char* const kUsage =
     "usage: ./mclab grade [--submission DIR] [--lab N ...] [--seed S] [--json FILE]\n"
     "                     [--junit FILE] [--html FILE] [--time-limit SECONDS] [--strict]\n"
-    "                     [--keep-work] [--work-dir DIR] [--no-color] [--repeat K]\n"
+    "                     [--keep-work] [--work-dir DIR] [--no-color] [--verbose]\n"
+    "                     [--failures] [--repeat K]\n"
     "                     [--run-as USER] [--trust-submission] [--no-sandbox]\n"
     "                     [--sandbox-status]\n"
     "       ./mclab grade --batch DIR [--out OUTDIR] [--jobs J] [--submission-timeout S]\n"
@@ -96,6 +98,8 @@ const char* const kUsage =
         "  --keep-work         keep the probe build folder afterwards (see --work-dir)\n"
         "  --work-dir DIR      build the probes here instead of a fresh temporary folder\n"
         "  --no-color          plain terminal output\n"
+        "  --failures          list only the tests that did not pass\n"
+        "  --verbose           under a failed test, its passed checks too\n"
         "  --run-as USER       as root: compile and run student code as USER, who must not be\n"
         "                      able to read solutions/ or the hidden tests (docs/gradescope.md)\n"
         "  --trust-submission  as root on a machine without a sandbox: grade anyway, as root\n"
@@ -213,6 +217,10 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
             o.keepWork = true;
         else if (a == "--no-color")
             o.color = false;
+        else if (a == "--verbose")
+            o.verbose = true;
+        else if (a == "--failures")
+            o.failuresOnly = true;
         else
             usage("unknown option '" + a + "'");
     }
@@ -262,8 +270,12 @@ void writeReports(const Options& o, const GradeReport& report) {
         std::fprintf(stderr, "%s\n", error.c_str());
     if (!o.junit.empty() && !writeJunitXml(o.junit, report, &error))
         std::fprintf(stderr, "%s\n", error.c_str());
-    if (!o.html.empty() && !writeHtmlReport(o.html, report, &error))
-        std::fprintf(stderr, "%s\n", error.c_str());
+    if (!o.html.empty()) {
+        if (writeHtmlReport(o.html, report, &error))
+            std::printf("HTML report: %s\n", fs::absolute(o.html).lexically_normal().c_str());
+        else
+            std::fprintf(stderr, "%s\n", error.c_str());
+    }
 }
 
 // --repeat: K gradings with consecutive seeds; how often did each test fail? Returns the number
@@ -459,7 +471,11 @@ int main(int argc, char** argv) {
             });
             report.seconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            std::fputs(terminalReport(report, options.color).c_str(), stdout);
+            TerminalOptions terminal;
+            terminal.color = options.color;
+            terminal.verbose = options.verbose;
+            terminal.failuresOnly = options.failuresOnly;
+            std::fputs(terminalReport(report, terminal).c_str(), stdout);
             writeReports(options, report);
             bool anyFailed = false;
             for (const TestResult& t : report.tests)

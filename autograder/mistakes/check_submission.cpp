@@ -21,6 +21,8 @@
 //   "run_output"   optional: a substring of results.json's top-level output (e.g. a build log)
 //   "output_contains" optional: a substring of some test's output
 //   "max_output_bytes" optional: no test's output may be longer
+//   "max_log_lines" optional: the grader's terminal report (its default view, every test of the
+//                  graded labs) may have at most this many lines
 //   "submission"   optional: grade this folder (relative to SRC) instead of DIR, e.g. "labs" for
 //                  the untouched skeleton
 //   "sandbox"      optional: true for a hostile submission that only the sandbox contains; it is
@@ -187,7 +189,8 @@ int main(int argc, char** argv) {
     // judges them with the full run's α, so the verdicts are those of a full grade). Entries
     // that check whole runs (correct alternatives, hostile submissions) grade everything.
     std::vector<std::string> onlyTests = strings(expect, "fails");
-    for (const char* whole : {"passes", "run_output", "output_contains", "max_output_bytes"})
+    for (const char* whole :
+         {"passes", "run_output", "output_contains", "max_output_bytes", "max_log_lines"})
         if (expect.contains(whole)) onlyTests.clear();
     std::string testList;
     for (const std::string& t : onlyTests)
@@ -267,6 +270,12 @@ int main(int argc, char** argv) {
         results = json::parse(resultsText);
     } catch (const json::exception& e) {
         problems.push_back(std::string("results.json is not valid JSON: ") + e.what());
+    }
+    if (expect.contains("max_log_lines")) {
+        const long lines = std::count(log.begin(), log.end(), '\n');
+        if (lines > expect["max_log_lines"].get<long>())
+            problems.push_back("the grader's report has " + std::to_string(lines) +
+                               " lines, more than " + expect["max_log_lines"].dump() + ":\n" + log);
     }
     if (expect.contains("output_lacks") &&
         resultsText.find(expect["output_lacks"].get<std::string>()) != std::string::npos)

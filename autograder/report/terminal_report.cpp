@@ -2,12 +2,15 @@
 
 #include "report_text.h"
 
+#include <algorithm>
+
 namespace mc::grade {
 
 namespace {
 
 constexpr std::size_t kLineBytes = 1000; // one-line fields beyond this are cut
-constexpr std::size_t kOutputLines = 12; // student output shown under a failed test
+constexpr std::size_t kOutputLines = 12; // student output shown under a failed test (verbose)
+constexpr std::size_t kOutputLinesBrief = 4;
 constexpr std::size_t kBuildLogLines = 20;
 constexpr std::size_t kColumns = 200;
 const std::string kIndent(11, ' '); // under the status word, past "[ 2.0/2.0] "
@@ -57,7 +60,7 @@ std::string indentLines(const std::string& block, const std::string& prefix) {
     return out;
 }
 
-std::string testLines(const TestResult& t, const Palette& p) {
+std::string testLines(const TestResult& t, const Palette& p, bool verbose) {
     std::string line = "[" + pad(formatPoints(t.score), 4) + "/" + formatPoints(t.maxScore) + "] " +
                        statusWord(t.status, p) + " " + oneLine(t.lab, kLineBytes) + "/" +
                        oneLine(t.id, kLineBytes) + "  " + oneLine(t.name, kLineBytes);
@@ -68,16 +71,41 @@ std::string testLines(const TestResult& t, const Palette& p) {
     std::string out = line + "\n";
     if (t.status == Status::Passed) return out;
 
-    for (const std::string& d : t.details)
-        out += kIndent + oneLine(d, kLineBytes) + "\n";
     if (!t.diagnosis.empty())
         out += kIndent + p.yellow("looks like: ") + oneLine(t.diagnosis, kLineBytes) + "\n";
-    for (const std::string& r : t.reliedOn)
-        out += kIndent + p.dim("relied on: " + oneLine(r, kLineBytes)) + "\n";
+    if (verbose) {
+        for (const std::string& d : t.details)
+            out += kIndent + oneLine(d, kLineBytes) + "\n";
+    } else {
+        // The first failing check, and how many more there are; the figure lines alone when no
+        // check line failed (they are then what explains the verdict).
+        std::vector<const std::string*> failing, figures;
+        std::size_t passed = 0;
+        for (const std::string& d : t.details) {
+            if (d.rfind("FAIL", 0) == 0)
+                failing.push_back(&d);
+            else if (d.rfind("ok", 0) == 0)
+                ++passed;
+            else
+                figures.push_back(&d);
+        }
+        const std::size_t more = failing.size() > 1 ? failing.size() - 1 : 0;
+        if (!failing.empty()) {
+            out += kIndent + oneLine(*failing.front(), kLineBytes);
+            if (more + passed > 0)
+                out += "  " + p.dim("[" + std::to_string(more) + " more failing, " +
+                                    std::to_string(passed) + " passed: --verbose]");
+            out += "\n";
+        } else {
+            for (const std::string* f : figures)
+                out += kIndent + oneLine(*f, kLineBytes) + "\n";
+        }
+    }
     const std::string output = cleanText(t.studentOutput);
     if (!output.empty()) {
         out += kIndent + p.dim("student output:") + "\n";
-        out += indentLines(firstLines(output, kOutputLines, kColumns), "| ");
+        out += indentLines(firstLines(output, verbose ? kOutputLines : kOutputLinesBrief, kColumns),
+                           "| ");
     }
     return out;
 }
@@ -85,7 +113,13 @@ std::string testLines(const TestResult& t, const Palette& p) {
 } // namespace
 
 std::string terminalReport(const GradeReport& report, bool color) {
-    const Palette p{color};
+    TerminalOptions options;
+    options.color = color;
+    return terminalReport(report, options);
+}
+
+std::string terminalReport(const GradeReport& report, const TerminalOptions& options) {
+    const Palette p{options.color};
     std::string out = p.bold("mclab grade report") + ": " +
                       (report.submission.empty() ? std::string("(no submission named)")
                                                  : oneLine(report.submission, kLineBytes));
@@ -112,9 +146,28 @@ std::string terminalReport(const GradeReport& report, bool color) {
         if (g.summary)
             for (const std::string& note : g.summary->notes)
                 out += kIndent + p.dim("note: " + oneLine(note, 4 * kLineBytes)) + "\n";
-        if (g.tests.empty() && !g.buildFailed()) out += kIndent + p.dim("(no tests)") + "\n";
+        // What the lab's tests relied on is the same for each of them: said once.
+        std::vector<std::string> reliedOn;
         for (const TestResult* t : g.tests)
-            out += testLines(*t, p);
+            for (const std::string& r : t->reliedOn)
+                if (std::find(reliedOn.begin(), reliedOn.end(), r) == reliedOn.end())
+                    reliedOn.push_back(r);
+        for (const std::string& r : reliedOn)
+            out += kIndent + p.dim("relied on: " + oneLine(r, kLineBytes)) + "\n";
+        if (g.tests.empty() && !g.buildFailed()) out += kIndent + p.dim("(no tests)") + "\n";
+        std::size_t hidden = 0;
+        for (const TestResult* t : g.tests) {
+            if (options.failuresOnly && t->status == Status::Passed) {
+                ++hidden;
+                continue;
+            }
+            out += testLines(*t, p, options.verbose);
+        }
+        if (hidden > 0)
+            out += kIndent +
+                   p.dim(std::to_string(hidden) + " passed test" + (hidden == 1 ? "" : "s") +
+                         " not shown (--failures)") +
+                   "\n";
     }
 
     const double total = totalScore(report), max = totalMaxScore(report);

@@ -769,3 +769,49 @@ TEST_CASE("a results file is written past links planted beside it, never through
     CHECK_FALSE(fs::is_symlink(dir / "results.json"));
     CHECK(nlohmann::json::parse(readFile(dir / "results.json")).contains("tests"));
 }
+
+TEST_CASE("terminal report: the verdict first, passed checks and passed tests on request",
+          "[report]") {
+    GradeReport r = sampleReport();
+    TestResult failed;
+    failed.lab = "01_integrate";
+    failed.id = "many_checks";
+    failed.name = "a test of several checks";
+    failed.maxScore = 1.0;
+    failed.status = Status::Failed;
+    failed.summary = "one check failed";
+    failed.details = {"ok    first check passed", "FAIL  second check failed",
+                      "      n = 10: a figure line", "ok    third check passed"};
+    failed.diagnosis = "the mistake it looks like";
+    failed.reliedOn = {"lab 9: a shared file (the reference's)"};
+    r.tests.push_back(failed);
+    r.tests.push_back(failed);
+    r.tests.back().id = "many_checks_again";
+
+    const std::string plain = terminalReport(r, false);
+    // The diagnosis comes before the checks; passed checks are counted, not listed.
+    const std::size_t diagnosis = plain.find("looks like: the mistake it looks like");
+    REQUIRE(diagnosis != std::string::npos);
+    CHECK(diagnosis < plain.find("FAIL  second check failed"));
+    CHECK_FALSE(contains(plain, "first check passed"));
+    CHECK(contains(plain, "FAIL  second check failed  [0 more failing, 2 passed: --verbose]"));
+    // What a lab's tests relied on is said once for the lab.
+    const std::string relied = "relied on: lab 9: a shared file";
+    CHECK(plain.find(relied) != std::string::npos);
+    CHECK(plain.find(relied) == plain.rfind(relied));
+
+    TerminalOptions verbose;
+    verbose.verbose = true;
+    const std::string all = terminalReport(r, verbose);
+    CHECK(contains(all, "ok    first check passed"));
+    CHECK(contains(all, "ok    third check passed"));
+    CHECK(contains(all, "n = 10: a figure line"));
+
+    TerminalOptions failures;
+    failures.failuresOnly = true;
+    const std::string onlyFailures = terminalReport(r, failures);
+    CHECK_FALSE(contains(onlyFailures, "PASS  01_integrate/integrate_unbiased"));
+    CHECK(contains(onlyFailures, "FAIL  01_integrate/many_checks"));
+    CHECK(contains(onlyFailures, " not shown (--failures)"));
+    CHECK(contains(onlyFailures, "Total"));
+}
