@@ -107,6 +107,22 @@ std::vector<ProbeCase> makeCases() {
             c.areaTestable = s <= 0.5; // nearer and larger: heavy-tailed 1/r² weights
             cases.push_back(c);
         }
+    // Singular frames: the normal and the cone's axis exactly on each coordinate axis, and
+    // within 1e-12 of it (the normal tilted toward the next axis, the light's centre toward the
+    // third), where a frame built by hand (a cross product with a fixed up vector, a division
+    // by 1 + n.z) breaks.
+    const char* axisName[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k)
+        for (double sign : {1.0, -1.0}) {
+            Vec3 a(0.0), b(0.0), t(0.0);
+            a[k] = sign;
+            b[(k + 1) % 3] = 1.0;
+            t[(k + 2) % 3] = 1.0;
+            const std::string name = std::string("axis_") + (sign > 0 ? "+" : "-") + axisName[k];
+            cases.push_back(plain(name, origin, a, {{2.0 * a, 0.5, {2, 2, 2}}}));
+            cases.push_back(plain(name + "_1e-12", origin, a + 1e-12 * b,
+                                  {{2.0 * (a + 1e-12 * t), 0.5, {2, 2, 2}}}));
+        }
     return cases;
 }
 

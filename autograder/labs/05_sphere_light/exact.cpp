@@ -3,7 +3,10 @@
 #include "core/quadrature.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <mutex>
 
 namespace mc::grade::lab5cases {
 
@@ -114,6 +117,140 @@ SampleVariances sampleVariances(const ProbeCase& c, int channel) {
     const double areaSecond = 4.0 * kPi * R * R * k * k * integrate1D(integrand, R / d, 1.0, 64);
     v.area = areaSecond - mean * mean;
     return v;
+}
+
+bool naiveLawKnown(const ProbeCase& c) {
+    if (c.known != Known::Exact || !c.blockers.empty() || c.lights.size() != 1) return false;
+    const SphereLightSpec& l = c.lights[0];
+    return glm::length(l.centre - c.x) > l.radius;
+}
+
+double naiveMaxWeight(const ProbeCase& c, int channel) {
+    return 2.0 * c.albedo[channel] * c.lights.at(0).radiance[channel];
+}
+
+namespace {
+
+constexpr int kCosineBins = 4096;
+
+// The probability that one naive sample hits the light with n·ω in each of kCosineBins equal
+// bins of [0, 1], by quadrature over the cone's rings (the φ range of each ring above the
+// horizon in closed form), computed once per geometry.
+std::vector<double> naiveCosineBins(const ProbeCase& c) {
+    static std::mutex mutex;
+    static std::map<std::array<double, 10>, std::vector<double>> cache;
+    const SphereLightSpec& l = c.lights.at(0);
+    const std::array<double, 10> key = {c.x.x, c.x.y,      c.x.z,      c.n.x,      c.n.y,
+                                        c.n.z, l.centre.x, l.centre.y, l.centre.z, l.radius};
+    std::lock_guard<std::mutex> lock(mutex);
+    auto found = cache.find(key);
+    if (found != cache.end()) return found->second;
+    const ConeGeometry g = geometry(c.x, c.n, l.centre, l.radius);
+    std::vector<double> bins(kCosineBins, 0.0);
+    auto add = [&](double cosine, double mass) {
+        const int k = std::clamp(int(cosine * kCosineBins), 0, kCosineBins - 1);
+        bins[std::size_t(k)] += mass;
+    };
+    // Gauss–Legendre nodes on [a, b], `pieces` pieces of 10 nodes, as (x, weight).
+    auto nodes = [](double a, double b, int pieces) {
+        static const double x[5] = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
+                                    0.8650633666889845, 0.9739065285171717};
+        static const double w[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
+                                    0.1494513491505806, 0.0666713443086881};
+        std::vector<std::pair<double, double>> out;
+        const double h = (b - a) / pieces;
+        for (int p = 0; p < pieces; ++p) {
+            const double mid = a + (p + 0.5) * h, half = 0.5 * h;
+            for (int i = 0; i < 5; ++i) {
+                out.push_back({mid - half * x[i], half * w[i]});
+                out.push_back({mid + half * x[i], half * w[i]});
+            }
+        }
+        return out;
+    };
+    const double alpha = std::atan2(g.sinAlpha, g.cosAlpha);
+    std::vector<double> cuts = {0.0, g.thetaMax};
+    for (double k : {kPi / 2 - alpha, alpha - kPi / 2, kPi / 2 + alpha - kPi, 1.5 * kPi - alpha})
+        if (k > 0.0 && k < g.thetaMax) cuts.push_back(k);
+    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
+        for (const auto& [theta, wt] : nodes(cuts[i], cuts[i + 1], 64)) {
+            const double A = std::cos(theta) * g.cosAlpha, B = std::sin(theta) * g.sinAlpha;
+            if (A <= -B) continue;
+            const double phi0 = A >= B ? kPi : std::acos(std::clamp(-A / B, -1.0, 1.0));
+            for (const auto& [phi, wp] : nodes(0.0, phi0, 16))
+                add(A + B * std::cos(phi), 2.0 * wt * wp * std::sin(theta) / kTwoPi);
+        }
+    cache.emplace(key, bins);
+    return bins;
+}
+
+} // namespace
+
+double naiveMgfMinusOne(const ProbeCase& c, int channel, double s) {
+    // Each bin's weight taken at the end that makes e^{sW} larger (its top for s > 0, its
+    // bottom for s < 0): an upper bound on E[e^{sW}] within 1/4096 of W's range, so the
+    // Chernoff bound built on it stays a bound.
+    const std::vector<double> bins = naiveCosineBins(c);
+    const double lambda = s * naiveMaxWeight(c, channel);
+    double sum = 0.0;
+    for (int k = 0; k < kCosineBins; ++k) {
+        if (bins[std::size_t(k)] == 0.0) continue;
+        const double cosine = double(k + (s > 0.0 ? 1 : 0)) / kCosineBins;
+        sum += bins[std::size_t(k)] * std::expm1(lambda * cosine);
+    }
+    return sum;
+}
+
+HypothesisTest naiveMeanTest(const ProbeCase& c, int channel, double mean, std::size_t reps,
+                             int samples) {
+    HypothesisTest h;
+    h.test = "Chernoff bound on the sum of the naive samples (exact law of one sample)";
+    const double n = double(reps) * double(samples);
+    const double mu = exactRadiance(c)[channel];
+    if (!(n >= 1.0) || !std::isfinite(mean)) {
+        h.reason = "no finite estimates";
+        return h;
+    }
+    const double wMax = naiveMaxWeight(c, channel);
+    if (!(wMax > 0.0)) {
+        // No light in this channel: every sample is 0.
+        h.valid = true;
+        h.p = mean == 0.0 ? 1.0 : 0.0;
+        h.statistic = mean == 0.0 ? 0.0 : HUGE_VAL;
+        h.label = "every sample must be 0";
+        return h;
+    }
+    // g(θ) = θx − K(θ) is concave; its maximum over θ of the sign of x − μ, by golden section
+    // on |θ|·wMax ≤ 600 (any θ gives a valid bound; the search only tightens it).
+    auto g = [&](double theta) {
+        return theta * mean - std::log1p(naiveMgfMinusOne(c, channel, theta));
+    };
+    const double edge = (mean >= mu ? 600.0 : -600.0) / wMax;
+    double a = std::min(0.0, edge), b = std::max(0.0, edge);
+    const double r = 0.5 * (std::sqrt(5.0) - 1.0);
+    double x1 = b - r * (b - a), x2 = a + r * (b - a), g1 = g(x1), g2 = g(x2);
+    for (int i = 0; i < 48; ++i) {
+        if (g1 < g2) {
+            a = x1;
+            x1 = x2;
+            g1 = g2;
+            x2 = a + r * (b - a);
+            g2 = g(x2);
+        } else {
+            b = x2;
+            x2 = x1;
+            g2 = g1;
+            x1 = b - r * (b - a);
+            g1 = g(x1);
+        }
+    }
+    const double rate = std::max({0.0, g1, g2, g(edge)});
+    h.valid = true;
+    h.statistic = n * rate;
+    h.p = std::min(1.0, 2.0 * std::exp(-n * rate));
+    h.label = "n·I = " + formatNumber(n * rate) + " over " + formatNumber(n, 6) + " samples";
+    return h;
 }
 
 Vec3 areaWithoutSolidAngle(const ProbeCase& c) {

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "cases.h"
+#include "stats/stats.h"
 
 namespace mc::grade::lab5cases {
 
@@ -33,6 +34,27 @@ struct SampleVariances {
     double naive = 0, area = 0, cone = 0;
 };
 SampleVariances sampleVariances(const ProbeCase& c, int channel);
+
+/// The law of ONE naive sample at a case with one sphere light, nothing in the way and x
+/// outside the light (naiveLawKnown): the direction ω is uniform over x's hemisphere, and the
+/// sample's weight in channel k is W = 2·ρ·Lₑ·(n·ω) when ω lies in the light's cone, else 0 (a
+/// rare hit times a large weight for a small light). naiveMgfMinusOne returns an upper bound on
+/// E[e^{s·W}] − 1 within 1/4096 of W's range: the hit probability of each of 4096 bins of n·ω
+/// by quadrature over the part of the cone above the horizon (cached per geometry), each bin
+/// taken at the end that makes e^{sW} larger. Its central difference at 0 is the exact mean.
+bool naiveLawKnown(const ProbeCase& c);
+double naiveMgfMinusOne(const ProbeCase& c, int channel, double s);
+/// The largest weight one naive sample can have in channel k: 2·ρ·Lₑ.
+double naiveMaxWeight(const ProbeCase& c, int channel);
+
+/// The test of the naive estimator's mean at such a case: `reps` estimates of `samples`
+/// samples each, whose mean is `mean`, are the average of n = samples·reps independent samples
+/// of the law above. Chernoff's bound on that sum, P(|T/n − μ| ≥ |x − μ|) ≤ 2·exp(−n·I(x)) with
+/// I(x) = sup_θ (θx − log E[e^{θW}]), is the p-value: valid whatever the shape of the law (a
+/// false failure has probability at most α), where the t-test's normal approximation is not.
+/// The statistic is n·I(x); `label` reads "n·I = 12.3 over 40000 samples".
+HypothesisTest naiveMeanTest(const ProbeCase& c, int channel, double mean, std::size_t reps,
+                             int samples);
 
 /// Predicted means of catalogued mistakes, RGB, at a case of lights wholly above the horizon:
 /// area samples counted as Lₑ·cos θ·4πR² (not converted to solid angle: cos θ′/r² missing).

@@ -147,7 +147,14 @@ void checkRun(TestContext& ctx, TestResult& r, const CaseRun& run, int channels,
                     label + "every estimate the same, " + describeMean(s, exact), r.details);
             continue;
         }
-        Verdict t = judge(tTest(s, exact), ctx.alpha());
+        // The naive estimator of a small light is a rare hit times a large weight: the mean of
+        // 10^4 runs is far from normal, and the t-test's real false-failure rate there is far
+        // above α. Where the law of one sample is known exactly (one light, nothing in the way),
+        // a Chernoff bound from that law is the test instead: valid at α whatever its shape.
+        const bool exactLaw = run.strategy == "naive" && naiveLawKnown(c);
+        Verdict t = judge(exactLaw ? naiveMeanTest(c, k, s.mean, s.n, ctx.param("samples"))
+                                   : tTest(s, exact),
+                          ctx.alpha());
         const bool close = std::fabs(s.mean - exact) <= tolerance(c, exact);
         v.check(t.pass || close,
                 label + describeMean(s, exact) + ", " + t.text +

@@ -3,10 +3,13 @@
 #include "core/quadrature.h"
 #include "exact.h"
 #include "mc/frame.h"
+#include "mc/hemisphere.h"
 #include "mc/rng.h"
 #include "mclab_catch.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 using namespace mc;
 using namespace mc::grade;
@@ -142,4 +145,120 @@ TEST_CASE("the area-without-solid-angle prediction matches its integrand", "[lab
     const double e = integrate1D(inner, 0.0, kPi, 64);
     CHECK(areaWithoutSolidAngle(c).x ==
           Approx(c.albedo.x * kInvPi * l.radiance.x * e).epsilon(1e-3));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The naive estimator's mean test (exact law of one sample, Chernoff bound)
+
+namespace {
+
+// The naive estimator by its definition, independent of the tracer: `samples` directions
+// uniform over x's hemisphere, each counting 2·ρ·Lₑ·(n·ω) in channel 0 when the ray meets the
+// sphere (analytic intersection), times `scale` (1 for the correct estimator). The mean of
+// `reps` estimates.
+double simulatedNaiveMean(const ProbeCase& c, int samples, int reps, Rng& rng, double scale) {
+    const SphereLightSpec& l = c.lights.at(0);
+    const Frame frame(c.n);
+    const Vec3 v = l.centre - c.x;
+    const double vv = glm::dot(v, v), R2 = l.radius * l.radius;
+    const double w = 2.0 * c.albedo[0] * l.radiance[0] * scale;
+    double sum = 0.0;
+    for (long i = 0; i < long(samples) * reps; ++i) {
+        const double u1 = rng.uniform(), u2 = rng.uniform();
+        const Vec3 dir = frame.toWorld(squareToUniformHemisphere({u1, u2}));
+        const double b = glm::dot(dir, v);
+        if (b > 0.0 && b * b >= vv - R2) sum += w * glm::dot(dir, c.n);
+    }
+    return sum / (double(samples) * reps);
+}
+
+double naiveMean(const ProbeCase& c) {
+    const double h = 1e-6 / naiveMaxWeight(c, 0);
+    return (naiveMgfMinusOne(c, 0, h) - naiveMgfMinusOne(c, 0, -h)) / (2 * h);
+}
+
+} // namespace
+
+TEST_CASE("the naive law's moment generating function has the exact mean and hit probability") {
+    for (const char* name :
+         {"overhead", "offset_tilted", "grid_2_3", "grid_3_2", "below_horizon", "on_horizon"}) {
+        const ProbeCase& c = named(name);
+        INFO(name);
+        REQUIRE(naiveLawKnown(c));
+        const double mean = exactRadiance(c)[0];
+        CHECK(naiveMean(c) == Approx(mean).epsilon(1e-4));
+        // e^{sW} − 1 → −1 where the light is hit as s → −∞: the hit probability, (1 − cos θmax)
+        // for a light wholly above the horizon.
+        const SphereLightSpec& l = c.lights[0];
+        if (whollyAbove(c.x, c.n, l.centre, l.radius))
+            CHECK(-naiveMgfMinusOne(c, 0, -1e9) ==
+                  Approx(1.0 - double(exactCosThetaMax(l.radius, glm::length(l.centre - c.x))))
+                      .epsilon(1e-9));
+    }
+    CHECK_FALSE(naiveLawKnown(named("two_lights")));
+    CHECK_FALSE(naiveLawKnown(named("umbra")));
+}
+
+TEST_CASE("the naive mean test rejects a biased estimator, at the light that broke the t-test too") {
+    // grid_2_3 (R/d = 0.1, mostly below the horizon): about 64 hits in 40000 samples, of widely
+    // varying weight, so only a large bias shows (a mean 1/4 of the exact one).
+    const ProbeCase& c = named("grid_2_3");
+    Rng rng(7139, 1);
+    int rejected = 0;
+    for (int run = 0; run < 20; ++run) {
+        const double low = simulatedNaiveMean(c, 4, 10000, rng, 0.25);
+        rejected += naiveMeanTest(c, 0, low, 10000, 4).p < 1e-3;
+    }
+    CHECK(rejected >= 15);
+    // Estimates that are all 0 (the light never hit) are rejected outright.
+    CHECK(naiveMeanTest(c, 0, 0.0, 10000, 4).p < 1e-12);
+    // At a light hit often (overhead, R/d = 0.25: about 1280 hits), a 25% bias is plain.
+    const ProbeCase& o = named("overhead");
+    CHECK(naiveMeanTest(o, 0, 0.75 * exactRadiance(o)[0], 10000, 4).p < 1e-8);
+    CHECK(naiveMeanTest(o, 0, exactRadiance(o)[0], 10000, 4).p == 1.0);
+}
+
+// Calibration: the check alone, on the correct estimator, many times at α = 0.01. A valid test
+// fails at most 1% of the runs. False-failure probability of this test case: the count bound
+// 12 of 300 has P(Bin(300, 0.01) ≥ 13) ≈ 5e-6.
+TEST_CASE("the naive mean test is calibrated at grid_2_3 (300 runs at alpha = 0.01)") {
+    const ProbeCase& c = named("grid_2_3");
+    Rng rng(20261219, 7);
+    int failed = 0;
+    for (int run = 0; run < 300; ++run)
+        failed += naiveMeanTest(c, 0, simulatedNaiveMean(c, 4, 10000, rng, 1.0), 10000, 4).p < 0.01;
+    INFO(failed << " of 300 runs failed at alpha = 0.01");
+    CHECK(failed <= 12);
+}
+
+// The full calibration, 10^4 runs, with the t-test's rate beside it (hidden: run it with
+// mcgrade_judge_tests "[.calibration]"; it prints both counts).
+TEST_CASE("naive mean test calibration, 10^4 runs", "[.calibration]") {
+    for (const char* name : {"grid_2_3", "grid_2_2", "grid_3_3"}) {
+        const ProbeCase& c = named(name);
+        const double mu = exactRadiance(c)[0];
+        Rng rng(5550123, 3);
+        const int runs = 10000, reps = 10000, samples = 4;
+        int chernoff = 0, t = 0;
+        for (int run = 0; run < runs; ++run) {
+            // The t-test needs the spread of the estimates: simulate them one by one.
+            Summary s;
+            double sum = 0, sum2 = 0;
+            for (int r = 0; r < reps; ++r) {
+                const double e = simulatedNaiveMean(c, samples, 1, rng, 1.0);
+                sum += e;
+                sum2 += e * e;
+            }
+            s.n = reps;
+            s.mean = sum / reps;
+            s.variance = std::max(0.0, (sum2 - reps * s.mean * s.mean) / (reps - 1));
+            s.standardError = std::sqrt(s.variance / reps);
+            chernoff += naiveMeanTest(c, 0, s.mean, reps, samples).p < 0.01;
+            t += s.variance > 0 ? tTest(s, mu).p < 0.01 : 1;
+        }
+        std::printf(
+            "%s: %d of %d runs fail the Chernoff test at alpha = 0.01; %d fail the t-test\n", name,
+            chernoff, runs, t);
+        CHECK(chernoff <= 130);
+    }
 }
