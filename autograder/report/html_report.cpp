@@ -68,6 +68,7 @@ a:hover { text-decoration: underline; }
 .build-failed { border: 1px solid #ffcecb; background: var(--fail-bg); border-radius: 6px;
   padding: 10px 14px; margin: 8px 0 14px; }
 .build-failed pre { background: #fff; }
+.note { color: #57606a; font-style: italic; margin: 0.3em 0; }
 details.test { border: 1px solid var(--line); border-radius: 6px; margin: 12px 0; background: #fff; }
 details.test > summary { cursor: pointer; padding: 9px 14px; background: var(--bg-soft);
   border-radius: 6px; font-weight: 600; }
