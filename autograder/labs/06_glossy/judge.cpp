@@ -255,8 +255,85 @@ void lobeStress(TestContext& ctx, TestResult& r) {
                 }
             }
     }
-    finish(r, v, "finite, unit length and in the lobe at every extreme",
-           "not finite or off the sphere at an extreme exponent or u");
+    // The singular configurations: the mirror direction and the normal on a coordinate axis or
+    // within 1e-12 of one, through reflect, phongBrdf and glossyReflection (the frame about the
+    // mirror direction): finite, >= 0, and a mean that a bound valid for any bounded law accepts.
+    ctx.run({"singular", "seed=" + std::to_string(ctx.seed() % (1ULL << 62))});
+    const std::vector<SingularCase>& sc = singularCases();
+    const std::vector<double>& mirror = ctx.values("mirror", 3 * sc.size());
+    const std::vector<double>& brdf = ctx.values("brdf", 3 * sc.size());
+    const std::vector<double>& est = ctx.values("estimates", 3 * sc.size() * kSingularReps);
+    std::size_t badCases = 0;
+    bool estimatorBad = false, reflectBad = false;
+    for (std::size_t i = 0; i < sc.size(); ++i) {
+        const SingularCase& c = sc[i];
+        const Vec3 m = at(mirror, i), want = 2.0 * glm::dot(c.normal, c.wo) * c.normal - c.wo;
+        const Vec3 f = at(brdf, i);
+        std::size_t nonFinite = 0, negative = 0;
+        for (int k = 0; k < 3 * kSingularReps; ++k) {
+            const double e = est[3 * i * kSingularReps + std::size_t(k)];
+            nonFinite += !std::isfinite(e);
+            negative += std::isfinite(e) && e < 0.0;
+        }
+        const bool mirrorOk = isFinite(m) && glm::length(m - want) <= 1e-9;
+        const bool brdfOk = isFinite(f) && f.x >= 0.0 && f.y >= 0.0 && f.z >= 0.0;
+        // The mean, red channel: each of the 4·reps lobe samples weighs L·k_s·(n+2)/(n+1)·cos θᵢ
+        // in [0, B] (every direction meets a light of the furnace), so Hoeffding's inequality
+        // P(|mean − μ| ≥ t) ≤ 2·exp(−2·m·t²/B²) is a valid test at α whatever the law.
+        HypothesisTest h;
+        double mean = 0.0;
+        const double kR = 0.9, lR = furnaceCases()[0].radiance.x;
+        const double thetaR = std::acos(std::clamp(glm::dot(c.normal, c.wo), -1.0, 1.0));
+        const double mu = lR * kR * (thetaR == 0.0 ? 1.0 : phongAlbedo(thetaR, c.exponent));
+        if (nonFinite == 0) {
+            for (int k = 0; k < kSingularReps; ++k)
+                mean += est[3 * (i * kSingularReps + std::size_t(k))] / kSingularReps;
+            const double B = lR * kR * (c.exponent + 2.0) / (c.exponent + 1.0),
+                         m4 = 4.0 * kSingularReps, t = (mean - mu) / B;
+            h.test = "Hoeffding bound";
+            h.valid = true;
+            h.statistic = 2.0 * m4 * t * t;
+            h.p = std::min(1.0, 2.0 * std::exp(-h.statistic));
+            h.label = "mean " + num(mean) + " vs " + num(mu) + " over " + str(std::size_t(m4)) +
+                      " samples in [0, " + num(B) + "]";
+        } else {
+            h.reason = "not finite";
+        }
+        const Verdict meanVerdict = judge(h, ctx.alpha());
+        const bool ok = mirrorOk && brdfOk && nonFinite == 0 && negative == 0 && meanVerdict.pass;
+        reflectBad = reflectBad || !mirrorOk;
+        estimatorBad = estimatorBad || nonFinite || negative || !meanVerdict.pass;
+        if (ok) continue;
+        ++badCases;
+        v.check(false,
+                c.name + " (n = " + vec(c.normal) + ", wo = " + vec(c.wo) + "): " +
+                    (mirrorOk ? "" : "reflect gave " + vec(m) + ", needs " + vec(want) + "; ") +
+                    (brdfOk ? "" : "phongBrdf at wi = n gave " + vec(f) + "; ") +
+                    (nonFinite || negative
+                         ? "glossyReflection gave " + str(nonFinite) + " NaN or Inf and " +
+                               str(negative) + " negative values in " + str(3 * kSingularReps) +
+                               " (RGB of " + str(std::size_t(kSingularReps)) + " calls)"
+                         : "glossyReflection finite and >= 0, R " + meanVerdict.text),
+                r.details);
+    }
+    v.check(badCases == 0,
+            str(sc.size() - badCases) + " of " + str(sc.size()) +
+                " singular configurations (mirror direction and normal on +-x, +-y, +-z, within "
+                "1e-12 of them, the mirror on an axis from an oblique normal): reflect, phongBrdf "
+                "and glossyReflection finite and >= 0, and the mean of glossyReflection in the "
+                "furnace within Hoeffding's bound at α",
+            r.details);
+    if (estimatorBad && !reflectBad && r.diagnosis.empty()) {
+        r.diagnosis = "glossyReflection breaks where the mirror direction lies on or next to a "
+                      "coordinate axis (reflect is right there): the frame about it degenerates, "
+                      "e.g. a cross product with a fixed up vector; mc::Frame(axis) handles every "
+                      "axis";
+        r.details.push_back("diagnosis: " + r.diagnosis);
+    }
+    finish(r, v,
+           "finite, unit length and in the lobe at every extreme, and finite at the "
+           "singular frames",
+           "not finite or off the sphere at an extreme exponent or u, or at a singular frame");
 }
 
 void reflectTest(TestContext& ctx, TestResult& r) {
@@ -377,7 +454,82 @@ bool fits(const FurnaceRun& run, const Vec3& predicted) {
     return true;
 }
 
-std::string diagnoseFurnace(const std::vector<FurnaceRun>& runs) {
+// What the student's own functions show, for the furnace's diagnosis: phongLobePdf and phongBrdf
+// (wi and wo above the surface) against their exact values (deterministic), and the mean direction
+// of squareToPhongLobe at n = 10 from 20000 directions (E[x] = E[y] = 0, E[z] = (n+1)/(n+2); 8
+// standard errors).
+struct FurnaceEvidence {
+    bool pdfRight = true, brdfRight = true, lobeRight = true;
+    std::vector<std::string> lines; ///< what is wrong, in numbers
+};
+
+FurnaceEvidence furnaceEvidence(TestContext& ctx) {
+    FurnaceEvidence ev;
+    try {
+        const std::vector<ZNode> nodes = pdfNodes();
+        ctx.run({"pdf"});
+        const std::vector<double>& pdf =
+            ctx.values("values", nodes.size() * lobeExponents().size());
+        double worst = 1.0;
+        for (std::size_t k = 0; k < lobeExponents().size(); ++k)
+            for (std::size_t i = 0; i < nodes.size(); ++i) {
+                const double e = lobeExponents()[k], z = nodes[i].z;
+                const double want = z > 0.0 ? (e + 1.0) * kInv2Pi * std::pow(z, e) : 0.0;
+                const double got = pdf[k * nodes.size() + i];
+                if (want > 1e-200 && !(std::fabs(got - want) <= 1e-9 * want)) {
+                    ev.pdfRight = false;
+                    worst = got / want;
+                }
+            }
+        if (!ev.pdfRight)
+            ev.lines.push_back("phongLobePdf is off (e.g. " + num(worst) +
+                               " x the exact value): see lobe_pdf");
+        const std::vector<BrdfInput> in = brdfInputs();
+        ctx.run({"brdf"});
+        const std::vector<double>& f = ctx.values("values", 3 * in.size());
+        for (std::size_t i = 0; i < in.size() && ev.brdfRight; ++i) {
+            // Above the surface only: what a correct estimator weights its samples by (a BRDF
+            // that is not 0 below is part of the mistake of counting directions there).
+            if (glm::dot(in[i].wi, in[i].n) <= 0.0 || glm::dot(in[i].wo, in[i].n) <= 0.0) continue;
+            const Vec3 want =
+                in[i].specular * phongLobeValue(in[i].exponent, in[i].n, in[i].wo, in[i].wi);
+            const Vec3 got = at(f, i);
+            if (!(isFinite(got) && maxComponent(absVec(got - want)) <=
+                                       1e-8 * std::max(maxComponent(want), 1e-300))) {
+                ev.brdfRight = false;
+                ev.lines.push_back("phongBrdf is off: " + vec(got) + " where " + vec(want) +
+                                   " is exact (n = " + num(in[i].exponent) + "): see brdf");
+            }
+        }
+        const std::size_t n = 20000, k10 = 1; // lobeExponents()[1] = 10
+        ctx.run(
+            {"lobe", arg("exponent", k10), arg("n", n), arg("seed", ctx.seed() % (1ULL << 62))});
+        const std::vector<double>& d = ctx.values("directions", 3 * n);
+        std::vector<double> comp[3];
+        for (std::size_t i = 0; i < n; ++i)
+            for (int c = 0; c < 3; ++c)
+                comp[c].push_back(d[3 * i + std::size_t(c)]);
+        const double e = lobeExponents()[k10];
+        const double want[3] = {0.0, 0.0, (e + 1.0) / (e + 2.0)};
+        std::string got;
+        for (int c = 0; c < 3; ++c) {
+            const Summary sc = summarize(comp[c]);
+            got += (c ? ", " : "") + num(sc.mean);
+            if (!(std::fabs(sc.mean - want[c]) <= 8.0 * sc.standardError + 1e-12))
+                ev.lobeRight = false;
+        }
+        if (!ev.lobeRight)
+            ev.lines.push_back("squareToPhongLobe's mean direction at n = 10 is (" + got +
+                               "), the lobe's is (0, 0, " + num(want[2]) +
+                               "): see lobe_distribution");
+    } catch (const ProbeFailure&) {
+        ev.pdfRight = ev.brdfRight = ev.lobeRight = false;
+        ev.lines.push_back("the lobe, pdf or BRDF could not be evaluated");
+    }
+    return ev;
+}
+
+std::string diagnoseFurnace(const std::vector<FurnaceRun>& runs, const FurnaceEvidence& ev) {
     for (const FurnaceRun& r : runs)
         if (r.nonFinite.empty() && r.minimum < 0.0) return kBelowNegative;
     struct Candidate {
@@ -424,6 +576,13 @@ std::string diagnoseFurnace(const std::vector<FurnaceRun>& runs) {
     for (const FurnaceRun& r : runs)
         if (r.nonFinite.empty()) usable.push_back(&r);
     for (const Candidate& m : candidates) {
+        // Each candidate's function must be wrong, and the others right.
+        const bool pdfMistake = m.description == kPdfN2;
+        const bool lobeMistake = m.description == kExponentN;
+        if (pdfMistake    ? ev.pdfRight || !ev.brdfRight || !ev.lobeRight
+            : lobeMistake ? ev.lobeRight || !ev.brdfRight
+                          : !ev.pdfRight || !ev.brdfRight || !ev.lobeRight)
+            continue;
         bool all = !usable.empty(), distinguishes = false;
         for (const FurnaceRun* r : usable) {
             const Vec3 predicted = m.mean(*r->c);
@@ -442,7 +601,8 @@ std::string diagnoseFurnace(const std::vector<FurnaceRun>& runs) {
             obliqueWrong = obliqueWrong || !ok;
         }
     }
-    if (normalRight && !normalWrong && obliqueWrong) return kAboutNormal;
+    if (normalRight && !normalWrong && obliqueWrong && ev.pdfRight && ev.brdfRight && ev.lobeRight)
+        return kAboutNormal;
     return "";
 }
 
@@ -493,7 +653,25 @@ void furnaceTest(TestContext& ctx, TestResult& r) {
     }
     finish(r, v, "glossyReflection() is unbiased: L·k_s·albedo inside a box of lights",
            "glossyReflection() is biased inside a box of lights");
-    if (!v.passed) r.diagnosis = diagnoseFurnace(runs);
+    if (v.passed) return;
+    // A name only on evidence: the furnace's mean cannot tell the functions apart (a pdf with
+    // n+2 and a BRDF with n+1 both scale it by (n+1)/(n+2)), so look at each one's own values
+    // first, and name a mistake only in a function that is wrong.
+    const FurnaceEvidence ev = furnaceEvidence(ctx);
+    r.diagnosis = diagnoseFurnace(runs, ev);
+    if (r.diagnosis.empty()) {
+        for (const std::string& line : ev.lines)
+            r.details.push_back("diagnosis: " + line);
+        double low = HUGE_VAL, high = -HUGE_VAL;
+        for (const FurnaceRun& run : runs)
+            if (run.nonFinite.empty() && run.exact.x > 0.0) {
+                low = std::min(low, run.channel[0].mean / run.exact.x);
+                high = std::max(high, run.channel[0].mean / run.exact.x);
+            }
+        if (low <= high)
+            r.details.push_back("diagnosis: mean / exact (R) from " + num(low) + " to " +
+                                num(high) + " over the cases");
+    }
 }
 
 CheckCount perExponent(int perOne) {
@@ -507,7 +685,7 @@ std::vector<TestDefinition> lab06Tests() {
         {"lobe_distribution", perExponent(1), lobeDistribution},
         {"lobe_jacobian", fixedChecks(0), lobeJacobian},
         {"lobe_pdf", fixedChecks(0), lobePdf},
-        {"lobe_stress", fixedChecks(0), lobeStress},
+        {"lobe_stress", fixedChecks(int(singularCases().size())), lobeStress},
         {"reflect", fixedChecks(0), reflectTest},
         {"brdf", fixedChecks(0), brdfTest},
         {"brdf_energy", fixedChecks(0), energyTest},

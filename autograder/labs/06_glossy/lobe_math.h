@@ -241,6 +241,39 @@ inline const std::vector<FurnaceCase>& furnaceCases() {
     return cases;
 }
 
+/// The singular configurations of the stress test, where a frame built by hand breaks (a
+/// cross product with a fixed up vector, a division by 1 + n.z): inside the furnace, for each
+/// coordinate axis a (±x, ±y, ±z) and b the next axis, (1) normal incidence with n = wo = a
+/// (the mirror direction exactly a); (2) the same with n = wo tilted 1e-12 toward b; (3) the
+/// normal halfway between a and b with wo = b, so that the mirror direction is a to rounding.
+struct SingularCase {
+    std::string name;
+    Vec3 normal, wo;
+    double exponent;
+};
+inline const std::vector<SingularCase>& singularCases() {
+    static const std::vector<SingularCase> cases = [] {
+        std::vector<SingularCase> v;
+        const char* axisName[3] = {"x", "y", "z"};
+        for (int k = 0; k < 3; ++k)
+            for (double sign : {1.0, -1.0}) {
+                Vec3 a(0.0), b(0.0);
+                a[k] = sign;
+                b[(k + 1) % 3] = 1.0;
+                const std::string an = std::string(sign > 0 ? "+" : "-") + axisName[k];
+                const double e = k == 1 ? 1000.0 : 10.0;
+                v.push_back({"mirror and normal exactly " + an, a, a, e});
+                const Vec3 t = glm::normalize(a + 1e-12 * b);
+                v.push_back({"mirror and normal within 1e-12 of " + an, t, t, e});
+                v.push_back({"mirror on " + an + " (normal halfway to the next axis)",
+                             glm::normalize(a + b), b, e});
+            }
+        return v;
+    }();
+    return cases;
+}
+inline constexpr int kSingularReps = 64;
+
 /// The half side of the furnace box (its faces overlap by 2% so no ray escapes at an edge).
 inline constexpr double kFurnaceHalfSide = 1.0;
 

@@ -11,6 +11,8 @@
 //                                        exponent (azimuths from a fixed sequence)
 //   probe stress                      -> "directions", "pdf": at stressInputs() × stressExponents()
 //   probe reflect                     -> "mirror": reflect() at mirrorInputs()
+//   probe singular seed=S             -> "mirror", "brdf" (at wi = n), "estimates" (kSingularReps
+//                                        × RGB glossyReflection in the furnace) at singularCases()
 //   probe brdf                        -> "values": phongBrdf (RGB) at brdfInputs()
 //   probe energy                      -> "albedo": Σ weight·phongBrdf·cos θᵢ over the lobe nodes
 //                                        (k_s = 1, n = +z) for energyAngles() × energyExponents()
@@ -96,7 +98,7 @@ void furnace(const ProbeArgs& args, ChannelWriter& out) {
 int main(int argc, char** argv) {
     return runProbe(argc, argv, [](const ProbeArgs& args, ChannelWriter& out) {
         const std::string& command = probeCommand(args);
-        std::vector<double> a, b;
+        std::vector<double> a, b, b3;
         if (command == "render") return render(args, out);
         if (command == "furnace") return furnace(args, out);
         if (command == "lobe") {
@@ -134,6 +136,31 @@ int main(int argc, char** argv) {
                 }
             out.put("directions", a);
             out.put("pdf", b);
+        } else if (command == "singular") {
+            // reflect, phongBrdf at the mirror direction, and glossyReflection inside the furnace
+            // at singularCases(): replicate r of case i draws from Rng(seed, i * reps + r).
+            const std::uint64_t seed = probeArg(args, "seed");
+            const mc::Scene scene = furnaceScene(furnaceCases()[0]);
+            mc::Tracer tracer(scene);
+            std::vector<double> e;
+            for (std::size_t i = 0; i < singularCases().size(); ++i) {
+                const SingularCase& c = singularCases()[i];
+                const mc::Vec3 mirror = ::lab6::reflect(c.wo, c.normal);
+                append(a, mirror);
+                mc::Material m;
+                m.diffuse = mc::Vec3(0.0);
+                m.specular = mc::Vec3(0.9, 0.7, 0.5);
+                m.exponent = c.exponent;
+                append(b3, ::lab6::phongBrdf(m, c.normal, c.wo, c.normal));
+                const mc::SurfacePoint x{mc::Vec3(0.0), mc::Vec3(0.0), c.normal};
+                for (int r = 0; r < kSingularReps; ++r) {
+                    mc::Rng rng(seed, i * kSingularReps + std::uint64_t(r));
+                    append(e, ::lab6::glossyReflection(x, c.wo, m, 4, 1, tracer, rng));
+                }
+            }
+            out.put("mirror", a);
+            out.put("brdf", b3);
+            out.put("estimates", e);
         } else if (command == "reflect") {
             for (const MirrorInput& in : mirrorInputs())
                 append(a, ::lab6::reflect(in.wo, in.n));
