@@ -13,7 +13,10 @@ using namespace mc;
 namespace {
 
 Vec3 uniformIn(Rng& rng, const Vec3& lo, const Vec3& hi) {
-    return lo + Vec3(rng.uniform(), rng.uniform(), rng.uniform()) * (hi - lo);
+    // Drawn in a fixed order (a constructor's arguments have none): the same rays with every
+    // compiler. z first, as g++ evaluated the arguments.
+    const double z = rng.uniform(), y = rng.uniform(), x = rng.uniform();
+    return lo + Vec3(x, y, z) * (hi - lo);
 }
 
 /// Triangles and spheres packed into a cube of side `scale` centred at `center`, with a quad
