@@ -362,10 +362,19 @@ void efficiency(TestContext& ctx, TestResult& r) {
             r.details);
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = "efficiency " + num(ratio) + " x the reference's";
-    if (!v.passed)
-        r.diagnosis = speed < minRatio
-                          ? "correct but slow: look for work repeated inside the loop"
-                          : "correct but noisy: the estimate varies more than it should";
+    // A name only on evidence: "noisy" needs a variance measured above the reference's, "slow"
+    // a time measured above it; an estimator that never varies is neither (the tests of the
+    // mean say what it is).
+    if (!v.passed) {
+        if (varStudent == 0.0)
+            r.details.push_back("      every estimate of every round is the same (variance 0): "
+                                "efficiency is not defined for an estimator that does not vary");
+        else if (speed < minRatio)
+            r.diagnosis = "correct but slow: look for work repeated inside the loop";
+        else if (varStudent > varReference)
+            r.diagnosis = "the estimate varies " + num(varStudent / varReference) +
+                          "x as much as the reference's";
+    }
     for (int k = 0; k < rounds; ++k)
         if (!replayIntegrate(r, roundEstimates[std::size_t(k)], n, ctx.seed() + k)) break;
 }

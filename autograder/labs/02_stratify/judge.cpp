@@ -285,11 +285,37 @@ void convergence(TestContext& ctx, TestResult& r) {
     r.summary = "RMSE falls as n^" + num(slope.fit.slope) + " (jittered: n^-1.5)";
     for (std::size_t k = 0; k < ns.size(); ++k)
         if (!replayStratified(r, estimates[k], ns[k], std::uint64_t(runSeed(ctx, k)))) break;
-    if (!v.passed && std::fabs(slope.fit.slope + 1.0) < 0.15)
+    if (v.passed) return;
+    // A name only on evidence: both mistakes below are unbiased, so a mean far from I (a bias,
+    // which also makes the error fall as 1/n once it dominates) rules them out; the shared
+    // jitter must also show its own variance at every n.
+    std::size_t biased = ns.size();
+    double biasZ = 0.0;
+    bool sharedVariance = true;
+    for (std::size_t k = 0; k < ns.size(); ++k) {
+        const Summary sk = summarize(estimates[k]);
+        const double z = sk.standardError > 0 ? std::fabs(sk.mean - kI) / sk.standardError
+                                              : (sk.mean == kI ? 0.0 : HUGE_VAL);
+        if (z > 6.0 && biased == ns.size()) {
+            biased = k;
+            biasZ = z;
+        }
+        sharedVariance =
+            sharedVariance && std::fabs(sk.variance / sharedJitterVariance(ns[k]) - 1.0) < 0.25;
+    }
+    if (biased < ns.size()) {
+        const Summary sb = summarize(estimates[biased]);
+        r.details.push_back(
+            "diagnosis: the error is a bias, not noise: at n = " + std::to_string(ns[biased]) +
+            " the mean is " + num(sb.mean) + ", off I by " + num(sb.mean - kI) + " (" + num(biasZ) +
+            " standard errors; " + num((sb.mean - kI) / kI * 100.0) +
+            "% of I): see stratified_unbiased");
+    } else if (std::fabs(slope.fit.slope + 1.0) < 0.15 && sharedVariance) {
         r.diagnosis = "error falling as 1/n: one random number reused for every stratum (a "
                       "randomly shifted grid)";
-    else if (!v.passed && std::fabs(slope.fit.slope + 0.5) < 0.15)
+    } else if (std::fabs(slope.fit.slope + 0.5) < 0.15) {
         r.diagnosis = "error falling as n^-1/2: plain Monte Carlo, the strata are not used";
+    }
 }
 
 // Which cell each point lies in, for an nx × ny grid; counts per cell.

@@ -189,6 +189,31 @@ std::vector<ProbeCase> makeCases() {
          {ceilingQuad({0, 0, 800}, 1e3, 1e3, {1, 1, 1}),
           discLight({0.5, 0, 10}, {0, 0, -1}, 1e-4, {1e9, 1e9, 1e9})},
          {}});
+    // Singular frames: a disc light whose normal, and the receiver's, lie exactly on each
+    // coordinate axis, and within 1e-12 of it (where a frame built by hand from a fixed up
+    // vector, or dividing by 1 + n.z, breaks).
+    const char* axisName[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k)
+        for (double sign : {1.0, -1.0}) {
+            Vec3 a(0.0), b(0.0);
+            a[k] = sign;
+            b[(k + 1) % 3] = 1.0;
+            const std::string name =
+                std::string("disc_axis_") + (sign > 0 ? "+" : "-") + axisName[k];
+            add({name,
+                 Vec3(0.0),
+                 a,
+                 {0.5, 0.5, 0.5},
+                 {discLight(1.5 * a, -a, 0.5, {4, 4, 4})},
+                 {}});
+            const Vec3 t = a + 1e-12 * b;
+            add({name + "_1e-12",
+                 Vec3(0.0),
+                 glm::normalize(t),
+                 {0.5, 0.5, 0.5},
+                 {discLight(1.5 * a, -t, 0.5, {4, 4, 4})},
+                 {}});
+        }
     return cases;
 }
 

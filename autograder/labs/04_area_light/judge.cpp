@@ -100,6 +100,34 @@ std::string diagnose(const std::vector<CaseRun>& runs) {
         }
         if (all && distinguishes) return m.description;
     }
+    // A name only on evidence: when only the cases with one kind of light are off, and every
+    // case without it is right, the fault is in sampling that kind (acne would show at every
+    // light): say so, in numbers, rather than name a mistake.
+    for (const mc::ShapeKind kind :
+         {mc::ShapeKind::Disc, mc::ShapeKind::Triangle, mc::ShapeKind::Quad}) {
+        std::size_t withOff = 0, with = 0, without = 0, withoutOff = 0;
+        std::string first;
+        for (const CaseRun* r : usable) {
+            bool has = false;
+            for (const LightSpec& l : r->c->lights)
+                has = has || l.kind == kind;
+            const bool off = !fits(*r, r->exact);
+            (has ? with : without) += 1;
+            if (has && off && withOff++ == 0)
+                first = r->c->name + ": mean/exact " + num(r->channel[0].mean / r->exact.x);
+            if (!has && off) ++withoutOff;
+        }
+        if (withOff > 0 && without > 0 && withoutOff == 0) {
+            const char* k = kind == mc::ShapeKind::Disc       ? "disc"
+                            : kind == mc::ShapeKind::Triangle ? "triangle"
+                                                              : "quad";
+            return std::string("wrong only where a ") + k +
+                   " light is sampled: " + std::to_string(withOff) + " of " + std::to_string(with) +
+                   " cases with one are off (" + first + "), all " + std::to_string(without) +
+                   " without one are right; look at the points sampled on the " + k +
+                   " (the map of u, or the frame about its normal)";
+        }
+    }
     // Light lost at random, never gained: shadow rays that sometimes hit the surface they leave
     // or the light they aim at.
     bool neverGained = !usable.empty(), someLost = false;
