@@ -9,6 +9,7 @@
 //   fork K             starts K processes that wait; prints how many forks succeeded
 #include <arpa/inet.h>
 #include <cerrno>
+#include <cstdint>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
