@@ -132,9 +132,15 @@ std::string diagnoseMeans(const std::vector<int>& ns, const std::vector<Summary>
     bool allConstant = true;
     for (std::size_t k = 0; k < ns.size(); ++k)
         allConstant = allConstant && finite[k] && observed[k].variance == 0.0;
-    if (allConstant)
-        return "every run gives the same estimate: the random numbers are not used (a "
-               "deterministic grid?)";
+    if (allConstant) {
+        // Described, not named: which deterministic rule it is, the means do not say.
+        bool same = true;
+        for (std::size_t k = 1; k < ns.size(); ++k)
+            same = same && observed[k].mean == observed[0].mean;
+        return "every run gives the same estimate" +
+               (same ? std::string(", ") + exactText(observed[0].mean) + ", at every n" : "") +
+               ": the random numbers are not used";
+    }
     return "";
 }
 

@@ -151,7 +151,14 @@ void variance(TestContext& ctx, TestResult& r) {
                 "all " + std::to_string(reps) +
                     " estimates are equal: the estimate does not depend on the random numbers",
                 r.details);
-        r.diagnosis = "a deterministic grid (x = i/n) instead of random samples";
+        // Named only when the value is the grid's: a constant of another kind is described.
+        const double grid = leftRiemannSum(n);
+        if (std::fabs(s.mean - grid) <= 1e-9 * std::fabs(grid))
+            r.diagnosis = "a deterministic grid (x = i/n) instead of random samples";
+        else
+            r.details.push_back("diagnosis: every estimate is " + exactText(s.mean) +
+                                " (I = " + num(kI) + ", the grid x = i/n would give " + num(grid) +
+                                "): the estimate does not use the random numbers");
     } else {
         Verdict t = judge(varianceLargeSampleTest(s, expected), ctx.alpha());
         v.check(t.pass,
@@ -215,8 +222,23 @@ void convergence(TestContext& ctx, TestResult& r) {
             "error falling as 1/n: a deterministic grid x = i/n (a Riemann sum), not Monte Carlo";
     else if (rmseIsSigma)
         r.diagnosis = "the error stays sigma at every n: one random number reused for every sample";
-    else if (std::fabs(slope.fit.slope) < 0.15)
-        r.diagnosis = "the error does not fall with n: a constant bias (see the unbiasedness test)";
+    else if (std::fabs(slope.fit.slope) < 0.15) {
+        // A constant bias only if the means are off I; an estimator that never varies and
+        // returns I (to 1e-9) has no bias and no error to fall: describe it.
+        bool constantAtI = true, biased = false;
+        for (const std::vector<double>& e : estimates) {
+            const Summary se = summarize(e);
+            constantAtI = constantAtI && se.variance == 0.0 && std::fabs(se.mean - kI) <= 1e-9;
+            biased = biased || std::fabs(se.mean - kI) > 6.0 * se.standardError + 1e-12;
+        }
+        if (constantAtI)
+            r.details.push_back("diagnosis: every estimate at every n is I itself (variance 0): "
+                                "the error does not fall because there is none to fall; the "
+                                "estimate does not use the random numbers");
+        else if (biased)
+            r.diagnosis =
+                "the error does not fall with n: a constant bias (see the unbiasedness test)";
+    }
 }
 
 void standardError(TestContext& ctx, TestResult& r) {

@@ -173,8 +173,38 @@ bool fits(const CaseRun& run, const Vec3& predicted) {
     return true;
 }
 
-// The catalogued mistake that explains the failed runs, or "".
-std::string diagnose(const std::vector<CaseRun>& runs) {
+// Whether squareToCone is right as far as a name needs: its mean direction over 20000 u at
+// cos θmax = 0.6 against the cone's (0, 0, (1 + cos θmax)/2), 8 standard errors. "" when it is;
+// else what is off, in numbers. (Run only after a test failed: no false-failure cost.)
+std::string coneEvidence(TestContext& ctx) {
+    const std::size_t n = 20000, index = 2;
+    const double cm = coneCosines()[index];
+    try {
+        ctx.run({"cone", "cos=" + std::to_string(index), "n=" + std::to_string(n),
+                 "seed=" + std::to_string(ctx.seed() % (1ULL << 62))});
+        const std::vector<double>& d = ctx.values("directions", 3 * n);
+        const double want[3] = {0.0, 0.0, 0.5 * (1.0 + cm)};
+        bool ok = true;
+        std::string got;
+        for (int c = 0; c < 3; ++c) {
+            std::vector<double> comp;
+            for (std::size_t i = 0; i < n; ++i)
+                comp.push_back(d[3 * i + std::size_t(c)]);
+            const Summary sc = summarize(comp);
+            got += (c ? ", " : "") + num(sc.mean);
+            ok = ok && std::fabs(sc.mean - want[c]) <= 8.0 * sc.standardError + 1e-12;
+        }
+        return ok ? ""
+                  : "squareToCone's mean direction at cos θmax = " + num(cm) + " is (" + got +
+                        "), the cone's is (0, 0, " + num(want[2]) + "): see cone_distribution";
+    } catch (const ProbeFailure&) {
+        return "squareToCone could not be evaluated";
+    }
+}
+
+// The catalogued mistake that explains the failed runs, or "". `coneWrong`: what is off in
+// squareToCone ("" when it is right); the cone estimator's mistakes are named only when it is.
+std::string diagnose(const std::vector<CaseRun>& runs, const std::string& coneWrong = "") {
     for (const CaseRun& r : runs)
         if (r.nonFinite.empty() && r.minimum < 0.0)
             return "negative estimates: a cosine is not clamped at 0 (a direction below x's "
@@ -218,6 +248,7 @@ std::string diagnose(const std::vector<CaseRun>& runs) {
             }
             return sum;
         };
+        if (strategy == "cone" && !coneWrong.empty()) return coneWrong;
         if (strategy == "cone") {
             if (allFit([&](const ProbeCase& c) {
                     return perLight(c, [](double) { return 1.0 / kTwoPi; });
@@ -266,7 +297,14 @@ void casesTest(TestContext& ctx, TestResult& r, const std::string& passed,
         }
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = v.passed ? passed : failed;
-    if (!v.passed) r.diagnosis = diagnose(runs);
+    if (!v.passed) {
+        bool coneOff = false;
+        for (const CaseRun& run : runs)
+            coneOff = coneOff || (run.strategy == "cone" &&
+                                  (!run.nonFinite.empty() ||
+                                   (run.c->known == Known::Exact && !fits(run, run.exact))));
+        r.diagnosis = diagnose(runs, coneOff ? coneEvidence(ctx) : "");
+    }
 }
 
 CheckCount casesChecks() {

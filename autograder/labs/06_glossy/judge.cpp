@@ -264,7 +264,7 @@ void lobeStress(TestContext& ctx, TestResult& r) {
     const std::vector<double>& brdf = ctx.values("brdf", 3 * sc.size());
     const std::vector<double>& est = ctx.values("estimates", 3 * sc.size() * kSingularReps);
     std::size_t badCases = 0;
-    bool estimatorBad = false, reflectBad = false;
+    bool estimatorBad = false, reflectBad = false, controlBad = false;
     for (std::size_t i = 0; i < sc.size(); ++i) {
         const SingularCase& c = sc[i];
         const Vec3 m = at(mirror, i), want = 2.0 * glm::dot(c.normal, c.wo) * c.normal - c.wo;
@@ -301,8 +301,10 @@ void lobeStress(TestContext& ctx, TestResult& r) {
         }
         const Verdict meanVerdict = judge(h, ctx.alpha());
         const bool ok = mirrorOk && brdfOk && nonFinite == 0 && negative == 0 && meanVerdict.pass;
+        const bool control = i + 1 == sc.size();
+        if (control) controlBad = !ok;
         reflectBad = reflectBad || !mirrorOk;
-        estimatorBad = estimatorBad || nonFinite || negative || !meanVerdict.pass;
+        if (!control) estimatorBad = estimatorBad || nonFinite || negative || !meanVerdict.pass;
         if (ok) continue;
         ++badCases;
         v.check(false,
@@ -323,7 +325,10 @@ void lobeStress(TestContext& ctx, TestResult& r) {
                 "and glossyReflection finite and >= 0, and the mean of glossyReflection in the "
                 "furnace within Hoeffding's bound at α",
             r.details);
-    if (estimatorBad && !reflectBad && r.diagnosis.empty()) {
+    if (estimatorBad && controlBad && r.diagnosis.empty())
+        r.details.push_back("diagnosis: glossyReflection is off at the generic control too: not "
+                            "a singular frame (see glossy_furnace)");
+    if (estimatorBad && !reflectBad && !controlBad && r.diagnosis.empty()) {
         r.diagnosis = "glossyReflection breaks where the mirror direction lies on or next to a "
                       "coordinate axis (reflect is right there): the frame about it degenerates, "
                       "e.g. a cross product with a fixed up vector; mc::Frame(axis) handles every "

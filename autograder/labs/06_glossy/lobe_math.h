@@ -245,7 +245,8 @@ inline const std::vector<FurnaceCase>& furnaceCases() {
 /// cross product with a fixed up vector, a division by 1 + n.z): inside the furnace, for each
 /// coordinate axis a (±x, ±y, ±z) and b the next axis, (1) normal incidence with n = wo = a
 /// (the mirror direction exactly a); (2) the same with n = wo tilted 1e-12 toward b; (3) the
-/// normal halfway between a and b with wo = b, so that the mirror direction is a to rounding.
+/// normal halfway between a and b with wo = b, so that the mirror direction is a to rounding;
+/// and last a control with a generic normal, which a diagnosis of the frame compares against.
 struct SingularCase {
     std::string name;
     Vec3 normal, wo;
@@ -268,6 +269,9 @@ inline const std::vector<SingularCase>& singularCases() {
                 v.push_back({"mirror on " + an + " (normal halfway to the next axis)",
                              glm::normalize(a + b), b, e});
             }
+        // The control, last: a generic normal at normal incidence, where no frame is singular.
+        const Vec3 g = glm::normalize(Vec3(0.3, -0.2, 1.0));
+        v.push_back({"control: a generic normal at normal incidence", g, g, 10.0});
         return v;
     }();
     return cases;
