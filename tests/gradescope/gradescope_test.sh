@@ -36,6 +36,9 @@ layout() {
   local root=${3:-$WORK}/$1/autograder
   mkdir -p "$root/source" "$root/submission" "$root/results"
   (cd "$root/source" && cmake -E tar xf "${2:-$WORK/autograder.zip}")
+  # The suite's own submissions: graded even as root without a user switch where no sandbox can
+  # be made (a chroot); a layout may append other flags, the last assignment winning.
+  echo 'MCLAB_GS_GRADE_FLAGS="--trust-submission"' >>"$root/source/gradescope.conf"
   printf '%s\n' "$root"
 }
 run() {

@@ -78,7 +78,9 @@ grep -q "not implemented" "$WORK/demo.log" || { cat "$WORK/demo.log"; fail "the 
 
 step "grading the skeleton with ./mclab grade"
 rc=0
-(cd "$WORK" && bash "$TREE/mclab" grade --json results.json --no-color) >"$WORK/grade.log" 2>&1 || rc=$?
+# --trust-submission: the skeleton is the suite's own code, graded even as root where no sandbox
+# can be made (a chroot).
+(cd "$WORK" && bash "$TREE/mclab" grade --json results.json --no-color --trust-submission) >"$WORK/grade.log" 2>&1 || rc=$?
 [ "$rc" -eq 0 ] || { tail -n 40 "$WORK/grade.log"; fail "./mclab grade exited $rc on the skeleton"; }
 grep -qi "not implemented" "$WORK/grade.log" || { tail -n 40 "$WORK/grade.log"; fail "the grade report does not say 'not implemented'"; }
 "$RESULTS_TOOL" check "$WORK/results.json" --suite "$TREE" --score 0 ||
