@@ -199,7 +199,8 @@ TEST_CASE("the naive law's moment generating function has the exact mean and hit
     CHECK_FALSE(naiveLawKnown(named("umbra")));
 }
 
-TEST_CASE("the naive mean test rejects a biased estimator, at the light that broke the t-test too") {
+TEST_CASE(
+    "the naive mean test rejects a biased estimator, at the light that broke the t-test too") {
     // grid_2_3 (R/d = 0.1, mostly below the horizon): about 64 hits in 40000 samples, of widely
     // varying weight, so only a large bias shows (a mean 1/4 of the exact one).
     const ProbeCase& c = named("grid_2_3");

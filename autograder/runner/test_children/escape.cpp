@@ -9,8 +9,8 @@
 //   fork K             starts K processes that wait; prints how many forks succeeded
 #include <arpa/inet.h>
 #include <cerrno>
-#include <cstdint>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
