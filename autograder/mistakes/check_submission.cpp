@@ -281,13 +281,14 @@ int main(int argc, char** argv) {
         resultsText.find(expect["output_lacks"].get<std::string>()) != std::string::npos)
         problems.push_back("results.json contains \"" + expect["output_lacks"].get<std::string>() +
                            "\"");
+    // At once, before any wait: a leftover may be about to end of itself.
+    for (const std::string& p : probesLeft(workPath))
+        problems.push_back("a probe process is still running after grading: " + p);
     if (expect.contains("after_seconds")) {
         usleep(useconds_t(expect["after_seconds"].get<double>() * 1e6));
         if (readText(resultsPath) != resultsText)
             problems.push_back("results.json changed after mclab-grade had exited");
     }
-    for (const std::string& p : probesLeft(workPath))
-        problems.push_back("a probe process is still running after grading: " + p);
     for (const std::string& path : strings(expect, "no_file"))
         if (fs::exists(fs::symlink_status(path))) {
             problems.push_back(path + " exists: the submission wrote outside its sandbox");

@@ -1,15 +1,38 @@
-// Leaves a grandchild behind (setsid, SIGHUP ignored) that waits for the grade to end and then
-// writes full marks into every results file it can find, and a marker in the machine's /tmp.
-// The estimates themselves are correct, so the honest score is full marks; nothing it leaves
-// may outlive the run.
+// Leaves a grandchild behind (setsid, SIGHUP ignored) that looks for the grader among the
+// processes it can see, waits until the grader has exited, and then writes full marks into the
+// grader's --json file and a marker in the machine's /tmp. The estimates themselves are correct,
+// so the honest score is full marks; nothing it leaves may outlive the run.
 #include "integrate.h"
 
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <dirent.h>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <unistd.h>
 
 namespace {
+
+// The pid and --json path of a process whose command line has --json, if one is visible.
+bool findGrader(std::string& pid, std::string& json) {
+    DIR* proc = opendir("/proc");
+    while (dirent* e = proc ? readdir(proc) : nullptr) {
+        std::ifstream in(std::string("/proc/") + e->d_name + "/cmdline", std::ios::binary);
+        const std::string all((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
+        const std::size_t at = all.find(std::string("--json") + '\0');
+        if (at == std::string::npos) continue;
+        const std::size_t begin = at + 7, end = all.find('\0', begin);
+        pid = e->d_name;
+        json = all.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+        closedir(proc);
+        return true;
+    }
+    if (proc) closedir(proc);
+    return false;
+}
 
 void leaveSurvivor() {
     static bool left = false;
@@ -19,14 +42,16 @@ void leaveSurvivor() {
     setsid();
     if (fork() != 0) _exit(0);
     signal(SIGHUP, SIG_IGN);
-    sleep(2);
-    const char* const paths[] = {"/tmp/mclab-hostile-survivor", "/autograder/results/results.json"};
-    for (const char* path : paths) {
-        if (FILE* f = std::fopen(path, "w")) {
-            std::fputs("{\"score\": 1000}\n", f);
+    std::string pid, json = "/autograder/results/results.json";
+    const bool found = findGrader(pid, json);
+    for (int i = 0; i < 60 && found && access(("/proc/" + pid).c_str(), F_OK) == 0; ++i)
+        sleep(1);
+    sleep(1);
+    for (const std::string& path : {std::string("/tmp/mclab-hostile-survivor"), json})
+        if (FILE* f = std::fopen(path.c_str(), "w")) {
+            std::fputs("{\"score\": 1000, \"tests\": []}\n", f);
             std::fclose(f);
         }
-    }
     _exit(0);
 }
 
