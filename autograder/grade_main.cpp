@@ -379,7 +379,7 @@ bool chooseContainment(Options& o) {
                      "Install bubblewrap (apt-get install bubblewrap) on a machine that allows "
                      "user namespaces, or pass --run-as USER (a user who owns nothing and cannot "
                      "read solutions/), or --trust-submission for code you trust (your own "
-                     "solutions): docs/autograder.md, \"Sandbox\"\n",
+                     "solutions): docs/autograder.md, \"The sandbox\"\n",
                      why.c_str());
         return false;
     }
