@@ -11,6 +11,10 @@
 #   their reference images     autograder/references/<lab>/ keeps only the images that a visible
 #                              test compares with
 #   build/, out/, .git         build products and history
+# and two files are written for the student in place of the instructor's:
+#   README.md                  from tools/student-readme.md: where to start, the edit-run-grade
+#                              loop, what ./mclab test checks (the course's code, not the labs)
+#   mclab                      ./mclab test ends by saying what it tested
 # docs/release.md says why, and what a release's grader does without solutions/.
 #
 # Environment: MCLAB_STRIP_HIDDEN, the mclab-strip-hidden program to use (default: the one in
@@ -77,6 +81,7 @@ excluded() {
   case $1 in
   solutions/* | autograder/mistakes/* | autograder/references/* | build/* | out/* | .git/* | .git) return 0 ;;
   autograder/labs/*/lab.json) return 0 ;;
+  README.md | tools/student-readme.md) return 0 ;;
   esac
   if [ -n "$OUT_REL" ]; then
     case $1 in "$OUT_REL"/*) return 0 ;; esac
@@ -117,6 +122,42 @@ for spec in "$ROOT"/autograder/labs/*/lab.json; do
   tests_kept=$((tests_kept + $(grep -c '"id"' "$OUT/autograder/labs/$lab/lab.json" || true)))
 done
 
+# ---------------------------------------------------------------------------------------------
+# The student's README: tools/student-readme.md with @LABS@ replaced by one row a lab, from the
+# lab.json files (the lab, the file to edit, the handout).
+TEMPLATE=$ROOT/tools/student-readme.md
+[ -f "$TEMPLATE" ] || die "no $TEMPLATE (the student's README)"
+: >"$SCRATCH/labs.md"
+for spec in "$OUT"/autograder/labs/*/lab.json; do
+  lab=$(basename "$(dirname "$spec")")
+  number=${lab%%_*}
+  number=${number#0}
+  # "title": "...", and the first of "student_files": ["a.cpp", ...], read with sed (no jq).
+  title=$(sed -n 's/^ *"title": *"\([^"]*\)".*/\1/p' "$spec" | head -n 1)
+  file=$(sed -n 's/^ *"student_files": *\[ *"\([^"]*\)".*/\1/p' "$spec" | head -n 1)
+  if [ -z "$title" ] || [ -z "$file" ]; then die "cannot read the title and student_files of $spec"; fi
+  handout=docs/labs/$lab.md
+  [ -f "$OUT/$handout" ] || die "lab $lab has no handout $handout"
+  # shellcheck disable=SC2016 # the backquotes are Markdown's
+  printf '| %s | `labs/%s/%s` | [%s](%s) |\n' "$number" "$lab" "$file" "$title" "$handout" >>"$SCRATCH/labs.md"
+done
+while IFS= read -r line || [ -n "$line" ]; do
+  if [ "$line" = "@LABS@" ]; then cat "$SCRATCH/labs.md"; else printf '%s\n' "$line"; fi
+done <"$TEMPLATE" >"$OUT/README.md"
+
+# ./mclab test, after its "N passed, M failed", says what it did not test. Inserted into the
+# release's copy of ./mclab after the line of cmd_test that prints the summary.
+NOTE='  say "these tests check the ray tracer and the course'"'"'s code, not your labs: grade your labs with ./mclab grade"'
+awk -v note="$NOTE" '
+  /^cmd_test\(\) \{$/ { inside = 1 }
+  inside && /^}$/ { inside = 0 }
+  { print }
+  inside && /^  echo "\$summary"$/ { print note; done = 1 }
+  END { exit done ? 0 : 1 }
+' "$ROOT/mclab" >"$SCRATCH/mclab" ||
+  die "internal error: ./mclab has no line echo \"\$summary\" in cmd_test, after which the release says what ./mclab test checks"
+cat "$SCRATCH/mclab" >"$OUT/mclab"
+
 # What this release was cut from, for the instructor answering a student's question.
 {
   printf 'mclab student release, cut %s\n' "$(date -u +%Y-%m-%dT%H:%M:%SZ)"
@@ -129,6 +170,9 @@ done
 # Checks of what must never ship.
 [ ! -e "$OUT/solutions" ] || die "internal error: solutions/ was copied"
 [ ! -e "$OUT/autograder/mistakes" ] || die "internal error: autograder/mistakes/ was copied"
+if grep -n -i 'solutions/\|autograder/mistakes\|catalogue' "$OUT/README.md" >&2; then
+  die "internal error: the student's README (tools/student-readme.md) names instructor material (above)"
+fi
 for spec in "$OUT"/autograder/labs/*/lab.json; do
   if ! "$STRIP" "$spec" "$SCRATCH/recheck.json" || ! cmp -s "$spec" "$SCRATCH/recheck.json"; then
     die "internal error: $spec still holds tests that are not visible"

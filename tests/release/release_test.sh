@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # release_test.sh SRC WORK STRIP RESULTS_TOOL CXX: cut a student release of SRC into WORK/tree and
 # check it: nothing the student must not get (solutions/, the mistakes catalogue, tests that are
-# not visible, their reference images), and, built from scratch with the same compiler, that
-# `./mclab demo` writes its page although no lab is implemented, and `./mclab grade` grades the
-# skeleton 0 ("not implemented") with exit status 0 and a valid results.json.
+# not visible, their reference images); the student's README (starts at docs/labs/01_integrate.md,
+# a row a lab, no instructor material) and ./mclab test's note that it does not test the labs;
+# the handout test against the release's lab.json files; and, built from scratch with the same
+# compiler, that `./mclab demo` writes its page although no lab is implemented, and `./mclab
+# grade` grades the skeleton 0 ("not implemented") with exit status 0 and a valid results.json.
 set -euo pipefail
 SRC=$1 WORK=$2 STRIP=$3 RESULTS_TOOL=$4 CXX=$5
 fail() {
@@ -57,10 +59,33 @@ done
   cmp -s "$SRC/$f" "$TREE/$f" || fail "$f differs from the source tree's"
 done
 
+step "the student's README and ./mclab test's closing note"
+readme=$TREE/README.md
+[ -s "$readme" ] || fail "the release has no README.md"
+grep -q 'docs/labs/01_integrate\.md' "$readme" || fail "the student's README does not say to start with docs/labs/01_integrate.md"
+if grep -n -i 'solutions/\|mistakes/\|catalogue' "$readme" >&2; then
+  fail "the student's README names instructor material (above)"
+fi
+for spec in "$TREE"/autograder/labs/*/lab.json; do
+  lab=$(basename "$(dirname "$spec")")
+  grep -q "(docs/labs/$lab\.md)" "$readme" || fail "the student's README has no row linking docs/labs/$lab.md"
+done
+if grep -q '@LABS@' "$readme"; then fail "the student's README still holds the placeholder @LABS@"; fi
+grep -q "not your labs" "$TREE/mclab" || fail "the release's ./mclab test does not say that it does not test the labs"
+if cmp -s "$SRC/README.md" "$readme"; then fail "the release's README is the instructor's"; fi
+
 step "configuring the whole release (tests and benchmarks included) finds every file it names"
+# -O1: this build only runs the handout test below.
 cmake -S "$TREE" -B "$WORK/configure-check" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
   -DCMAKE_CXX_COMPILER="$CXX" >"$WORK/configure-check.log" 2>&1 ||
   { tail -n 30 "$WORK/configure-check.log"; fail "the release does not configure"; }
+
+step "the handouts agree with the release's lab.json files (hidden tests gone)"
+cmake --build "$WORK/configure-check" --target mc_tests >"$WORK/mc_tests-build.log" 2>&1 ||
+  { tail -n 30 "$WORK/mc_tests-build.log"; fail "the release's mc_tests does not build"; }
+"$WORK/configure-check/tests/mc_tests" "[handouts]" >"$WORK/handouts.log" 2>&1 ||
+  { cat "$WORK/handouts.log"; fail "the handout test fails in the release"; }
 
 step "building it (grader, demo, lab programs) and writing the demo page with ./mclab demo"
 # Configured ahead of ./mclab (which then keeps this configuration): the same compiler, no Catch2
