@@ -1,7 +1,8 @@
 // mclab-demo: renders the scenes of scenes/ into OUT/scenes/ and writes OUT/index.html, showing
-// them after the sections the lab drivers left in OUT/<lab>/section.json (in lab order).
+// them after the sections the lab drivers left in OUT/<lab>/section.json (in lab order). Every
+// lab of labs/ (--labs) is on the page: one that left no section is listed as not shown.
 //
-//   mclab-demo [--out DIR] [--scenes DIR] [--spp N] [--threads N]
+//   mclab-demo [--out DIR] [--scenes DIR] [--labs DIR] [--spp N] [--threads N]
 
 #include "html_page.h"
 #include "mc/render.h"
@@ -9,9 +10,11 @@
 #include "preview_shading.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,15 +25,16 @@ namespace {
 struct Options {
     std::string outDir = "out";
     std::string scenesDir = MCLAB_SOURCE_DIR "/scenes";
-    int spp = 0; // 0: the scene file's own
+    std::string labsDir = MCLAB_SOURCE_DIR "/labs"; // every lab here gets a section
+    int spp = 0;                                    // 0: the scene file's own
     int threads = 0;
 };
 
 [[noreturn]] void usage(const std::string& problem) {
-    std::fprintf(
-        stderr,
-        "mclab-demo: %s\nusage: mclab-demo [--out DIR] [--scenes DIR] [--spp N] [--threads N]\n",
-        problem.c_str());
+    std::fprintf(stderr,
+                 "mclab-demo: %s\nusage: mclab-demo [--out DIR] [--scenes DIR] [--labs DIR] [--spp "
+                 "N] [--threads N]\n",
+                 problem.c_str());
     std::exit(2);
 }
 
@@ -54,6 +58,8 @@ Options parseArgs(int argc, char** argv) {
             o.outDir = value();
         else if (a == "--scenes")
             o.scenesDir = value();
+        else if (a == "--labs")
+            o.labsDir = value();
         else if (a == "--spp")
             o.spp = positiveInt(a, value());
         else if (a == "--threads")
@@ -62,6 +68,34 @@ Options parseArgs(int argc, char** argv) {
             usage("unknown option '" + a + "'");
     }
     return o;
+}
+
+/// The folders of the page's sections, sorted: those of outDir that hold a section.json (the
+/// labs' and the benchmarks'), and every lab folder of labsDir (NN_name), written or not.
+std::vector<std::string> sectionFolders(const std::string& outDir, const std::string& labsDir) {
+    std::set<std::string> folders;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(outDir, ec))
+        if (entry.is_directory() && fs::exists(entry.path() / "section.json"))
+            folders.insert(entry.path().filename().string());
+    for (const auto& entry : fs::directory_iterator(labsDir, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (entry.is_directory() && name.size() > 3 && std::isdigit((unsigned char)name[0]) &&
+            std::isdigit((unsigned char)name[1]) && name[2] == '_')
+            folders.insert(name);
+    }
+    return {folders.begin(), folders.end()};
+}
+
+/// The section of a lab that left none: "01_integrate" is "Lab 1 (01_integrate): not shown".
+mc::DemoSection notShown(const std::string& lab) {
+    const std::string number = std::to_string(std::atoi(lab.c_str()));
+    return {"Lab " + number + " (" + lab + "): not shown",
+            "Its program did not build, or stopped before it wrote anything for this page: the "
+            "output of ./mclab demo says why. A compile error in labs/" +
+                lab + "/ is reported by ./mclab grade --lab " + number + " too.",
+            {},
+            {}};
 }
 
 std::vector<fs::path> sceneFiles(const std::string& dir) {
@@ -138,17 +172,16 @@ int main(int argc, char** argv) {
                                         r.stats.summary()});
     }
 
-    // The labs' sections, in lab order, then the tracer's previews.
+    // The labs' sections, in lab order, then the tracer's previews. Every lab of labs/ is listed:
+    // a lab whose program stopped at a function not written yet left a section saying so, and a
+    // lab that left none (it did not build, or its program failed) is listed as not shown.
     std::vector<mc::PageSection> sections;
-    std::vector<fs::path> labDirs;
-    for (const auto& entry : fs::directory_iterator(options.outDir, ec))
-        if (entry.is_directory() && fs::exists(entry.path() / "section.json"))
-            labDirs.push_back(entry.path());
-    std::sort(labDirs.begin(), labDirs.end());
-    for (const fs::path& dir : labDirs) {
-        mc::PageSection ps{dir.filename().string(), {}};
-        std::string error;
-        if (!mc::readDemoSection(dir.string(), ps.section, &error)) {
+    for (const std::string& folder : sectionFolders(options.outDir, options.labsDir)) {
+        const fs::path dir = fs::path(options.outDir) / folder;
+        mc::PageSection ps{folder, {}};
+        if (!fs::exists(dir / "section.json")) {
+            ps.section = notShown(folder);
+        } else if (std::string error; !mc::readDemoSection(dir.string(), ps.section, &error)) {
             std::fprintf(stderr, "mclab-demo: %s\n", error.c_str());
             ++failures;
             continue;

@@ -23,6 +23,8 @@ pre { background: #f6f6f6; padding: 0.8em; overflow-x: auto; font-size: 0.9em; }
 .stepper { display: flex; flex-wrap: wrap; gap: 0.3em; margin-top: 0.4em; }
 .stepper button { font: inherit; font-size: 0.85em; padding: 0.15em 0.6em; cursor: pointer; }
 .stepper button[aria-pressed="true"] { background: #222; color: #fff; }
+section.pending h2, nav a.pending { color: #a05a00; }
+section.pending p { background: #fff6e5; border-left: 4px solid #e09a30; padding: 0.6em 1em; }
 )";
 
 // Steps a series figure: its buttons swap the image; the arrow keys step while a button has
@@ -68,6 +70,12 @@ std::string anchor(std::size_t i) {
     return "s" + std::to_string(i + 1);
 }
 
+// A section with nothing to show (a lab not written yet, or whose program did not run) is marked,
+// so that it stands out on the page and in the list of sections.
+std::string pendingClass(const DemoSection& s) {
+    return s.tables.empty() && s.figures.empty() ? " class=\"pending\"" : "";
+}
+
 } // namespace
 
 bool writeHtmlPage(const std::string& path, const std::string& title,
@@ -77,14 +85,14 @@ bool writeHtmlPage(const std::string& path, const std::string& title,
          << "<title>" << escapeMarkup(title) << "</title>\n<style>" << kStyle << "</style>\n"
          << "</head>\n<body>\n<h1>" << escapeMarkup(title) << "</h1>\n<nav>";
     for (std::size_t i = 0; i < sections.size(); ++i)
-        html << "<a href=\"#" << anchor(i) << "\">" << escapeMarkup(sections[i].section.heading)
-             << "</a>";
+        html << "<a href=\"#" << anchor(i) << "\"" << pendingClass(sections[i].section) << ">"
+             << escapeMarkup(sections[i].section.heading) << "</a>";
     html << "</nav>\n";
     for (std::size_t i = 0; i < sections.size(); ++i) {
         const PageSection& ps = sections[i];
         const std::string prefix = ps.folder.empty() ? "" : ps.folder + "/";
-        html << "<section id=\"" << anchor(i) << "\">\n<h2>" << escapeMarkup(ps.section.heading)
-             << "</h2>\n";
+        html << "<section id=\"" << anchor(i) << "\"" << pendingClass(ps.section) << ">\n<h2>"
+             << escapeMarkup(ps.section.heading) << "</h2>\n";
         if (!ps.section.intro.empty()) html << "<p>" << escapeMarkup(ps.section.intro) << "</p>\n";
         for (const DemoTable& t : ps.section.tables)
             html << "<h3>" << escapeMarkup(t.title) << "</h3>\n<pre>" << escapeMarkup(t.text)

@@ -84,10 +84,28 @@ void run(const lab::DriverOptions& options) {
            "RMSE against N on log-log axes: a line of slope -1/2."}}});
 }
 
+// A function not written yet stops the program (runDriver names it and the file); the demo page
+// still lists the lab, saying which function it stopped at.
+void runListed(const lab::DriverOptions& options) {
+    try {
+        run(options);
+    } catch (const mc::NotImplemented& e) {
+        const std::string name = e.function().substr(e.function().rfind(':') + 1);
+        lab::writeSection(options.outDir,
+                          {"Lab 1: " + name + " not written yet",
+                           std::string(e.what()) +
+                               ": write it in labs/01_integrate/integrate.cpp, then run "
+                               "./mclab demo again to see its table and convergence plot here.",
+                           {},
+                           {}});
+        throw;
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     lab::DriverOptions options =
         lab::parseDriverOptions(argc, argv, "lab01_integrate", "out/01_integrate");
-    return lab::runDriver(options, "labs/01_integrate/integrate.cpp", run);
+    return lab::runDriver(options, "labs/01_integrate/integrate.cpp", runListed);
 }

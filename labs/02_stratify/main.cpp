@@ -101,10 +101,29 @@ void run(const lab::DriverOptions& options) {
            "8 x 5 cells, one point in each: lab 4's light samples."}}});
 }
 
+// A function not written yet stops the program (runDriver names it and the file); the demo page
+// still lists the lab, saying which function it stopped at.
+void runListed(const lab::DriverOptions& options) {
+    try {
+        run(options);
+    } catch (const mc::NotImplemented& e) {
+        const std::string name = e.function().substr(e.function().rfind(':') + 1);
+        lab::writeSection(
+            options.outDir,
+            {"Lab 2: " + name + " not written yet",
+             std::string(e.what()) +
+                 ": write it in labs/02_stratify/stratify.cpp, then run "
+                 "./mclab demo again to see its table, convergence plot and jittered set here.",
+             {},
+             {}});
+        throw;
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     lab::DriverOptions options =
         lab::parseDriverOptions(argc, argv, "lab02_stratify", "out/02_stratify");
-    return lab::runDriver(options, "labs/02_stratify/stratify.cpp", run);
+    return lab::runDriver(options, "labs/02_stratify/stratify.cpp", runListed);
 }

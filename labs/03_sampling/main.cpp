@@ -470,10 +470,28 @@ void run(const lab::DriverOptions& options) {
            "1.2), drawn in an orthonormal frame of the triangle's plane."}}});
 }
 
+// A function not written yet stops the program (runDriver names it and the file); the demo page
+// still lists the lab, saying which function it stopped at.
+void runListed(const lab::DriverOptions& options) {
+    try {
+        run(options);
+    } catch (const mc::NotImplemented& e) {
+        const std::string name = e.function().substr(e.function().rfind(':') + 1);
+        lab::writeSection(options.outDir,
+                          {"Lab 3: " + name + " not written yet",
+                           std::string(e.what()) +
+                               ": write it in labs/03_sampling/sampling.cpp, then run "
+                               "./mclab demo again to see its table and point plots here.",
+                           {},
+                           {}});
+        throw;
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     lab::DriverOptions options =
         lab::parseDriverOptions(argc, argv, "lab03_sampling", "out/03_sampling");
-    return lab::runDriver(options, "labs/03_sampling/sampling.cpp", run);
+    return lab::runDriver(options, "labs/03_sampling/sampling.cpp", runListed);
 }

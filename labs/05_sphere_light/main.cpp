@@ -290,10 +290,29 @@ void run(const lab::DriverOptions& options) {
                     (unsigned long long)driver.nonFinite());
 }
 
+// A function not written yet stops the program (runDriver names it and the file); the demo page
+// still lists the lab, saying which function it stopped at.
+void runListed(const lab::DriverOptions& options) {
+    try {
+        run(options);
+    } catch (const mc::NotImplemented& e) {
+        const std::string name = e.function().substr(e.function().rfind(':') + 1);
+        lab::writeSection(
+            options.outDir,
+            {"Lab 5: " + name + " not written yet",
+             std::string(e.what()) +
+                 ": write it in labs/05_sphere_light/sphere_light.cpp, then run "
+                 "./mclab demo again to see its renders, table and time-against-error plots here.",
+             {},
+             {}});
+        throw;
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     lab::DriverOptions options =
         lab::parseDriverOptions(argc, argv, "lab05_sphere_light", "out/05_sphere_light");
-    return lab::runDriver(options, "labs/05_sphere_light/sphere_light.cpp", run);
+    return lab::runDriver(options, "labs/05_sphere_light/sphere_light.cpp", runListed);
 }
