@@ -8,6 +8,7 @@
 // concentric maps; table.txt; and section.json for the demo page.
 
 #include "../common/driver.h"
+#include "mc/bitmap_font.h"
 #include "mc/math.h"
 #include "mc/point_plot.h"
 #include "sampling.h"
@@ -36,6 +37,12 @@ std::string writePicture(const std::string& dir, const std::string& name, const 
         throw std::runtime_error("cannot write the picture: " + error);
     std::printf("wrote %s/%s\n", dir.c_str(), name.c_str());
     return name;
+}
+
+/// A panel under its title (mc/bitmap_font.h), so that a picture opened on its own, and each panel
+/// of a side-by-side one, says what it shows.
+mc::Image titled(const mc::Image& panel, const std::string& title) {
+    return mc::withTitle(panel, title, 2, kInk);
 }
 
 mc::PointPlot discPanel() {
@@ -416,26 +423,37 @@ void run(const lab::DriverOptions& options) {
         p = lab3::sampleDiscRejection(rejectionRng);
     const std::vector<mc::Vec2> u = uniformInputs(seed, 42, kPlotPoints);
     const std::vector<mc::Vec2> polar = mapped(u, lab3::squareToDiscPolar);
-    writePicture(out, "disc_rejection.png", discPicture(rejection));
-    writePicture(out, "disc_polar.png", discPicture(polar));
-    writePicture(out, "disc_concentric.png", discPicture(mapped(u, lab3::squareToDiscConcentric)));
+    writePicture(out, "disc_rejection.png",
+                 titled(discPicture(rejection), "sampleDiscRejection: rejection"));
+    writePicture(out, "disc_polar.png",
+                 titled(discPicture(polar), "squareToDiscPolar: r = sqrt(u1)"));
+    writePicture(
+        out, "disc_concentric.png",
+        titled(discPicture(mapped(u, lab3::squareToDiscConcentric)), "squareToDiscConcentric"));
     writePicture(
         out, "disc_wrong_right.png",
-        mc::sideBySide({discPicture(mapped(u, squareToDiscWrong)), discPicture(polar)}, 16));
+        mc::sideBySide({titled(discPicture(mapped(u, squareToDiscWrong)), "WRONG: r = u1 (given)"),
+                        titled(discPicture(polar), "RIGHT: r = sqrt(u1) (yours)")},
+                       16));
 
     const std::vector<mc::Vec2> ut = uniformInputs(seed, 43, kPlotPoints);
-    writePicture(out, "triangle.png", trianglePicture(mapped(ut, lab3::squareToTriangle)));
+    writePicture(
+        out, "triangle.png",
+        titled(trianglePicture(mapped(ut, lab3::squareToTriangle)), "squareToTriangle: (b0, b1)"));
     std::vector<mc::Vec3> points3;
     for (const mc::Vec2& v : ut)
         points3.push_back(lab3::sampleTrianglePoint(tri[0], tri[1], tri[2], v));
-    writePicture(out, "triangle_3d.png", triangle3dPicture(tri, points3));
+    writePicture(out, "triangle_3d.png",
+                 titled(triangle3dPicture(tri, points3), "sampleTrianglePoint, in 3D"));
 
     const std::vector<mc::Vec2> grid = jitteredGrid(seed);
-    writePicture(out, "grid_polar_concentric.png",
-                 mc::sideBySide({gridPicture([](mc::Vec2 v) { return v; }, true, grid),
-                                 gridPicture(lab3::squareToDiscPolar, false, grid),
-                                 gridPicture(lab3::squareToDiscConcentric, false, grid)},
-                                16));
+    writePicture(
+        out, "grid_polar_concentric.png",
+        mc::sideBySide(
+            {titled(gridPicture([](mc::Vec2 v) { return v; }, true, grid), "u: 16 x 16 jittered"),
+             titled(gridPicture(lab3::squareToDiscPolar, false, grid), "polar map"),
+             titled(gridPicture(lab3::squareToDiscConcentric, false, grid), "concentric map")},
+            16));
 
     lab::writeSection(
         out,
