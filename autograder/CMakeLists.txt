@@ -51,6 +51,11 @@ if(MCLAB_BUILD_TESTS)
                labs/06_glossy/test_lobe_math.cpp)
   target_link_libraries(mcgrade_judge_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
   catch_discover_tests(mcgrade_judge_tests)
+  # The numbers of a check line: digits that show the distance to the bound, NaN and p < α never
+  # on an ok line.
+  add_executable(mcgrade_check_line_tests report/catch_main.cpp core/test_check_lines.cpp)
+  target_link_libraries(mcgrade_check_line_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
+  catch_discover_tests(mcgrade_check_line_tests TEST_PREFIX "check_lines/")
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mistakes/CMakeLists.txt) # not in a student release
     add_subdirectory(mistakes)
   endif()

@@ -202,7 +202,13 @@ std::string rmsePlotSvg(const std::vector<int>& ns, const RmseSlope& measured, d
 }
 
 std::string describeMean(const Summary& s, double expected) {
-    return "mean " + num(s.mean) + " ± " + num(s.standardError) + " vs " + num(expected);
+    // The mean and the expected value to a tenth of the standard error: a mean a t-test rejects
+    // never prints as the expected value. Without spread, as many digits as tell them apart.
+    const auto [mean, want] =
+        s.standardError > 0.0 && std::isfinite(s.standardError)
+            ? std::pair{numTo(s.mean, s.standardError), numTo(expected, s.standardError)}
+            : numPair(s.mean, expected);
+    return "mean " + mean + " ± " + num(s.standardError, 2) + " vs " + want;
 }
 
 } // namespace mc::grade

@@ -89,7 +89,8 @@ std::vector<std::string> probeArgs(const std::string& command, int n, int reps, 
 std::string rmsePlotSvg(const std::vector<int>& ns, const RmseSlope& measured, double c,
                         double exponent, const std::string& title);
 
-/// "mean 1.9734 ± 0.0012 vs 1.7761" for a report line.
+/// "mean 1.9734 ± 0.0012 vs 1.7761" for a report line: the mean and the expected value with the
+/// digits that resolve a tenth of the standard error (or, with none, that tell them apart).
 std::string describeMean(const Summary& s, double expected);
 
 } // namespace mc::grade

@@ -5,6 +5,7 @@
 #include "mc/text_file.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -182,13 +183,105 @@ std::uint64_t testSeed(std::uint64_t runSeed, const std::string& lab, const std:
 }
 
 std::string num(double v) {
+    return num(v, 4);
+}
+
+std::string num(double v, int digits) {
+    if (std::isnan(v)) return "NaN";
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    digits = std::clamp(digits, 1, 17);
     char buf[48];
-    double a = std::fabs(v);
+    const double a = std::fabs(v);
     if (v == 0.0 || (a >= 1e-3 && a < 1e5))
-        std::snprintf(buf, sizeof buf, "%.4g", v);
+        std::snprintf(buf, sizeof buf, "%.*g", digits, v);
     else
-        std::snprintf(buf, sizeof buf, "%.3e", v);
+        std::snprintf(buf, sizeof buf, "%.*e", digits - 1, v);
     return buf;
+}
+
+std::string numTo(double v, double resolution) {
+    if (!std::isfinite(v) || v == 0.0) return num(v);
+    if (!(resolution > 0.0) || !std::isfinite(resolution)) return num(v, 17);
+    // One digit below the resolution: a value 1.4 resolutions off its bound then shows as 1.4
+    // of them, not as 1.
+    const int digits =
+        int(std::floor(std::log10(std::fabs(v)))) - int(std::floor(std::log10(resolution))) + 2;
+    return num(v, std::clamp(digits, 4, 17));
+}
+
+std::pair<std::string, std::string> numPair(double a, double b) {
+    for (int digits = 4;; ++digits) {
+        std::string x = num(a, digits), y = num(b, digits);
+        if (x != y || digits == 17 || a == b || !std::isfinite(a) || !std::isfinite(b))
+            return {x, y};
+    }
+}
+
+std::string withinText(double value, double target, double tolerance) {
+    // Digits enough to resolve a tenth of the tolerance, and more while the printed value, read
+    // back, lies on the other side of the bound than the value itself (1.01 tolerances off).
+    const bool outside = !(std::fabs(value - target) <= tolerance);
+    auto readsOutside = [&](const std::string& text) {
+        return !(std::fabs(std::stod(text) - target) <= tolerance);
+    };
+    std::string shown = numTo(value, tolerance);
+    if (std::isfinite(value) && std::isfinite(target))
+        for (int digits = 5; digits <= 17 && readsOutside(shown) != outside; ++digits)
+            if (std::string more = num(value, digits); more.size() > shown.size()) shown = more;
+    return shown + " (off by " + num(value - target) + "; needs " + numTo(target, tolerance) +
+           " within " + num(tolerance) + ")";
+}
+
+std::string atMostText(double value, double bound) {
+    const auto [v, b] = numPair(value, bound);
+    return v + " (needs <= " + b + ")";
+}
+
+std::string atLeastText(double value, double bound) {
+    const auto [v, b] = numPair(value, bound);
+    return v + " (needs >= " + b + ")";
+}
+
+bool showsNonFinite(const std::string& line) {
+    std::string word;
+    auto isNonFinite = [](const std::string& w) {
+        return w == "nan" || w == "inf" || w == "infinity";
+    };
+    for (char ch : line) {
+        const unsigned char c = static_cast<unsigned char>(ch);
+        if (std::isalpha(c) && c < 0x80) {
+            word += char(std::tolower(c));
+            continue;
+        }
+        if (isNonFinite(word)) return true;
+        word.clear();
+    }
+    return isNonFinite(word);
+}
+
+bool reportsRejection(const std::string& line) {
+    return line.find("< α") != std::string::npos;
+}
+
+bool Verdicts::check(bool pass, const std::string& line, std::vector<std::string>& details,
+                     std::initializer_list<double> values) {
+    std::string text = line;
+    if (pass) {
+        bool finite = true;
+        for (double v : values)
+            finite = finite && std::isfinite(v);
+        if (!finite || showsNonFinite(line)) {
+            pass = false;
+            text += " (fails: a value here is NaN or Inf, and a value that is not finite is "
+                    "never right)";
+        } else if (reportsRejection(line)) {
+            pass = false;
+            text += " (fails: p < α, the test rejects)";
+        }
+    }
+    passed = passed && pass;
+    details.push_back(std::string(pass ? "ok    " : "FAIL  ") + text);
+    return pass;
 }
 
 } // namespace mc::grade

@@ -8,9 +8,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mc {
@@ -115,12 +117,21 @@ private:
 /// What a test body decides. A test passes when every check passes; no partial credit.
 struct Verdicts {
     bool passed = true;
-    /// Record one check: its line goes to the details, prefixed with PASS or FAIL.
-    void check(bool pass, const std::string& line, std::vector<std::string>& details) {
-        passed = passed && pass;
-        details.push_back(std::string(pass ? "ok    " : "FAIL  ") + line);
-    }
+    /// Record one check: its line goes to the details, prefixed with "ok    " or "FAIL  ". A line
+    /// cannot pass while it contradicts itself: a passing check whose line shows a NaN or an
+    /// infinity (as num() and formatNumber() print them), or any of whose `values` is not finite,
+    /// is recorded as a failure that says so; so is a passing check whose line reports a
+    /// rejected hypothesis test ("p = ... < α"), since the test's verdict is then a failure.
+    /// Returns whether the check passed, as recorded.
+    bool check(bool pass, const std::string& line, std::vector<std::string>& details,
+               std::initializer_list<double> values = {});
 };
+
+/// Whether a report line shows a value that is not finite: a word "nan" or "inf" (any case,
+/// optionally signed, as printf, num() and formatNumber() print them), or "infinity".
+bool showsNonFinite(const std::string& line);
+/// Whether a report line reports a rejected hypothesis test: "< α", as judge() writes it.
+bool reportsRejection(const std::string& line);
 
 using TestBody = std::function<void(TestContext&, TestResult&)>;
 
@@ -149,7 +160,30 @@ std::vector<std::size_t> replayPicks(std::size_t items, std::size_t k);
 std::uint64_t testSeed(std::uint64_t runSeed, const std::string& lab, const std::string& testId);
 
 /// Format a number for a report line: 4 significant digits, or scientific when far from 1.
+/// NaN prints "NaN" (never "-nan"), infinities "inf" and "-inf".
 std::string num(double v);
+/// num() with `digits` significant digits (1 to 17).
+std::string num(double v, int digits);
+/// `v` with enough significant digits (at least 4, at most 17) to resolve a difference of
+/// `resolution`: a value checked against a bound to a tolerance, printed with the tolerance as its
+/// resolution, never reads as the bound when it is outside it ("1.0000000050", not "1").
+std::string numTo(double v, double resolution);
+/// `a` and `b` with the same number of significant digits, the fewest (at least 4, at most 17)
+/// at which two different values print differently: "2.001e+07" beside "2.000e+07" for values
+/// whose difference shows at 4 digits, "20000000.02" beside "20000000" for one that shows only at
+/// 10. Equal values print alike.
+std::pair<std::string, std::string> numPair(double a, double b);
+
+/// A value checked against `target` to an absolute `tolerance`, for a check line: the value with
+/// the digits that show its distance (read back, it is outside the tolerance exactly when the
+/// value is), that distance, and the bound, as
+/// "1.0000000050 (off by 5.0e-9; needs 1 within 1e-9)".
+std::string withinText(double value, double target, double tolerance);
+/// A value checked against an upper bound: "1.0004e-9 (needs <= 1e-9)", both printed with the
+/// digits that tell them apart.
+std::string atMostText(double value, double bound);
+/// A value checked against a lower bound: "0.9996 (needs >= 1)".
+std::string atLeastText(double value, double bound);
 /// Every digit of a double (%.17g), for a report line that compares values bit for bit.
 std::string exactText(double v);
 

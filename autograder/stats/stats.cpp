@@ -294,6 +294,19 @@ HypothesisTest tTest(const Summary& sample, double reference, Tail tail, double 
     return finish(r, [&] { return symmetricP(bm::students_t(r.dof), r.statistic, tail); });
 }
 
+HypothesisTest tTestWithin(const Summary& sample, double reference, double allowance) {
+    if (!std::isfinite(allowance) || allowance < 0)
+        return invalid("one-sample t-test against an interval",
+                       "the allowance " + formatNumber(allowance) + " is not a finite value ≥ 0");
+    if (!std::isfinite(reference) || !std::isfinite(sample.mean))
+        return tTest(sample, reference); // invalid, with tTest's reason
+    const double nearest = std::clamp(sample.mean, reference - allowance, reference + allowance);
+    HypothesisTest r = tTest(sample, nearest);
+    r.test = "one-sample t-test against an interval";
+    if (r.valid) r.label += " beyond " + formatNumber(reference) + " ± " + formatNumber(allowance);
+    return r;
+}
+
 HypothesisTest welchTTest(const Summary& a, const Summary& b, Tail tail) {
     const std::string name = "Welch two-sample t-test" + tailText(tail);
     if (std::string why = sampleProblem(a, 2, "sample a"); !why.empty()) return invalid(name, why);

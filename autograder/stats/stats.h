@@ -135,6 +135,13 @@ HypothesisTest zTest(double mean, double expected, double standardError,
 HypothesisTest tTest(const Summary& sample, double reference, Tail tail = Tail::TwoSided,
                      double varianceFloor = 0);
 
+/// One-sample t-test of H0: the true mean lies in [reference − allowance, reference + allowance]
+/// (an exact value known only to within `allowance`, e.g. the precision its inputs allow): tTest
+/// against the nearest end of the interval, so t = 0 and p = 1 for a mean inside it. Two-sided;
+/// for any true mean in the interval the false-failure probability is at most α. The label says
+/// the interval: "t(99) = 2.1 beyond 1.5 ± 1e-6". Invalid: as tTest, or allowance not finite ≥ 0.
+HypothesisTest tTestWithin(const Summary& sample, double reference, double allowance);
+
 /// Welch's two-sample t-test of H0: both samples have the same true mean (variances may differ):
 /// t = (x̄_a − x̄_b)/√(s_a²/n_a + s_b²/n_b), Welch–Satterthwaite dof. Greater: a's mean is higher.
 /// Same assumptions as tTest. Invalid: either n < 2, non-finite values, both variances 0.

@@ -682,3 +682,43 @@ TEST_CASE("degenerate input fails with p = 0 and a reason, never NaN", "[stats]"
     checkInvalid(binomialTest(5, 10, 1.5));
     checkInvalid(binomialTest(5, 10, -0.1));
 }
+
+TEST_CASE("t-test against an interval: a mean within the allowance passes, beyond it is tested",
+          "[stats]") {
+    Summary s;
+    s.n = 10000;
+    s.variance = 1e-6; // standard error 1e-5
+    s.standardError = 1e-5;
+    const double exact = 1.0, allowance = 4e-4;
+    // Within the allowance but 30 standard errors from the exact value: tTest alone rejects,
+    // which put "p < α" on a passing line; against the interval the verdict is a pass.
+    s.mean = exact + 3e-4;
+    REQUIRE_FALSE(judge(tTest(s, exact), 1e-6).pass);
+    const HypothesisTest in = tTestWithin(s, exact, allowance);
+    CHECK(in.valid);
+    CHECK(in.statistic == 0.0);
+    CHECK(in.p == 1.0);
+    const Verdict pass = judge(in, 1e-6);
+    CHECK(pass.pass);
+    CHECK(pass.text.find("< α") == std::string::npos);
+    CHECK(pass.text.find("beyond 1 ± 4.00e-4") != std::string::npos);
+    // Beyond the allowance by 10 standard errors, on either side: rejected, and it says so.
+    for (double sign : {1.0, -1.0}) {
+        s.mean = exact + sign * (allowance + 1e-4);
+        const HypothesisTest out = tTestWithin(s, exact, allowance);
+        CHECK(out.statistic == Approx(sign * 10.0).epsilon(1e-9));
+        const Verdict fail = judge(out, 1e-6);
+        CHECK_FALSE(fail.pass);
+        CHECK(fail.text.find("< α") != std::string::npos);
+    }
+    // No allowance: the plain t-test.
+    s.mean = exact + 2e-5;
+    CHECK(tTestWithin(s, exact, 0.0).statistic == Approx(tTest(s, exact).statistic));
+    // Bad allowances and bad samples are invalid, never a pass.
+    CHECK_FALSE(tTestWithin(s, exact, -1.0).valid);
+    CHECK_FALSE(tTestWithin(s, exact, kNaN).valid);
+    CHECK_FALSE(tTestWithin(s, kInf, 1.0).valid);
+    Summary bad = s;
+    bad.nonFinite = 3;
+    CHECK_FALSE(tTestWithin(bad, exact, allowance).valid);
+}

@@ -203,7 +203,9 @@ void convergence(TestContext& ctx, TestResult& r) {
     Verdict t = judge(slopeTest(slope.fit, -0.5), ctx.alpha());
     Verdicts v;
     v.check(t.pass,
-            "log-log slope of RMSE against n: " + num(slope.fit.slope) + " ± " +
+            "log-log slope of RMSE against n (" + std::to_string(ns.size()) + " values of n from " +
+                std::to_string(ns.front()) + " to " + std::to_string(ns.back()) + ", " +
+                std::to_string(reps) + " runs at each): " + num(slope.fit.slope) + " ± " +
                 num(slope.fit.slopeSE) + " vs -0.5, " + t.text,
             r.details);
     r.status = v.passed ? Status::Passed : Status::Failed;
@@ -251,7 +253,9 @@ void standardError(TestContext& ctx, TestResult& r) {
     Verdicts v;
     Summary sv = summarize(values);
     Verdict unbiased = judge(tTest(sv, kI), ctx.alpha());
-    v.check(unbiased.pass, "value: " + describeMean(sv, kI) + ", " + unbiased.text, r.details);
+    const std::string counts = "n = " + std::to_string(n) + ", " + std::to_string(reps) + " runs: ";
+    v.check(unbiased.pass, counts + "value: " + describeMean(sv, kI) + ", " + unbiased.text,
+            r.details);
 
     std::vector<double> se2;
     for (double e : errors)
@@ -262,9 +266,9 @@ void standardError(TestContext& ctx, TestResult& r) {
         zTest(s2.mean, expected, s2.standardError > 0 ? s2.standardError : 1e-300), ctx.alpha());
     const double ratio = s2.mean / expected;
     v.check(agree.pass,
-            "mean of standardError^2: " + num(s2.mean) + " vs sigma^2/n = " + num(expected) +
-                " (ratio " + num(ratio) + "); observed variance of the values " + num(sv.variance) +
-                ", " + agree.text,
+            counts + "mean of standardError^2: " + num(s2.mean) +
+                " vs sigma^2/n = " + num(expected) + " (ratio " + num(ratio) +
+                "); observed variance of the values " + num(sv.variance) + ", " + agree.text,
             r.details);
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary =
@@ -299,9 +303,14 @@ void usesGivenRng(TestContext& ctx, TestResult& r) {
     requireFinite(same, "estimates");
     requireFinite(other, "estimates");
     Verdicts v;
+    const auto [first, second] = numPair(same[0], same[1]);
     v.check(same[0] == same[1],
-            "two runs with the same seed: " + num(same[0]) + " and " + num(same[1]), r.details);
-    v.check(other[0] != same[0], "a run with another seed: " + num(other[0]), r.details);
+            "two runs of integrate(" + std::to_string(n) + ") with the same seed: " + first +
+                " and " + second,
+            r.details);
+    const auto [another, same0] = numPair(other[0], same[0]);
+    v.check(other[0] != same[0],
+            "a run with another seed: " + another + " (the seed's: " + same0 + ")", r.details);
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = v.passed ? "same seed, same estimate; another seed, another estimate"
                          : "the estimate does not follow the generator it is given";
@@ -375,9 +384,10 @@ void efficiency(TestContext& ctx, TestResult& r) {
     const double ratio = varStudent > 0 ? speed * varReference / varStudent : 0.0;
     Verdicts v;
     v.check(ratio >= minRatio,
-            "efficiency 1/(variance x time) relative to the reference: " + num(ratio) +
-                " (needs >= " + num(minRatio) +
-                "); CPU time per estimate (measured by the grader, start-up subtracted), fastest "
+            "efficiency 1/(variance x time) relative to the reference: " +
+                atLeastText(ratio, minRatio) + ", over " + std::to_string(rounds) + " rounds of " +
+                std::to_string(reps) + " runs at n = " + std::to_string(n) +
+                "; CPU time per estimate (measured by the grader, start-up subtracted), fastest "
                 "round " +
                 num(bestStudent / reps) + " s vs " + num(bestReference / reps) + " s; variance " +
                 num(varStudent) + " vs " + num(varReference),

@@ -229,8 +229,9 @@ void jittered(TestContext& ctx, TestResult& r) {
         }
         Verdict t = judge(varianceLargeSampleTest(s, expected), ctx.alpha());
         v.check(t.pass,
-                "n = " + std::to_string(n) + ": variance " + num(s.variance) + " vs jittered " +
-                    num(expected) + " (ratio " + num(s.variance / expected) + "), " + t.text,
+                "n = " + std::to_string(n) + ", " + std::to_string(reps) + " runs: variance " +
+                    num(s.variance) + " vs jittered " + num(expected) + " (ratio " +
+                    num(s.variance / expected) + "), " + t.text,
                 r.details);
         if (!t.pass && r.diagnosis.empty()) {
             double shared = sharedJitterVariance(n);
@@ -266,20 +267,24 @@ void convergence(TestContext& ctx, TestResult& r) {
                               "integrateStratified(n): RMSE against n"));
     Verdicts v;
     v.check(slope.fit.valid && slope.fit.slope <= maxSlope,
-            "log-log slope of RMSE against n: " + num(slope.fit.slope) + " ± " +
-                num(slope.fit.slopeSE) + " (needs <= " + num(maxSlope) +
-                "; jittered sampling gives -1.5)",
+            "log-log slope of RMSE against n (" + std::to_string(ns.size()) + " values of n from " +
+                std::to_string(ns.front()) + " to " + std::to_string(ns.back()) + ", " +
+                std::to_string(reps) + " runs at each): " + atMostText(slope.fit.slope, maxSlope) +
+                ", ± " + num(slope.fit.slopeSE) + "; jittered sampling gives -1.5" +
+                (slope.fit.valid ? "" : "; the fit is invalid: " + slope.fit.reason),
             r.details);
     const double theory =
         std::sqrt(kLectureDerivativeEnergy / 12.0) * std::pow(double(nCheck), -1.5);
     for (std::size_t k = 0; k < ns.size(); ++k) {
         if (ns[k] != nCheck) continue;
         double ratio = slope.rmse[k] / theory;
-        v.check(ratio <= factor && ratio >= 1.0 / factor,
-                "RMSE at n = " + std::to_string(nCheck) + ": " + num(slope.rmse[k]) +
-                    " vs 1.1612 n^-1.5 = " + num(theory) + " (ratio " + num(ratio) +
-                    ", needs within " + num(factor) + "x)",
-                r.details);
+        v.check(
+            ratio <= factor && ratio >= 1.0 / factor,
+            "RMSE at n = " + std::to_string(nCheck) + " over " + std::to_string(reps) +
+                " runs: " + num(slope.rmse[k]) + " vs 1.1612 n^-1.5 = " + num(theory) + " (ratio " +
+                (ratio > factor ? atMostText(ratio, factor) : atLeastText(ratio, 1.0 / factor)) +
+                ": within " + num(factor) + "x either way)",
+            r.details);
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = "RMSE falls as n^" + num(slope.fit.slope) + " (jittered: n^-1.5)";

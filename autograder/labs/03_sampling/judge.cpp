@@ -404,7 +404,7 @@ HypothesisTest warpUniformity(TestContext& ctx, Map map, int cells, double perCe
     ChiSquareResult chi = chiSquareGoodnessOfFit(
         histogram(xy, g), expectedCounts(disc ? uniformDisc() : uniformTriangle(), g, double(n)));
     chi.label = str(n) + " points in " + str(std::size_t(cells)) + " x " + str(std::size_t(cells)) +
-                " cells";
+                " cells, " + chi.label;
     return chi;
 }
 
@@ -482,7 +482,7 @@ void jacobian(TestContext& ctx, TestResult& r, const std::vector<Map>& maps) {
             const double off = std::fabs(ratio - double(k)) / double(k);
             if (!(off <= worst)) {
                 worst = off;
-                worstAt = "u = " + point(u) + ": " + num(ratio);
+                worstAt = "u = " + point(u) + ": " + numTo(ratio, 0.1 * tolerance);
             }
             if (off <= tolerance) {
                 kLow = std::min(kLow, k);
@@ -523,8 +523,8 @@ void jacobian(TestContext& ctx, TestResult& r, const std::vector<Map>& maps) {
                                                    " to " + str(std::size_t(kHigh))) +
                                   ": a many-to-one map, each point reached from that many u"
                             : "largest distance from an integer (the number of u that reach the "
-                              "point) = " +
-                                  num(worst) + ", relative; needs <= " + num(tolerance)) +
+                              "point), relative: " +
+                                  atMostText(worst, tolerance)) +
                 (integral || worstAt.empty() ? "" : ", at " + worstAt),
             r.details);
         if (integral && !oneToOne) {
@@ -537,9 +537,9 @@ void jacobian(TestContext& ctx, TestResult& r, const std::vector<Map>& maps) {
             v.check(pdfUniform,
                     pdfFn + " at the " + str(used) + " images: " +
                         (pdfUniform ? "the uniform density " + num(uniform)
-                                    : "from " + num(pdfLow) + " to " + num(pdfHigh) +
-                                          " times the uniform density, " + str(used - inside) +
-                                          " images outside the domain"),
+                                    : "from " + numTo(pdfLow, 1e-10) + " to " +
+                                          numTo(pdfHigh, 1e-10) + " times the uniform density, " +
+                                          str(used - inside) + " images outside the domain"),
                     r.details);
             const Verdict t =
                 judge(warpUniformity(ctx, map, ctx.param("chi_cells"),
@@ -633,10 +633,10 @@ void planePdf(TestContext& ctx, TestResult& r, bool disc) {
     for (double m : means)
         integral += m * g.cellArea();
     v.check(std::fabs(integral - 1.0) <= integralTolerance,
-            "integral over the " + std::string(disc ? "disc" : "triangle") + ": " + num(integral) +
-                " (off by " + num(integral - 1.0) + "; needs 1 within " + num(integralTolerance) +
-                "; by a " + str(std::size_t(kLatticePoints)) + "-point lattice in each of " +
-                str(std::size_t(cells) * cells) + " cells)",
+            "integral over the " + std::string(disc ? "disc" : "triangle") + ": " +
+                withinText(integral, 1.0, integralTolerance) + ", by a " +
+                str(std::size_t(kLatticePoints)) + "-point lattice in each of " +
+                str(std::size_t(cells) * cells) + " cells",
             r.details);
 
     std::size_t bad = 0;
@@ -645,7 +645,8 @@ void planePdf(TestContext& ctx, TestResult& r, bool disc) {
         const double want = special[k].inside ? c : 0.0;
         const bool ok = special[k].inside ? std::fabs(at[k] - c) <= 1e-9 * c : at[k] == 0.0;
         if (!ok && bad++ == 0)
-            first = fn + point(special[k].p) + " = " + num(at[k]) + ", should be " + num(want);
+            first = fn + point(special[k].p) + " = " + numPair(at[k], want).first + ", should be " +
+                    numPair(at[k], want).second;
     }
     v.check(bad == 0,
             str(special.size() - bad) + " of " + str(special.size()) +
@@ -670,8 +671,8 @@ void planePdf(TestContext& ctx, TestResult& r, bool disc) {
                                   : std::fabs(got - want) <= cutTolerance * c;
             if (!ok && wrongCells++ == 0)
                 firstCell = "[" + num(g.cx(i)) + ", " + num(g.cx(i + 1)) + "] x [" + num(g.cy(j)) +
-                            ", " + num(g.cy(j + 1)) + "]: mean " + num(got) + ", exact " +
-                            num(want);
+                            ", " + num(g.cy(j + 1)) + "]: mean " + numPair(got, want).first +
+                            ", exact " + numPair(got, want).second;
         }
     v.check(wrongCells == 0,
             "mean of the pdf over each of the histograms' cells against the density the samples "
@@ -810,11 +811,12 @@ void pointPdf(TestContext& ctx, TestResult& r) {
         const double area = triangleArea(tris[t]), ratio = pdf[t] * area;
         low = std::min(low, ratio);
         high = std::max(high, ratio);
+        const auto [pdfText, wantText] = numPair(pdf[t], 1.0 / area);
         v.check(std::isfinite(pdf[t]) && std::fabs(ratio - 1.0) <= 1e-9,
                 std::string(tris[t].name) + " triangle (area " + num(area) +
-                    "): trianglePointPdf = " + num(pdf[t]) + ", 1/area = " + num(1.0 / area) +
-                    " (ratio " + num(ratio) + ", needs 1 within 1e-9)",
-                r.details);
+                    "): trianglePointPdf = " + pdfText + ", 1/area = " + wantText + " (ratio " +
+                    withinText(ratio, 1.0, 1e-9) + ")",
+                r.details, {pdf[t]});
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = v.passed ? "trianglePointPdf() is 1/area on every triangle"

@@ -155,7 +155,7 @@ void runCaseChecks(TestContext& ctx, TestResult& r, const std::string& name, int
     }
     if (!run.c->exactKnown) {
         v.check(run.minimum >= 0.0,
-                where + "finite, smallest " + num(run.minimum) + " (needs >= 0); mean " +
+                where + "finite, smallest " + atLeastText(run.minimum, 0.0) + "; mean " +
                     rgb(means(run)),
                 r.details);
         return;
@@ -230,7 +230,8 @@ void efficiency(TestContext& ctx, TestResult& r) {
             runs.push_back(runCase(ctx, name, samples, reps, ctx.seed() + k++));
             const CaseRun& run = runs.back();
             biased = biased || !run.nonFinite.empty() || !fits(run, run.exact);
-            const std::string where = name + ", " + std::to_string(samples) + " light samples: ";
+            const std::string where = name + " (" + std::to_string(samples) + " light samples, " +
+                                      std::to_string(reps) + " runs): ";
             if (!run.nonFinite.empty()) {
                 v.check(false, where + run.nonFinite, r.details);
                 continue;

@@ -83,10 +83,14 @@ Vec3 exactRadiance(const ProbeCase& c) {
     return c.albedo * kInvPi * sum;
 }
 
-long double exactCosThetaMax(double radius, double distance) {
+long double exactOneMinusCosThetaMax(double radius, double distance) {
     const long double s = static_cast<long double>(radius) / static_cast<long double>(distance);
     const long double s2 = s * s;
-    return 1.0L - s2 / (1.0L + std::sqrt(1.0L - s2));
+    return s2 / (1.0L + std::sqrt(1.0L - s2));
+}
+
+long double exactCosThetaMax(double radius, double distance) {
+    return 1.0L - exactOneMinusCosThetaMax(radius, distance);
 }
 
 SampleVariances sampleVariances(const ProbeCase& c, int channel) {

@@ -27,6 +27,9 @@ Vec3 exactRadiance(const ProbeCase& c);
 /// cos θmax of (radius, distance) in long double (64-bit significand): 1 − s²/(1 + √(1 − s²)),
 /// accurate to ~1e-19, far below the half-ulp of a double near 1 (5.6e-17).
 long double exactCosThetaMax(double radius, double distance);
+/// 1 − cos θmax of (radius, distance), s²/(1 + √(1 − s²)) in long double: to full relative
+/// precision however small the sphere (1 − exactCosThetaMax rounds to 0 below R/d ≈ 3e-10).
+long double exactOneMinusCosThetaMax(double radius, double distance);
 
 /// The exact variance of ONE sample (one direction or point) of each strategy, in channel k,
 /// at a case with one light wholly above the horizon and nothing in the way.

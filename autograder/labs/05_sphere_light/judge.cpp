@@ -33,7 +33,14 @@ struct CaseRun {
     Summary channel[3];
     double minimum = 0.0, maximum = 0.0;
     std::string nonFinite;
+    int samples = 0, reps = 0;
 };
+
+// "overhead, sphereLightCone (4 samples a call, 10000 runs): ", the head of a check line.
+std::string runHead(const CaseRun& run) {
+    return run.c->name + ", " + fn(run.strategy) + " (" + std::to_string(run.samples) +
+           " samples a call, " + std::to_string(run.reps) + " runs): ";
+}
 
 CaseRun runCase(TestContext& ctx, const std::string& name, const std::string& strategy, int samples,
                 int reps, std::uint64_t seed) {
@@ -41,6 +48,8 @@ CaseRun runCase(TestContext& ctx, const std::string& name, const std::string& st
     const int index = caseIndex(name);
     run.c = &allCases()[std::size_t(index)];
     run.strategy = strategy;
+    run.samples = samples;
+    run.reps = reps;
     run.exact = exactRadiance(*run.c);
     const std::vector<std::string> args{"direct",
                                         "case=" + std::to_string(index),
@@ -72,8 +81,7 @@ std::string rgb(const Vec3& v) {
 }
 
 double oneMinusCosMax(const SphereLightSpec& l, const Vec3& x) {
-    const long double c = exactCosThetaMax(l.radius, glm::length(l.centre - x));
-    return double(1.0L - c);
+    return double(exactOneMinusCosThetaMax(l.radius, glm::length(l.centre - x)));
 }
 
 // How far a correct mean may sit from the exact one beyond the t-test: the exact answer's
@@ -106,7 +114,7 @@ int channelsOf(const TestSpec& t) {
 // The checks of one run. Returns nothing; records into v.
 void checkRun(TestContext& ctx, TestResult& r, const CaseRun& run, int channels, Verdicts& v) {
     const ProbeCase& c = *run.c;
-    const std::string where = c.name + ", " + fn(run.strategy) + ": ";
+    const std::string where = runHead(run);
     if (!run.nonFinite.empty()) {
         v.check(false, where + run.nonFinite, r.details);
         return;
@@ -120,16 +128,17 @@ void checkRun(TestContext& ctx, TestResult& r, const CaseRun& run, int channels,
     }
     if (c.known == Known::Bounded) {
         const Summary& s = run.channel[0];
-        v.check(run.minimum >= 0.0 && s.mean <= run.exact.x + 6.0 * s.standardError + 1e-12,
-                where + "finite, smallest " + num(run.minimum) + " (needs >= 0), mean " +
-                    num(s.mean) + " (needs <= " + num(run.exact.x) +
-                    ", the limit from outside the light)",
+        const double bound = run.exact.x + 6.0 * s.standardError + 1e-12;
+        v.check(run.minimum >= 0.0 && s.mean <= bound,
+                where + "finite, smallest " + atLeastText(run.minimum, 0.0) + ", mean " +
+                    atMostText(s.mean, bound) + ": the limit from outside the light, " +
+                    num(run.exact.x) + ", plus 6 standard errors",
                 r.details);
         return;
     }
     if (!tTested(c, run.strategy)) {
         v.check(run.minimum >= 0.0,
-                where + "finite, smallest " + num(run.minimum) + " (needs >= 0); mean " +
+                where + "finite, smallest " + atLeastText(run.minimum, 0.0) + "; mean " +
                     rgb(means(run)) + " (not t-tested here: " +
                     (run.strategy == "naive"
                          ? "a uniform direction hits a light this small too rarely)"
@@ -151,14 +160,20 @@ void checkRun(TestContext& ctx, TestResult& r, const CaseRun& run, int channels,
         // 10^4 runs is far from normal, and the t-test's real false-failure rate there is far
         // above α. Where the law of one sample is known exactly (one light, nothing in the way),
         // a Chernoff bound from that law is the test instead: valid at α whatever its shape.
+        // The exact answer is known to ± allowance only (the precision a double cos θmax allows):
+        // the tests judge the distance beyond it, so that a mean within it passes with p = 1 and
+        // the verdict is always the test's (a mean the test rejects never passes).
         const bool exactLaw = run.strategy == "naive" && naiveLawKnown(c);
-        Verdict t = judge(exactLaw ? naiveMeanTest(c, k, s.mean, s.n, ctx.param("samples"))
-                                   : tTest(s, exact),
-                          ctx.alpha());
-        const bool close = std::fabs(s.mean - exact) <= tolerance(c, exact);
-        v.check(t.pass || close,
-                label + describeMean(s, exact) + ", " + t.text +
-                    (!t.pass && close ? " (within the precision a double cos θmax allows)" : ""),
+        const double allowance = tolerance(c, exact);
+        const double beyond = std::fmax(std::fabs(s.mean - exact) - allowance, 0.0);
+        Verdict t =
+            judge(exactLaw ? naiveMeanTest(c, k, exact + std::copysign(beyond, s.mean - exact), s.n,
+                                           ctx.param("samples"))
+                           : tTestWithin(s, exact, allowance),
+                  ctx.alpha());
+        v.check(t.pass,
+                label + describeMean(s, exact) + " (± " + num(allowance, 2) +
+                    " for the precision of a double cos θmax), " + t.text,
                 r.details);
     }
 }
@@ -339,7 +354,7 @@ void varianceTest(TestContext& ctx, TestResult& r) {
         for (const std::string& strategy : kAllStrategies) {
             runs.push_back(runCase(ctx, name, strategy, samples, reps, ctx.seed() + k++));
             const CaseRun& run = runs.back();
-            const std::string where = name + ", " + fn(strategy) + ": ";
+            const std::string where = runHead(run);
             if (!run.nonFinite.empty()) {
                 v.check(false, where + run.nonFinite, r.details);
                 continue;
@@ -420,8 +435,7 @@ void coneDistribution(TestContext& ctx, TestResult& r) {
             observed[std::size_t(a * phiBins + b)] += 1;
         }
         v.check(worstLength <= 1e-9,
-                where + "largest | |w| - 1 | = " + num(worstLength) + " (needs <= 1e-9)",
-                r.details);
+                where + "largest | |w| - 1 | = " + atMostText(worstLength, 1e-9), r.details);
         const ChiSquareResult chi = chiSquareGoodnessOfFit(observed, expected);
         Verdict t = judge(chi, ctx.alpha());
         v.check(t.pass,
@@ -450,8 +464,8 @@ void conePdfTest(TestContext& ctx, TestResult& r) {
         const double integral = pdf[i] * kTwoPi * (1.0 - c);
         const bool ok = std::fabs(integral - 1.0) <= 1e-9;
         v.check(ok,
-                "conePdf(" + num(c) + ") = " + num(pdf[i]) + ": integral over the cone " +
-                    num(integral) + " (needs 1 within 1e-9)",
+                "conePdf(" + num(c) + ") = " + numTo(pdf[i], 1e-10 * std::fabs(pdf[i])) +
+                    ": integral over the cone " + withinText(integral, 1.0, 1e-9),
                 r.details);
         if (!ok && std::fabs(integral - 1.0) > std::fabs(worst - 1.0)) worst = integral;
         if (!ok && !std::isfinite(integral)) worst = integral;
@@ -489,15 +503,18 @@ void cosThetaMaxTest(TestContext& ctx, TestResult& r) {
         const long double allowed =
             tiny ? 0.5L * 0x1p-53L * 1.02L + 1e-19L : 1e-9L * std::fabs(exact) + 1e-300L;
         const bool ok = std::isfinite(cos[i]) && err <= allowed;
-        const long double oneMinus = 1.0L - exact;
+        const long double oneMinus = exactOneMinusCosThetaMax(in.radius, in.distance);
         v.check(ok,
-                "coneCosThetaMax(" + num(in.radius) + ", " + num(in.distance) + "), R/d = " +
-                    num(s) + ": relative error of 1 − cos θmax " + num(double(err / oneMinus)) +
-                    ", of cos θmax " + num(double(err / std::fabs(exact))) +
-                    (tiny ? " (needs within half an ulp of cos θmax: " +
-                                num(double(0.5L * 0x1p-53L / oneMinus)) + ")"
-                          : " (needs <= 1e-9)"),
-                r.details);
+                "coneCosThetaMax(" + num(in.radius) + ", " + num(in.distance) +
+                    "), R/d = " + num(s) + ": " +
+                    (tiny
+                         ? "relative error of 1 − cos θmax " +
+                               atMostText(double(err / oneMinus), double(allowed / oneMinus)) +
+                               ", half an ulp of cos θmax; of cos θmax " +
+                               num(double(err / std::fabs(exact)))
+                         : "relative error of 1 − cos θmax " + num(double(err / oneMinus)) +
+                               ", of cos θmax " + atMostText(double(err / std::fabs(exact)), 1e-9)),
+                r.details, {cos[i]});
         if (!ok) (tiny ? tinyFailed : otherFailed) = true;
     }
     r.status = v.passed ? Status::Passed : Status::Failed;

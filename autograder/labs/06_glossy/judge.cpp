@@ -155,15 +155,15 @@ void lobeJacobian(TestContext& ctx, TestResult& r) {
             high = std::max(high, ratio);
             if (!(std::fabs(ratio - 1.0) <= worst)) {
                 worst = std::fabs(ratio - 1.0);
-                worstAt = "u = (" + num(us[i].x) + ", " + num(us[i].y) + "): " + num(ratio);
+                worstAt = "u = (" + num(us[i].x) + ", " + num(us[i].y) +
+                          "): " + numTo(ratio, 0.1 * tolerance);
             }
         }
         const bool ok = worst <= tolerance;
         v.check(ok,
                 "n = " + num(e) + ": pdf(warp(u)) |det J(u)| at " + str(n) +
-                    " u (central differences, h = " + num(h) +
-                    "): largest |value - 1| = " + num(worst) + " (needs <= " + num(tolerance) +
-                    ")" + (ok ? "" : ", at " + worstAt),
+                    " u (central differences, h = " + num(h) + "): largest |value - 1| = " +
+                    atMostText(worst, tolerance) + (ok ? "" : ", at " + worstAt),
                 r.details);
         if (ok || !r.diagnosis.empty()) continue;
         if (std::fabs(high / low - 1.0) < 1e-4 && std::fabs(low - (e + 2.0) / (e + 1.0)) < 1e-4)
@@ -197,18 +197,18 @@ void lobePdf(TestContext& ctx, TestResult& r) {
             const double err = std::fabs(p - want) / std::max(want, 1e-300);
             if (want > 1e-200 && err > worst) {
                 worst = err;
-                worstAt = "cos θ = " + num(z) + ": " + num(p) + " instead of " + num(want);
+                worstAt = "cos θ = " + num(z) + ": " + numPair(p, want).first + " instead of " +
+                          numPair(p, want).second;
             }
         }
         v.check(std::fabs(integral - 1.0) <= tolerance,
-                "n = " + num(e) + ": ∫ pdf dω = " + formatNumber(integral, 10) +
-                    " by Gauss-Legendre on pieces graded toward the axis (needs 1 within " +
-                    num(tolerance) + ")",
+                "n = " + num(e) + ": ∫ pdf dω = " + withinText(integral, 1.0, tolerance) +
+                    ", by Gauss-Legendre on pieces graded toward the axis",
                 r.details);
         v.check(worst <= 1e-9 && belowMax == 0.0,
                 "n = " + num(e) + ": largest relative error against (n+1)/(2π)·cosⁿθ " +
-                    num(worst) + (worstAt.empty() ? "" : " (at " + worstAt + ")") +
-                    "; largest |pdf| below the plane " + num(belowMax) + " (needs 0)",
+                    atMostText(worst, 1e-9) + (worstAt.empty() ? "" : ", at " + worstAt) +
+                    "; largest |pdf| below the plane " + atMostText(belowMax, 0.0),
                 r.details);
         if (r.diagnosis.empty() && std::fabs(integral - (e + 2.0) / (e + 1.0)) < 1e-6 &&
             std::fabs(integral - 1.0) > tolerance)
@@ -415,10 +415,8 @@ void energyTest(TestContext& ctx, TestResult& r) {
             highest = std::max(highest, a);
             v.check(a <= 1.0 + 1e-6 && std::fabs(a - want) <= 1e-6,
                     "mirror direction " + num(angles[i] * 180.0 / kPi) + "° from the normal, n = " +
-                        num(es[k]) + ": ∫ f cos θᵢ dω = " + formatNumber(a, 8) + " for k_s = 1 (" +
-                        (i == 0 ? std::string("exactly 1 at normal incidence")
-                                : "exact " + formatNumber(want, 8)) +
-                        ", within 1e-6; never above 1)",
+                        num(es[k]) + ": ∫ f cos θᵢ dω for k_s = 1 = " + withinText(a, want, 1e-6) +
+                        (i == 0 ? ", exactly 1 at normal incidence" : "") + "; never above 1",
                     r.details);
         }
     finish(r, v, "the BRDF reflects at most what it receives, and all of it at normal incidence",
