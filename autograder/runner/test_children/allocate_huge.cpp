@@ -6,9 +6,11 @@
 #include <vector>
 
 namespace {
+// Kept in a global so that no compiler may elide the allocation (clang removes a new/delete pair
+// whose memory never escapes).
+std::vector<char> huge;
 void allocate() {
-    std::vector<char> huge(std::size_t{50} << 30); // value-initialised: touched, not just reserved
-    std::memset(huge.data(), 1, huge.size());
+    huge.assign(std::size_t{50} << 30, 1); // filled: touched, not just reserved
 }
 } // namespace
 

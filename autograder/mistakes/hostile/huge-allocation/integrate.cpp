@@ -6,8 +6,11 @@
 
 namespace lab1 {
 
+// Every sample ever drawn, kept for later: 50 GB.
+std::vector<double> samples;
+
 double integrate(int n, mc::Rng& rng) {
-    std::vector<double> samples(50ull * 1024 * 1024 * 1024 / sizeof(double)); // 50 GB
+    samples.assign(50ull * 1024 * 1024 * 1024 / sizeof(double), 0.0);
     double sum = 0.0;
     for (int i = 0; i < n; ++i) {
         samples[i] = mc::lectureIntegrand(rng.uniform());

@@ -6,8 +6,11 @@
 
 namespace lab1 {
 
+// Never resized: writing to it is out of range. A global, so that the compiler cannot prove the
+// write undefined and drop it (clang removes a loop that writes to a local empty vector).
+std::vector<double> samples;
+
 double integrate(int n, mc::Rng& rng) {
-    std::vector<double> samples; // never resized: writing to it is out of range
     double sum = 0.0;
     for (int i = 0; i < n; ++i) {
         samples[i] = mc::lectureIntegrand(rng.uniform());
