@@ -12,12 +12,14 @@ set(PROBE_DEFINITIONS "GLM_FORCE_CTOR_INIT;GLM_FORCE_XYZW_ONLY")
 set(PROBE_INCLUDE_DIRS "$<TARGET_PROPERTY:glm::glm,INTERFACE_INCLUDE_DIRECTORIES>;$<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>;${STB_INCLUDE_DIR}")
 set(PROBE_IMPLICIT_INCLUDE_DIRS "${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES}")
 set(PROBE_LIBRARIES "$<TARGET_FILE:mcgrade_runner>;$<TARGET_FILE:mc>")
+set(PROBE_CACHE_DIR "${CMAKE_CURRENT_BINARY_DIR}/probe-cache")
 configure_file(core/probe_toolchain.h.in ${CMAKE_CURRENT_BINARY_DIR}/probe_toolchain.h.in @ONLY)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/probe_toolchain.h
      INPUT ${CMAKE_CURRENT_BINARY_DIR}/probe_toolchain.h.in)
 
 add_library(mcgrade_core STATIC
-  core/result.cpp core/lab_spec.cpp core/lab_test.cpp core/probe_build.cpp core/quadrature.cpp
+  core/result.cpp core/lab_spec.cpp core/lab_test.cpp core/object_cache.cpp core/probe_build.cpp
+  core/quadrature.cpp
   core/estimator_checks.cpp core/heatmap_svg.cpp core/registry.cpp core/grading.cpp
   labs/01_integrate/judge.cpp labs/02_stratify/judge.cpp
   labs/03_sampling/judge.cpp labs/03_sampling/catalogue.cpp
@@ -56,6 +58,9 @@ if(MCLAB_BUILD_TESTS)
   add_executable(mcgrade_check_line_tests report/catch_main.cpp core/test_check_lines.cpp)
   target_link_libraries(mcgrade_check_line_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
   catch_discover_tests(mcgrade_check_line_tests TEST_PREFIX "check_lines/")
+  add_executable(mcgrade_object_cache_tests report/catch_main.cpp core/test_object_cache.cpp)
+  target_link_libraries(mcgrade_object_cache_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
+  catch_discover_tests(mcgrade_object_cache_tests)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mistakes/CMakeLists.txt) # not in a student release
     add_subdirectory(mistakes)
   endif()

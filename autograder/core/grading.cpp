@@ -78,7 +78,8 @@ std::string Grader::referenceProbe(Lab& lab) {
         if (fs::exists(solutions / lab.spec.lab)) {
             ProbeBuild ref =
                 buildProbe(lab.spec, solutions.string(),
-                           (fs::path(options_.workDir) / (lab.spec.lab + "-reference")).string());
+                           (fs::path(options_.workDir) / (lab.spec.lab + "-reference")).string(),
+                           std::nullopt, false, kCompileSeconds, true);
             if (ref.ok)
                 lab.referenceBinary = ref.binary;
             else

@@ -1,5 +1,6 @@
 #include "probe_build.h"
 
+#include "object_cache.h"
 #include "probe_toolchain.h"
 
 #include <algorithm>
@@ -202,6 +203,13 @@ bool giveFolder(const fs::path& dir, const UserId& as, std::string& log) {
     return ok;
 }
 
+// The cache of compiled course files: $MCLAB_PROBE_CACHE ("off" for none), else the build's.
+std::string cacheFolder() {
+    const char* env = std::getenv("MCLAB_PROBE_CACHE");
+    if (env && std::strcmp(env, "off") == 0) return "";
+    return env && *env ? env : toolchain::kProbeCacheDir;
+}
+
 } // namespace
 
 std::string suiteRoot() {
@@ -231,7 +239,7 @@ SandboxSpec probeSandbox(const LabSpec& spec) {
 
 ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
                       const std::string& workDir, const std::optional<UserId>& studentUser,
-                      bool sandboxed, double compileSeconds) {
+                      bool sandboxed, double compileSeconds, bool courseFiles) {
     const auto start = std::chrono::steady_clock::now();
     ProbeBuild build;
     const fs::path root = suiteRoot();
@@ -301,15 +309,27 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
             from = root / "labs" / usedLab / file;
             whose = "the copy in labs/" + usedLab + "/, as it is";
         }
-        fs::path copy = usesDir / usedLab / file;
-        fs::create_directories(copy.parent_path(), ec);
-        fs::copy_file(from, copy, fs::copy_options::overwrite_existing, ec);
-        if (ec) {
-            build.log = from.string() + ": cannot copy: " + ec.message();
-            return build;
+        if (from.parent_path().parent_path() != root / "solutions") {
+            // The student's own file (or the skeleton's): compiled like the lab's own files.
+            const fs::path copy = studentDir / file;
+            const std::string problem = copyByDescriptor(from, copy, true, studentUser);
+            if (!problem.empty()) {
+                build.log = from.string() + ": cannot copy: " + problem;
+                return build;
+            }
+            studentSources.push_back(copy.string());
+            copies.emplace_back(copy.string(), from.string());
+        } else {
+            fs::path copy = usesDir / usedLab / file;
+            fs::create_directories(copy.parent_path(), ec);
+            fs::copy_file(from, copy, fs::copy_options::overwrite_existing, ec);
+            if (ec) {
+                build.log = from.string() + ": cannot copy: " + ec.message();
+                return build;
+            }
+            gradersSources.push_back(copy.string());
+            copies.emplace_back(copy.string(), from.string());
         }
-        gradersSources.push_back(copy.string());
-        copies.emplace_back(copy.string(), from.string());
         usedIncludes.push_back("-I" + (root / "labs" / usedLab).string());
         build.reliedOn.push_back(labName + ": " + usedLab + "/" + file + " (" + whose + ")");
     }
@@ -355,7 +375,18 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
     std::string log, stopped;
     std::vector<std::string> objects;
     build.ok = true;
+    const ObjectCache cache(cacheFolder());
+    auto courseCompile = [&](const std::vector<std::string>& argv, const std::string& output) {
+        return compile(argv, output, std::nullopt, std::nullopt, kCompileSeconds, log, stopped);
+    };
     for (const std::string& source : studentSources) {
+        if (courseFiles) {
+            if (std::string cached = cache.object(flags, source, objectsDir, courseCompile);
+                !cached.empty()) {
+                objects.push_back(cached);
+                continue;
+            }
+        }
         std::vector<std::string> argv = flags;
         const std::string object = source + ".o";
         argv.insert(argv.end(), {"-c", source, "-o", object});
@@ -387,7 +418,16 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
         // Where the probe finds the suite's data files (scenes), wherever it runs from.
         argv.push_back("-DMCLAB_SUITE_ROOT=\"" + root.string() + "\"");
         argv.push_back("-I" + (root / "autograder").string());
-        argv.insert(argv.end(), gradersSources.begin(), gradersSources.end());
+        // The grader's files are the same in every grading: compiled once, into the cache.
+        std::vector<std::string> uncached;
+        for (const std::string& source : gradersSources) {
+            std::string cached = cache.object(argv, source, objectsDir, courseCompile);
+            if (cached.empty())
+                uncached.push_back(source);
+            else
+                objects.push_back(cached);
+        }
+        argv.insert(argv.end(), uncached.begin(), uncached.end());
         argv.insert(argv.end(), objects.begin(), objects.end());
         // Every object of the suite's libraries is linked, used or not, so that a student's
         // definition of one of their functions (the harness's runProbe, say) clashes at link
@@ -402,12 +442,22 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
         argv.push_back("-Wl,--no-whole-archive");
 #endif
         build.binary = (work / "probe").string();
-        argv.insert(argv.end(), {"-o", build.binary});
-        std::string linkLog;
-        build.ok = compile(argv, build.binary, std::nullopt, std::nullopt, kCompileSeconds, linkLog,
-                           stopped);
-        if (!build.ok) stopped += harnessClash(linkLog);
-        log += linkLog;
+        // A probe of course files alone (the reference solution's) is linked once, too.
+        const std::string programKey =
+            courseFiles && uncached.empty()
+                ? cache.programKey(objects, splitList(toolchain::kLibraries), argv)
+                : "";
+        if (!programKey.empty() && cache.fetchProgram(programKey, build.binary)) {
+            build.ok = true;
+        } else {
+            argv.insert(argv.end(), {"-o", build.binary});
+            std::string linkLog;
+            build.ok = compile(argv, build.binary, std::nullopt, std::nullopt, kCompileSeconds,
+                               linkLog, stopped);
+            if (!build.ok) stopped += harnessClash(linkLog);
+            log += linkLog;
+            if (build.ok && !programKey.empty()) cache.storeProgram(programKey, build.binary);
+        }
     }
 
     build.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -45,10 +45,13 @@ std::string findStudentFile(const std::string& submissionDir, const std::string&
 ///
 /// The student's files are compiled first, alone, as `studentUser` when given (it needs the
 /// grader to run as root), with only the student-facing headers (labs/, common/) on the include
-/// path; the grader's files (the probe's main, the earlier labs' files) and the link run as the
-/// grader. In workDir, the student's copies are in student/ (owned by studentUser, mode 0700),
-/// the earlier labs' in uses/ (the grader's, 0700), and workDir itself is 0711: the probe can be
-/// run by studentUser, but not the reference files read.
+/// path; an earlier lab's file that is not the reference solution's is one of them. The grader's
+/// files (the probe's main, the reference solution's earlier-lab files) and the link run as the
+/// grader; the grader's files are compiled once and kept in the build's cache (object_cache.h).
+/// With `courseFiles` (the reference solution's own probe), every file is the course's: all go
+/// through the cache, and so does the linked probe. In workDir, the student's copies are in
+/// student/ (owned by studentUser, mode 0700), the earlier labs' in uses/ (the grader's, 0700), and
+/// workDir itself is 0711: the probe can be run by studentUser, but not the reference files read.
 ///
 /// With `sandboxed`, each student compile runs in a sandbox (runner/sandbox.h) that sees only
 /// the student-facing headers and the system's, writes only student/, and has 2 GiB of memory
@@ -57,7 +60,8 @@ std::string findStudentFile(const std::string& submissionDir, const std::string&
 ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
                       const std::string& workDir,
                       const std::optional<UserId>& studentUser = std::nullopt,
-                      bool sandboxed = false, double compileSeconds = kCompileSeconds);
+                      bool sandboxed = false, double compileSeconds = kCompileSeconds,
+                      bool courseFiles = false);
 
 /// The sandbox a lab's probe runs in: the suite's scenes read-only (the probe's binary is added
 /// by the caller), the lab's memory limit for all its processes together, no writable folder
