@@ -1,18 +1,28 @@
 // Lab 5 driver (given): renders the three lab 5 scenes (one sphere light of radius 0.05, 0.3
 // and 1) with each of your three estimators, at equal sample counts and at equal time, and
-// measures each image's error against a high-sample render of the explicit (cone) estimator.
+// measures each image's error against the course's reference: the reference solution's
+// high-sample cone render of the same scene with the same camera rays, stored in
+// autograder/references/course/05_sphere_light/ (mc/course_reference.h). Where the course has
+// none (another seed, say), it says so and measures against a high-sample render of your own
+// cone estimator instead.
 //
 //   lab05_sphere_light [--out DIR] [--seed S] [--quick]
+//   lab05_sphere_light_solution --write-course-references ROOT [--quick]   (regenerates them)
+//   lab05_sphere_light_solution --check-course-references ROOT [--quick]   (compares with them)
 //
 // Every image uses one camera ray per pixel, through the same jittered position of the pixel in
 // every image (the same seed), so images differ only in how the direct light was estimated.
 // "n samples" is n directions (naive, cone) or points (area) per light at that one camera hit.
-// Writes NAME.png and NAME.pfm per image, table.txt (strategy, samples, seconds, relMSE),
-// SCENE_time_error.svg (relMSE against CPU seconds, log-log) and section.json.
+// Writes NAME.png and NAME.pfm per image, SCENE_reference.{png,pfm}, compare_SCENE.png (per
+// strategy at the most samples: your image, the reference, their signed difference), table.txt
+// (strategy, samples, seconds, relMSE), SCENE_time_error.svg (relMSE against CPU seconds,
+// log-log) and section.json.
 
 #include "../common/driver.h"
 #include "integrators.h"
+#include "mc/compare_figure.h"
 #include "mc/cpu_time.h"
+#include "mc/lab_reference.h"
 #include "mc/plot.h"
 #include "mc/render.h"
 #include "mc/scene_file.h"
@@ -31,9 +41,15 @@ namespace {
 
 using lab5::Strategy;
 
+const char* const kLab = "05_sphere_light";
 const char* const kScenes[] = {"lab5_small", "lab5_medium", "lab5_large"};
-const Strategy kStrategies[] = {Strategy::Cone, Strategy::Area, Strategy::Naive};
-const char* const kColours[] = {"#2ca02c", "#1f77b4", "#d62728"};
+// In the grader's order (naive, area, cone); the cone render sets the equal-time budget.
+const Strategy kStrategies[] = {Strategy::Naive, Strategy::Area, Strategy::Cone};
+const int kCone = 2;
+const char* const kColours[] = {"#d62728", "#1f77b4", "#2ca02c"};
+// Cone samples of the course's stored references, at the full and the --quick resolution: their
+// relMSE is about 1/16 of the most-sampled image's (256, --quick 16... 64 at full).
+const int kCourseSamples = 4096, kCourseSamplesQuick = 1024;
 // The sample counts of each strategy's series (--quick stops at 16).
 const std::vector<int> kCounts = {1, 4, 16, 64, 256};
 // The equal-count comparison, and the cone render whose CPU time is the equal-time budget.
@@ -45,6 +61,16 @@ struct Run {
     double cpuSeconds = 0.0, wallSeconds = 0.0, relMse = 0.0;
     std::string png;
 };
+
+struct Reference {
+    mc::Image image;
+    bool course = false; ///< the course's stored reference, not the student's own render
+    int samples = 0;
+};
+
+std::string samplesLabel(int n) {
+    return std::to_string(n) + (n == 1 ? " sample" : " samples");
+}
 
 class Lab5Driver {
 public:
@@ -101,7 +127,7 @@ public:
 
     // Render, write name.png and name.pfm, and measure the error against `reference`.
     Run renderRun(const mc::Scene& scene, const std::string& stem, Strategy strategy, int samples,
-                  const mc::Image& reference) {
+                  const mc::Image& reference, mc::Image* image = nullptr) {
         Run run;
         run.scene = stem;
         run.strategy = lab5::strategyName(strategy);
@@ -114,6 +140,7 @@ public:
         run.relMse = mc::relativeMse(r.mean, reference);
         run.png = name + ".png";
         write(r.mean, name, scene.render.exposure);
+        if (image) *image = r.mean;
         runs_.push_back(run);
         std::printf("  %-12s %-17s %5d samples  %7.3f cpu s  relMSE %.3e\n", stem.c_str(),
                     run.strategy.c_str(), samples, run.cpuSeconds, run.relMse);
@@ -121,20 +148,57 @@ public:
         return run;
     }
 
-    // The reference: many cone samples, independent of the images' samples.
-    mc::Image reference(const mc::Scene& scene, const std::string& stem, int samples) {
-        mc::Integrator cone = lab5::makeIntegrator(Strategy::Cone, samples);
-        mc::Integrator independent = [cone](const mc::Ray& ray, mc::Tracer& tracer, mc::Rng& rng) {
-            // The same camera ray as the images (drawn before this call), other light samples.
-            std::uint64_t seed = (std::uint64_t(rng.nextUInt32()) << 32) | rng.nextUInt32();
-            mc::Rng own(seed, 0x2545f4914f6cdd1dULL);
-            return cone(ray, tracer, own);
-        };
-        double cpu = 0.0;
-        mc::RenderResult r = render(scene, independent, stem + " reference", &cpu);
-        std::printf("  %-12s reference, %d cone samples: %.2f cpu s\n", stem.c_str(), samples, cpu);
-        write(r.mean, stem + "_reference", scene.render.exposure);
-        return r.mean;
+    // Many cone samples, with the images' camera rays and light samples independent of theirs.
+    mc::Image coneReference(const mc::Scene& scene, const std::string& stem, int samples,
+                            double* cpu) {
+        return render(scene,
+                      mc::withIndependentSamples(lab5::makeIntegrator(Strategy::Cone, samples)),
+                      stem + " reference", cpu)
+            .mean;
+    }
+
+    // The course's reference for this scene, resolution and seed when there is one, else a
+    // high-sample render of the student's own cone estimator; says which.
+    Reference reference(const mc::Scene& scene, const std::string& stem, int ownSamples) {
+        Reference ref;
+        std::string why;
+        if (auto course =
+                mc::findCourseReference(MCLAB_SOURCE_DIR, kLab, stem, scene.camera.width(),
+                                        scene.camera.height(), options_.seed, &why)) {
+            ref.image = std::move(course->image);
+            ref.course = true;
+            ref.samples = course->spp;
+            std::printf("  %-12s %s (the solution's %d cone samples)\n", stem.c_str(),
+                        mc::kCourseReferenceLabel, ref.samples);
+        } else {
+            double cpu = 0.0;
+            ref.image = coneReference(scene, stem, ownSamples, &cpu);
+            ref.samples = ownSamples;
+            std::printf("  %-12s %s\n  %-12s   (%s); %d of your cone samples: %.2f cpu s\n",
+                        stem.c_str(), mc::kOwnReferenceLabel, "", why.c_str(), ownSamples, cpu);
+        }
+        write(ref.image, stem + "_reference", scene.render.exposure);
+        return ref;
+    }
+
+    // compare_<stem>.png: per strategy at `samples`, the image, the reference, the difference.
+    std::string writeComparison(const mc::Scene& scene, const std::string& stem,
+                                const std::vector<mc::Image>& images, int samples,
+                                const Reference& ref) {
+        mc::ComparisonFigure f;
+        for (int s = 0; s < 3; ++s)
+            f.rows.push_back({images[std::size_t(s)],
+                              std::string("yours: ") + lab5::strategyName(kStrategies[s]),
+                              samplesLabel(samples)});
+        f.reference = ref.image;
+        f.referenceTitle = ref.course ? "course reference" : "your own reference";
+        f.referenceSubtitle = std::to_string(ref.samples) + " cone samples";
+        f.exposure = scene.render.exposure;
+        const std::string name = "compare_" + stem + ".png";
+        std::string error;
+        if (!mc::writePng(options_.outDir + "/" + name, mc::renderComparison(f), 0.0, &error))
+            throw std::runtime_error(error);
+        return name;
     }
 
     void write(const mc::Image& image, const std::string& name, double exposure) {
@@ -159,10 +223,6 @@ private:
     std::vector<Run> runs_;
     std::uint64_t nonFinite_ = 0;
 };
-
-std::string samplesLabel(int n) {
-    return std::to_string(n) + (n == 1 ? " sample" : " samples");
-}
 
 // The sample count whose render takes `budget` CPU seconds, from two timed renders of the same
 // strategy: cost ≈ a + b·n. At least 1.
@@ -211,8 +271,8 @@ void writeTimeErrorPlot(const std::string& dir, const std::string& stem,
 
 void run(const lab::DriverOptions& options) {
     Lab5Driver driver(options);
-    // The reference's own relMSE adds to each image's: at 2048 samples it is 1/8 of the
-    // 256-sample cone image's (independent samples: relMSE falls as 1/n).
+    // Without a course reference: the reference's own relMSE adds to each image's; at 2048
+    // samples it is 1/8 of the 256-sample cone image's (independent samples: relMSE falls as 1/n).
     const int referenceSamples = options.quick ? 256 : 2048;
     std::vector<int> counts = kCounts;
     if (options.quick) counts.resize(3);
@@ -224,11 +284,14 @@ void run(const lab::DriverOptions& options) {
         "sphere's surface, converted to solid angle, one shadow ray each) and explicit "
         "(directions uniform in the cone the sphere subtends). Every image has one camera ray "
         "per pixel, through the same position in the pixel in every image. relMSE = mean (x - "
-        "ref)^2 / (ref^2 + 0.01) (tev's convention) against a " +
+        "ref)^2 / (ref^2 + 0.01) (tev's convention) against the course's reference, the "
+        "reference solution's high-sample cone render with the same camera rays (where the "
+        "course has none for a scene, a " +
             std::to_string(referenceSamples) +
-            "-sample cone render with independent samples; cpu s is CPU time summed over the "
-            "render threads. The equal-time images give the naive and area strategies the "
-            "sample count that a timed run says fits in the CPU time of the " +
+            "-sample render of your own cone estimator with independent samples, and the "
+            "figures say so); cpu s is CPU time summed over the render threads. The equal-time "
+            "images give the naive and area strategies the sample count that a timed run says "
+            "fits in the CPU time of the " +
             std::to_string(kBudgetSamples) + "-sample cone render.",
         {},
         {}};
@@ -236,18 +299,24 @@ void run(const lab::DriverOptions& options) {
     for (const char* stem : kScenes) {
         std::printf("%s\n", stem);
         const mc::Scene scene = driver.load(stem);
-        const mc::Image ref = driver.reference(scene, stem, referenceSamples);
+        const Reference ref = driver.reference(scene, stem, referenceSamples);
         Run atBudget[3], atOne[3];
+        std::vector<mc::Image> most(3);
         for (int s = 0; s < 3; ++s)
             for (int n : counts) {
-                Run r = driver.renderRun(scene, stem, kStrategies[s], n, ref);
+                Run r = driver.renderRun(scene, stem, kStrategies[s], n, ref.image,
+                                         n == counts.back() ? &most[std::size_t(s)] : nullptr);
                 if (n == 1) atOne[s] = r;
                 if (n == kBudgetSamples) atBudget[s] = r;
             }
-        const double budget = atBudget[0].cpuSeconds;
+        const std::string compare = driver.writeComparison(scene, stem, most, counts.back(), ref);
+        const double budget = atBudget[kCone].cpuSeconds;
+        const std::string refName =
+            ref.course ? "course reference" : "your own reference (no course reference)";
         mc::DemoFigure equalCount{"", std::string(stem) + ": equal sample count",
                                   scene.name + ".json, " + samplesLabel(kBudgetSamples) +
-                                      " per camera hit with each strategy, and the reference."};
+                                      " per camera hit with each strategy, and the " + refName +
+                                      "."};
         char seconds[32];
         std::snprintf(seconds, sizeof seconds, "%.2f", budget);
         mc::DemoFigure equalTime{"", std::string(stem) + ": equal time, " + seconds + " cpu s",
@@ -259,19 +328,26 @@ void run(const lab::DriverOptions& options) {
             equalCount.series.push_back(
                 {atBudget[s].png, name + ", " + samplesLabel(atBudget[s].samples)});
             Run timed = atBudget[s];
-            if (s > 0) {
+            if (s != kCone) {
                 const int n = equalTimeSamples(atOne[s], atBudget[s], budget);
                 if (n != atBudget[s].samples)
-                    timed = driver.renderRun(scene, stem, kStrategies[s], n, ref);
+                    timed = driver.renderRun(scene, stem, kStrategies[s], n, ref.image);
             }
             equalTime.series.push_back({timed.png, name + ", " + samplesLabel(timed.samples)});
         }
         equalCount.series.push_back({std::string(stem) + "_reference.png",
-                                     "reference (" + std::to_string(referenceSamples) + ")"});
+                                     (ref.course ? "course reference (" : "your reference (") +
+                                         std::to_string(ref.samples) + ")"});
         equalCount.file = equalCount.series.front().file;
         equalTime.file = equalTime.series.front().file;
         section.figures.push_back(equalCount);
         section.figures.push_back(equalTime);
+        section.figures.push_back(
+            {compare, std::string(stem) + ": yours against the " + refName,
+             "Each strategy at " + samplesLabel(counts.back()) +
+                 ": your image, the reference, and (your image - reference) / sqrt(reference^2 + "
+                 "0.01), red where yours is brighter, blue where darker. Noise shows as speckle, "
+                 "a wrong estimator as a colour over the whole image."});
         writeTimeErrorPlot(options.outDir, stem, driver.runs(), counts);
         section.figures.push_back(
             {std::string(stem) + "_time_error.svg", std::string(stem) + ": error against time",
@@ -289,6 +365,34 @@ void run(const lab::DriverOptions& options) {
         std::printf("warning: %llu NaN/Inf samples in all; correct estimators have none\n",
                     (unsigned long long)driver.nonFinite());
 }
+
+#ifdef MCLAB_COURSE_REFERENCE_COMMANDS
+// The solution program's --write-course-references / --check-course-references: every scene
+// at the full and (always) the --quick resolution, or with --quick at the --quick one only.
+void courseReferences(const lab::DriverOptions& options,
+                      const mc::CourseReferenceCommand& command) {
+    std::vector<mc::CourseReferenceTask> tasks;
+    for (bool quick : {false, true}) {
+        if (options.quick && !quick) continue;
+        lab::DriverOptions o = options;
+        o.quick = quick;
+        for (const char* stem : kScenes) {
+            const mc::Scene scene = Lab5Driver(o).load(stem);
+            const int spp = quick ? kCourseSamplesQuick : kCourseSamples;
+            tasks.push_back({kLab, stem, scene.camera.width(), scene.camera.height(), o.seed, spp,
+                             "lab05_sphere_light_solution, cone, independent light samples",
+                             [o, scene, spp, stem] {
+                                 double cpu = 0.0;
+                                 return Lab5Driver(o).coneReference(scene, stem, spp, &cpu);
+                             }});
+        }
+    }
+    if (const int failed = mc::runCourseReferenceCommand(command, tasks, options.outDir)) {
+        std::fprintf(stderr, "%d of %zu course references failed\n", failed, tasks.size());
+        std::exit(1);
+    }
+}
+#endif
 
 // A function not written yet stops the program (runDriver names it and the file); the demo page
 // still lists the lab, saying which function it stopped at.
@@ -312,7 +416,18 @@ void runListed(const lab::DriverOptions& options) {
 } // namespace
 
 int main(int argc, char** argv) {
+    const mc::CourseReferenceCommand command = mc::takeCourseReferenceCommand(argc, argv);
     lab::DriverOptions options =
         lab::parseDriverOptions(argc, argv, "lab05_sphere_light", "out/05_sphere_light");
+    if (command.kind != mc::CourseReferenceCommand::Kind::None) {
+#ifdef MCLAB_COURSE_REFERENCE_COMMANDS
+        return lab::runDriver(options, "labs/05_sphere_light/sphere_light.cpp",
+                              [&](const lab::DriverOptions& o) { courseReferences(o, command); });
+#else
+        std::fprintf(stderr, "lab05_sphere_light: only the solution's program "
+                             "(lab05_sphere_light_solution) makes or checks course references\n");
+        return 2;
+#endif
+    }
     return lab::runDriver(options, "labs/05_sphere_light/sphere_light.cpp", runListed);
 }
