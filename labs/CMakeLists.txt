@@ -175,3 +175,56 @@ if(MCLAB_BUILD_TESTS)
   endif()
   mclab_student_program_test(06_glossy)
 endif()
+
+# The course's reference images of the lab programs of labs 4-6 (autograder/references/course/,
+# mc/course_reference.h). `cmake --build build/release --target mclab-course-references`
+# regenerates them all with the solutions' programs (some minutes: 4096 samples a pixel at the
+# full resolution). The tests render the --quick ones again and require them to match the stored
+# files (mc/lab_reference.h states the tolerance): a change to a solution, a scene or the
+# renderer that changes them fails until they are regenerated.
+set(courseLabs 04_area_light 05_sphere_light 06_glossy)
+set(courseCommands "")
+foreach(lab ${courseLabs})
+  if(TARGET lab${lab}_solution)
+    list(APPEND courseCommands
+         COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/course_references/${lab}
+         COMMAND $<TARGET_FILE:lab${lab}_solution> --write-course-references ${PROJECT_SOURCE_DIR}
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/course_references/${lab})
+    if(MCLAB_BUILD_TESTS)
+      add_test(NAME lab${lab}/course_references_match_the_solution
+               COMMAND sh -c "rm -rf out_${lab}_course_check && mkdir out_${lab}_course_check && $<TARGET_FILE:lab${lab}_solution> --check-course-references '${PROJECT_SOURCE_DIR}' --quick --out out_${lab}_course_check"
+               WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      # The student's program does not write course references.
+      add_test(NAME lab${lab}/student_program_refuses_course_reference_commands
+               COMMAND sh -c "! $<TARGET_FILE:lab${lab}> --write-course-references /nonexistent --out out_${lab}_refuse"
+               WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endif()
+  endif()
+endforeach()
+if(courseCommands)
+  add_custom_target(mclab-course-references ${courseCommands}
+                    COMMENT "Rendering the course references of labs 4-6 into autograder/references/course/"
+                    VERBATIM)
+endif()
+
+# Labs 4 and 6: the solution's program measures every scene against the course's reference and
+# writes its comparison figure; with a seed the course has no reference for, it says it fell
+# back to its own render.
+if(MCLAB_BUILD_TESTS)
+  foreach(spec "04_area_light:lab4_quad lab4_disc lab4_triangle lab4_lights" "06_glossy:lab6_spheres")
+    string(REPLACE ":" ";" parts "${spec}")
+    list(GET parts 0 lab)
+    list(GET parts 1 scenes)
+    if(TARGET lab${lab}_solution)
+      set(out out_${lab}_course)
+      add_test(NAME lab${lab}/course_reference_used
+               COMMAND sh -c "rm -rf ${out} && log=$($<TARGET_FILE:lab${lab}_solution> --quick --out ${out}) || exit 1; printf '%s\\n' \"$log\"; n=0; for s in ${scenes}; do test -s ${out}/compare_$s.png || { echo \"no compare_$s.png\"; exit 1; }; n=$((n + 1)); done; test \"$(printf '%s\\n' \"$log\" | grep -c 'reference: course')\" -eq $n"
+               WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endif()
+  endforeach()
+  if(TARGET lab06_glossy_solution)
+    add_test(NAME lab06_glossy/course_reference_fallback_says_so
+             COMMAND sh -c "rm -rf out_06_fallback && $<TARGET_FILE:lab06_glossy_solution> --quick --seed 7 --out out_06_fallback | grep -F 'reference: your own high-sample render (no course reference for this scene)'"
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+endif()

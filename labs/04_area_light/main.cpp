@@ -7,11 +7,21 @@
 // Every image uses one camera ray per pixel, through the same jittered position of the pixel in
 // every image (the same seed), so images differ only in how the direct light was estimated.
 // "n samples" is n light samples per light (n directions for the hemisphere strategies) at that
-// one camera hit. Errors are relMSE against a high-sample light-area render of the same scene.
+// one camera hit. Errors are relMSE against the course's reference: the reference solution's
+// high-sample light-area render of the same scene with the same camera rays, stored in
+// autograder/references/course/04_area_light/ (mc/course_reference.h). Where the course has none
+// (another seed, say), it says so and measures against a high-sample render of your own
+// directLight() instead. compare_SCENE.png shows, at the most light samples, your image, the
+// reference and their signed difference.
+//
+//   lab04_area_light_solution --write-course-references ROOT [--quick]   (regenerates them)
+//   lab04_area_light_solution --check-course-references ROOT [--quick]   (compares with them)
 
 #include "../common/driver.h"
 #include "integrators.h"
+#include "mc/compare_figure.h"
 #include "mc/cpu_time.h"
+#include "mc/lab_reference.h"
 #include "mc/render.h"
 #include "mc/scene_file.h"
 
@@ -26,7 +36,11 @@ namespace {
 
 using lab4::Strategy;
 
+const char* const kLab = "04_area_light";
 const char* const kScenes[] = {"lab4_quad", "lab4_disc", "lab4_triangle", "lab4_lights"};
+// Light samples (k x k) of the course's stored references, at the full and the --quick
+// resolution: 16 times the most-sampled image's (256, --quick 64).
+const int kCourseSamples = 4096, kCourseSamplesQuick = 1024;
 // The light sample counts of each scene's series (--quick stops at 64).
 const std::vector<int> kCounts = {1, 4, 16, 64, 256};
 // The light-area render whose time the hemisphere strategies get in the equal-time comparison.
@@ -39,6 +53,12 @@ struct Run {
     int samples = 0;
     double cpuSeconds = 0.0, wallSeconds = 0.0, relMse = 0.0;
     std::string png;
+};
+
+struct Reference {
+    mc::Image image;
+    bool course = false; ///< the course's stored reference, not the student's own render
+    int samples = 0;
 };
 
 class Lab4Driver {
@@ -79,7 +99,7 @@ public:
 
     // Render, write name.png and name.pfm, and measure the error against `reference`.
     Run renderRun(const mc::Scene& scene, const std::string& stem, Strategy strategy, int samples,
-                  const mc::Image& reference) {
+                  const mc::Image& reference, mc::Image* image = nullptr) {
         Run run;
         run.scene = stem;
         run.strategy = lab4::strategyName(strategy);
@@ -91,6 +111,7 @@ public:
         run.relMse = mc::relativeMse(r.mean, reference);
         run.png = name + ".png";
         write(r.mean, name, scene.render.exposure);
+        if (image) *image = r.mean;
         runs_.push_back(run);
         std::printf("  %-14s %-18s %5d samples  %7.3f cpu s  relMSE %.3e\n", stem.c_str(),
                     run.strategy.c_str(), samples, run.cpuSeconds, run.relMse);
@@ -98,21 +119,56 @@ public:
         return run;
     }
 
-    // The reference: many light-area samples, with light samples independent of the images'.
-    mc::Image reference(const mc::Scene& scene, const std::string& stem, int samples) {
-        mc::Integrator light = lab4::makeIntegrator(Strategy::LightArea, samples);
-        mc::Integrator independent = [light](const mc::Ray& ray, mc::Tracer& tracer, mc::Rng& rng) {
-            // The same camera ray as the images (drawn before this call), other light samples.
-            std::uint64_t seed = (std::uint64_t(rng.nextUInt32()) << 32) | rng.nextUInt32();
-            mc::Rng own(seed, 0x2545f4914f6cdd1dULL);
-            return light(ray, tracer, own);
-        };
-        double cpu = 0.0;
-        mc::RenderResult r = render(scene, independent, stem + " reference", &cpu);
-        std::printf("  %-14s reference, %d light samples: %.2f cpu s\n", stem.c_str(), samples,
-                    cpu);
-        write(r.mean, stem + "_reference", scene.render.exposure);
-        return r.mean;
+    // Many light-area samples, with the images' camera rays and light samples independent of
+    // theirs.
+    mc::Image lightReference(const mc::Scene& scene, const std::string& stem, int samples,
+                             double* cpu) {
+        return render(
+                   scene,
+                   mc::withIndependentSamples(lab4::makeIntegrator(Strategy::LightArea, samples)),
+                   stem + " reference", cpu)
+            .mean;
+    }
+
+    // The course's reference for this scene, resolution and seed when there is one, else a
+    // high-sample render of the student's own directLight(); says which.
+    Reference reference(const mc::Scene& scene, const std::string& stem, int ownSamples) {
+        Reference ref;
+        std::string why;
+        if (auto course =
+                mc::findCourseReference(MCLAB_SOURCE_DIR, kLab, stem, scene.camera.width(),
+                                        scene.camera.height(), options_.seed, &why)) {
+            ref.image = std::move(course->image);
+            ref.course = true;
+            ref.samples = course->spp;
+            std::printf("  %-14s %s (the solution's %d light samples)\n", stem.c_str(),
+                        mc::kCourseReferenceLabel, ref.samples);
+        } else {
+            double cpu = 0.0;
+            ref.image = lightReference(scene, stem, ownSamples, &cpu);
+            ref.samples = ownSamples;
+            std::printf("  %-14s %s\n  %-14s   (%s); %d of your light samples: %.2f cpu s\n",
+                        stem.c_str(), mc::kOwnReferenceLabel, "", why.c_str(), ownSamples, cpu);
+        }
+        write(ref.image, stem + "_reference", scene.render.exposure);
+        return ref;
+    }
+
+    // compare_<stem>.png: the light-area image at `samples`, the reference, the difference.
+    std::string writeComparison(const mc::Scene& scene, const std::string& stem,
+                                const mc::Image& image, int samples, const Reference& ref) {
+        mc::ComparisonFigure f;
+        f.rows.push_back({image, "yours: light area",
+                          std::to_string(samples) + (samples == 1 ? " sample" : " samples")});
+        f.reference = ref.image;
+        f.referenceTitle = ref.course ? "course reference" : "your own reference";
+        f.referenceSubtitle = std::to_string(ref.samples) + " light samples";
+        f.exposure = scene.render.exposure;
+        const std::string name = "compare_" + stem + ".png";
+        std::string error;
+        if (!mc::writePng(options_.outDir + "/" + name, mc::renderComparison(f), 0.0, &error))
+            throw std::runtime_error(error);
+        return name;
     }
 
     void write(const mc::Image& image, const std::string& name, double exposure) {
@@ -183,8 +239,9 @@ std::string tableText(const std::vector<Run>& runs) {
 
 void run(const lab::DriverOptions& options) {
     Lab4Driver driver(options);
-    // The reference's own error adds to each image's: at 1024 samples it adds about 1/8 to the
-    // 256-sample image's relMSE (jittered light samples: the error falls as n^-1.5 here).
+    // Without a course reference: the reference's own error adds to each image's; at 1024
+    // samples it adds about 1/8 to the 256-sample image's relMSE (jittered light samples: the
+    // error falls as n^-1.5 here).
     const int referenceSamples = options.quick ? 256 : 1024;
     std::vector<int> counts = kCounts;
     if (options.quick) counts.pop_back();
@@ -195,10 +252,12 @@ void run(const lab::DriverOptions& options) {
         "Every image has one camera ray per pixel, through the same position in the pixel in "
         "every image; \"n samples\" means n light samples per light at that camera hit (n "
         "directions for the hemisphere strategies). relMSE = mean (x - ref)^2 / (ref^2 + 0.01) "
-        "(tev's convention) against a " +
+        "(tev's convention) against the course's reference, the reference solution's "
+        "high-sample light-area render with the same camera rays (where the course has none "
+        "for a scene, a " +
             std::to_string(referenceSamples) +
-            "-sample light-area render with independent samples; cpu s is CPU time summed over "
-            "the render threads.",
+            "-sample render of your own directLight() with independent samples, and the "
+            "figures say so); cpu s is CPU time summed over the render threads.",
         {},
         {}};
 
@@ -207,21 +266,33 @@ void run(const lab::DriverOptions& options) {
     for (const char* stem : kScenes) {
         std::printf("%s\n", stem);
         const mc::Scene scene = driver.load(stem);
-        mc::Image ref = driver.reference(scene, stem, referenceSamples);
+        const Reference ref = driver.reference(scene, stem, referenceSamples);
         mc::DemoFigure figure{"", std::string(stem) + ": light area sampling",
                               scene.name + ".json, one camera ray per pixel, n light samples per "
                                            "light. Step through n to watch the noise in the "
                                            "penumbrae fall."};
+        mc::Image most;
         for (int n : counts) {
-            Run r = driver.renderRun(scene, stem, Strategy::LightArea, n, ref);
+            Run r = driver.renderRun(scene, stem, Strategy::LightArea, n, ref.image,
+                                     n == counts.back() ? &most : nullptr);
             figure.series.push_back({r.png, samplesLabel(n, "sample")});
             if (std::string(stem) == "lab4_quad" && n == kBudgetSamples) budget.push_back(r);
         }
         figure.series.push_back({std::string(stem) + "_reference.png",
-                                 "reference (" + std::to_string(referenceSamples) + ")"});
+                                 (ref.course ? "course reference (" : "your reference (") +
+                                     std::to_string(ref.samples) + ")"});
         figure.file = figure.series.front().file;
         section.figures.push_back(figure);
-        if (std::string(stem) == "lab4_quad") quadReference = ref;
+        const std::string refName =
+            ref.course ? "course reference" : "your own reference (no course reference)";
+        section.figures.push_back(
+            {driver.writeComparison(scene, stem, most, counts.back(), ref),
+             std::string(stem) + ": yours against the " + refName,
+             "Light area sampling at " + samplesLabel(counts.back(), "sample") +
+                 ": your image, the reference, and (your image - reference) / sqrt(reference^2 + "
+                 "0.01), red where yours is brighter, blue where darker. Noise shows as speckle, "
+                 "a wrong estimator as a colour over whole regions."});
+        if (std::string(stem) == "lab4_quad") quadReference = ref.image;
     }
 
     // Why sampling the light wins: the quad scene with hemisphere directions, at equal sample
@@ -275,6 +346,34 @@ void run(const lab::DriverOptions& options) {
                     (unsigned long long)driver.nonFinite());
 }
 
+#ifdef MCLAB_COURSE_REFERENCE_COMMANDS
+// The solution program's --write-course-references / --check-course-references: every scene
+// at the full and (always) the --quick resolution, or with --quick at the --quick one only.
+void courseReferences(const lab::DriverOptions& options,
+                      const mc::CourseReferenceCommand& command) {
+    std::vector<mc::CourseReferenceTask> tasks;
+    for (bool quick : {false, true}) {
+        if (options.quick && !quick) continue;
+        lab::DriverOptions o = options;
+        o.quick = quick;
+        for (const char* stem : kScenes) {
+            const mc::Scene scene = Lab4Driver(o).load(stem);
+            const int spp = quick ? kCourseSamplesQuick : kCourseSamples;
+            tasks.push_back({kLab, stem, scene.camera.width(), scene.camera.height(), o.seed, spp,
+                             "lab04_area_light_solution, light area, independent light samples",
+                             [o, scene, spp, stem] {
+                                 double cpu = 0.0;
+                                 return Lab4Driver(o).lightReference(scene, stem, spp, &cpu);
+                             }});
+        }
+    }
+    if (const int failed = mc::runCourseReferenceCommand(command, tasks, options.outDir)) {
+        std::fprintf(stderr, "%d of %zu course references failed\n", failed, tasks.size());
+        std::exit(1);
+    }
+}
+#endif
+
 // The demo page lists the lab even when a function is not written yet, saying which one it
 // stopped at.
 void notWritten(const lab::DriverOptions& options, const std::string& function,
@@ -313,7 +412,18 @@ void runChecked(const lab::DriverOptions& options) {
 } // namespace
 
 int main(int argc, char** argv) {
+    const mc::CourseReferenceCommand command = mc::takeCourseReferenceCommand(argc, argv);
     lab::DriverOptions options =
         lab::parseDriverOptions(argc, argv, "lab04_area_light", "out/04_area_light");
+    if (command.kind != mc::CourseReferenceCommand::Kind::None) {
+#ifdef MCLAB_COURSE_REFERENCE_COMMANDS
+        return lab::runDriver(options, "labs/04_area_light/area_light.cpp",
+                              [&](const lab::DriverOptions& o) { courseReferences(o, command); });
+#else
+        std::fprintf(stderr, "lab04_area_light: only the solution's program "
+                             "(lab04_area_light_solution) makes or checks course references\n");
+        return 2;
+#endif
+    }
     return lab::runDriver(options, "labs/04_area_light/area_light.cpp", runChecked);
 }

@@ -6,16 +6,27 @@
 //
 // Every image uses one camera ray per pixel, through the same jittered position of the pixel in
 // every image; "n samples" is n directions of the lobe (and n light samples for the diffuse
-// part) at that one camera hit. Outputs: lab6_spheres_nNNNN.{png,pfm}, table.txt,
-// benchmark.txt, benchmark.svg (relMSE against CPU seconds, log-log) and section.json.
+// part) at that one camera hit. The renders' relMSE is against the course's reference: the
+// reference solution's high-sample render of the scene with the same camera rays, stored in
+// autograder/references/course/06_glossy/ (mc/course_reference.h). Where the course has none
+// (another seed, say), it says so and measures against a high-sample render of your own
+// glossyReflection() instead. Outputs: lab6_spheres_nNNNN.{png,pfm},
+// lab6_spheres_reference.{png,pfm}, compare_lab6_spheres.png (at the most samples: your image,
+// the reference, their signed difference), table.txt, benchmark.txt, benchmark.svg (relMSE
+// against CPU seconds, log-log) and section.json.
+//
+//   lab06_glossy_solution --write-course-references ROOT [--quick]   (regenerates them)
+//   lab06_glossy_solution --check-course-references ROOT [--quick]   (compares with them)
 
 #include "../common/driver.h"
 #include "area_light.h"
 #include "glossy.h"
 #include "integrators.h"
+#include "mc/compare_figure.h"
 #include "mc/cpu_time.h"
 #include "mc/frame.h"
 #include "mc/hemisphere.h"
+#include "mc/lab_reference.h"
 #include "mc/plot.h"
 #include "mc/scene_file.h"
 
@@ -31,7 +42,11 @@
 
 namespace {
 
+const char* const kLab = "06_glossy";
 const char* const kScene = "lab6_spheres";
+// Lobe (and light) samples of the course's stored references, at the full and the --quick
+// resolution: 16 and 64 times the most-sampled image's (256, --quick 16).
+const int kCourseSamples = 4096, kCourseSamplesQuick = 1024;
 
 std::string fourDigits(int n) {
     char buf[16];
@@ -60,14 +75,19 @@ void writeImage(const lab::DriverOptions& options, const mc::Image& image, const
 
 // One render at one camera ray per pixel; an exception from the integrator (a TODO's
 // mc::NotImplemented) is rethrown here; NaN/Inf samples are reported.
+// `independent`: light samples of their own (mc::withIndependentSamples), for a reference.
 mc::RenderResult render(const mc::Scene& scene, int samples, std::uint64_t seed, double* cpu,
-                        std::uint64_t* nonFinite) {
+                        std::uint64_t* nonFinite, bool independent = false) {
     mc::RenderOptions ro;
     ro.samplesPerPixel = 1;
     ro.seed = seed;
     ro.progress = mc::RenderOptions::Progress::Never;
     const double start = mc::processCpuSeconds();
-    mc::RenderResult r = mc::render(scene, lab6::makeIntegrator(samples), ro);
+    mc::RenderResult r =
+        mc::render(scene,
+                   independent ? mc::withIndependentSamples(lab6::makeIntegrator(samples))
+                               : lab6::makeIntegrator(samples),
+                   ro);
     *cpu = mc::processCpuSeconds() - start;
     if (r.nonFiniteSamples) {
         *nonFinite += r.nonFiniteSamples;
@@ -218,13 +238,48 @@ mc::LogLogPlot benchmarkPlot(const std::vector<BenchRow>& rows) {
 
 // ---------------------------------------------------------------------------------------------
 
-void run(const lab::DriverOptions& options) {
+mc::Scene loadScene(bool quick) {
     mc::Scene scene = mc::loadScene(std::string(MCLAB_SOURCE_DIR) + "/scenes/" + kScene + ".json");
-    if (options.quick) {
+    if (quick) {
         const mc::Camera& c = scene.camera;
         scene.camera =
             mc::Camera(c.eye(), c.lookAt(), c.up(), c.fovY(), c.width() / 2, c.height() / 2);
     }
+    return scene;
+}
+
+struct Reference {
+    mc::Image image;
+    bool course = false; ///< the course's stored reference, not the student's own render
+    int samples = 0;
+};
+
+// The course's reference for the scene, resolution and seed when there is one, else a
+// high-sample render of the student's own glossyReflection(); says which.
+Reference reference(const lab::DriverOptions& options, const mc::Scene& scene, int ownSamples,
+                    std::uint64_t* nonFinite) {
+    Reference ref;
+    std::string why;
+    if (auto course = mc::findCourseReference(MCLAB_SOURCE_DIR, kLab, kScene, scene.camera.width(),
+                                              scene.camera.height(), options.seed, &why)) {
+        ref.image = std::move(course->image);
+        ref.course = true;
+        ref.samples = course->spp;
+        std::printf("  %s: %s (the solution's %d samples)\n", kScene, mc::kCourseReferenceLabel,
+                    ref.samples);
+    } else {
+        double cpu = 0.0;
+        ref.image = render(scene, ownSamples, options.seed, &cpu, nonFinite, true).mean;
+        ref.samples = ownSamples;
+        std::printf("  %s: %s\n    (%s); %d of your samples: %.2f cpu s\n", kScene,
+                    mc::kOwnReferenceLabel, why.c_str(), ownSamples, cpu);
+    }
+    writeImage(options, ref.image, std::string(kScene) + "_reference", scene.render.exposure);
+    return ref;
+}
+
+void run(const lab::DriverOptions& options) {
+    const mc::Scene scene = loadScene(options.quick);
     const std::vector<int> counts =
         options.quick ? std::vector<int>{1, 16} : std::vector<int>{1, 4, 16, 64, 256};
     std::uint64_t nonFinite = 0;
@@ -248,18 +303,33 @@ void run(const lab::DriverOptions& options) {
     }
     series.file = series.series.front().file;
 
-    // The renders' error against the last (most samples), whose own error is small beside theirs.
+    // Without a course reference: an independent render at 4 times the most samples, whose own
+    // relMSE is a quarter of the most-sampled image's.
+    const Reference ref = reference(options, scene, 4 * counts.back(), &nonFinite);
+    series.series.push_back({std::string(kScene) + "_reference.png",
+                             (ref.course ? "course reference (" : "your reference (") +
+                                 std::to_string(ref.samples) + ")"});
+    mc::ComparisonFigure f;
+    f.rows.push_back({results.back().mean, "yours", samplesLabel(counts.back())});
+    f.reference = ref.image;
+    f.referenceTitle = ref.course ? "course reference" : "your own reference";
+    f.referenceSubtitle = samplesLabel(ref.samples);
+    f.exposure = scene.render.exposure;
+    const std::string compare = std::string("compare_") + kScene + ".png";
+    std::string error;
+    if (!mc::writePng(options.outDir + "/" + compare, mc::renderComparison(f), 0.0, &error))
+        throw std::runtime_error(error);
+    const std::string refName =
+        ref.course ? "course reference" : "your own reference (no course reference)";
+
     std::string table;
     char line[160];
     std::snprintf(line, sizeof line, "%-14s  %7s  %8s  %10s\n", "scene", "samples", "cpu s",
                   "relMSE");
     table += line;
     for (std::size_t i = 0; i < counts.size(); ++i) {
-        const bool last = i + 1 == counts.size();
-        std::snprintf(
-            line, sizeof line, "%-14s  %7d  %8.2f  %10s\n", kScene, counts[i], seconds[i],
-            last ? "(reference)"
-                 : shortNumber(mc::relativeMse(results[i].mean, results.back().mean)).c_str());
+        std::snprintf(line, sizeof line, "%-14s  %7d  %8.2f  %10s\n", kScene, counts[i], seconds[i],
+                      shortNumber(mc::relativeMse(results[i].mean, ref.image)).c_str());
         table += line;
     }
     std::printf("\n%s", table.c_str());
@@ -270,7 +340,6 @@ void run(const lab::DriverOptions& options) {
     const std::string bench = benchmarkTable(rows);
     std::printf("\n%s", bench.c_str());
     lab::writeOutputFile(options.outDir, "benchmark.txt", bench);
-    std::string error;
     if (!mc::writeSvg(options.outDir + "/benchmark.svg", benchmarkPlot(rows), &error))
         throw std::runtime_error(error);
 
@@ -280,12 +349,18 @@ void run(const lab::DriverOptions& options) {
         "a quad light: the diffuse part by lab 4's light-area sampling, the glossy part by "
         "sampling directions of the Phong lobe (density (n+1)/(2 pi) cos^n) about the mirror "
         "direction and tracing each to the light or the diffuse surface it meets. The relMSE "
-        "column is against the " +
-            samplesLabel(counts.back()) +
-            " render (mean (x - ref)^2 / (ref^2 + 0.01)); cpu s is CPU time summed over threads.",
+        "column (mean (x - ref)^2 / (ref^2 + 0.01)) is against the " +
+            refName + (ref.course ? ", the reference solution's " : ", ") +
+            samplesLabel(ref.samples) +
+            " render with the same camera rays; cpu s is CPU time summed over threads.",
         {{"Samples, time and relMSE", table},
          {"Phong lobe against cosine-hemisphere sampling, one glossy point", bench}},
         {series,
+         {compare, "Yours against the " + refName,
+          "At " + samplesLabel(counts.back()) +
+              ": your image, the reference, and (your image - reference) / sqrt(reference^2 + "
+              "0.01), red where yours is brighter, blue where darker. Noise shows as speckle, a "
+              "wrong estimator as a colour over whole spheres."},
          {"benchmark.svg", "Time against error: Phong lobe against cosine hemisphere",
           "The glossy reflection at one floor point made glossy (k_s = 0.8), seen from the "
           "camera, whose mirror direction meets the light; relMSE of the luminance over many "
@@ -298,6 +373,32 @@ void run(const lab::DriverOptions& options) {
                     "none\n",
                     (unsigned long long)nonFinite);
 }
+
+#ifdef MCLAB_COURSE_REFERENCE_COMMANDS
+// The solution program's --write-course-references / --check-course-references: the scene at
+// the full and (always) the --quick resolution, or with --quick at the --quick one only.
+void courseReferences(const lab::DriverOptions& options,
+                      const mc::CourseReferenceCommand& command) {
+    std::vector<mc::CourseReferenceTask> tasks;
+    for (bool quick : {false, true}) {
+        if (options.quick && !quick) continue;
+        const mc::Scene scene = loadScene(quick);
+        const int spp = quick ? kCourseSamplesQuick : kCourseSamples;
+        const std::uint64_t seed = options.seed;
+        tasks.push_back({kLab, kScene, scene.camera.width(), scene.camera.height(), seed, spp,
+                         "lab06_glossy_solution, Phong lobe, independent samples",
+                         [scene, spp, seed] {
+                             double cpu = 0.0;
+                             std::uint64_t nonFinite = 0;
+                             return render(scene, spp, seed, &cpu, &nonFinite, true).mean;
+                         }});
+    }
+    if (const int failed = mc::runCourseReferenceCommand(command, tasks, options.outDir)) {
+        std::fprintf(stderr, "%d of %zu course references failed\n", failed, tasks.size());
+        std::exit(1);
+    }
+}
+#endif
 
 // The demo page lists the lab even when a function is not written yet, saying which one it
 // stopped at.
@@ -336,7 +437,18 @@ void runChecked(const lab::DriverOptions& options) {
 } // namespace
 
 int main(int argc, char** argv) {
+    const mc::CourseReferenceCommand command = mc::takeCourseReferenceCommand(argc, argv);
     lab::DriverOptions options =
         lab::parseDriverOptions(argc, argv, "lab06_glossy", "out/06_glossy");
+    if (command.kind != mc::CourseReferenceCommand::Kind::None) {
+#ifdef MCLAB_COURSE_REFERENCE_COMMANDS
+        return lab::runDriver(options, "labs/06_glossy/glossy.cpp",
+                              [&](const lab::DriverOptions& o) { courseReferences(o, command); });
+#else
+        std::fprintf(stderr, "lab06_glossy: only the solution's program (lab06_glossy_solution) "
+                             "makes or checks course references\n");
+        return 2;
+#endif
+    }
     return lab::runDriver(options, "labs/06_glossy/glossy.cpp", runChecked);
 }
