@@ -92,6 +92,15 @@ figure img { width: 100%; height: auto; border: 1px solid var(--line); border-ra
   image-rendering: pixelated; background: #fff; }
 figure img[src$=".svg"] { image-rendering: auto; }
 figcaption { font-size: 12.5px; color: var(--muted); margin-top: 3px; }
+.panels { display: grid; grid-template-columns: repeat(3, minmax(0, 1fr)); gap: 12px; margin: 10px 0; }
+.panels figure { width: auto; }
+.panels img { min-width: 100%; }
+.zoom { display: none; }
+.zoom:target { display: flex; position: fixed; inset: 0; z-index: 10; gap: 12px; padding: 24px;
+  background: rgba(20, 22, 26, .92); align-items: center; justify-content: center; }
+.zoom figure { width: auto; flex: 1 1 0; max-width: 32vw; }
+.zoom img { width: 100%; image-rendering: pixelated; border-color: #444; }
+.zoom figcaption { color: #eee; font-size: 14px; }
 p.empty { color: var(--muted); font-style: italic; }
 footer { margin-top: 40px; color: var(--muted); font-size: 12.5px; border-top: 1px solid var(--line);
   padding-top: 10px; }
@@ -154,6 +163,36 @@ std::string badge(const TestResult& t) {
     return note.empty() ? "" : "<span class=\"badge\">" + note + "</span>";
 }
 
+bool endsWith(const std::string& s, const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// An image test's three pictures of one image (image/image_test.cpp attaches them in this
+// order): NAME_student.png, NAME_reference.png, NAME_z.png.
+bool isImageTestTriple(const std::vector<Attachment>& a, std::size_t i) {
+    if (i + 2 >= a.size() || !endsWith(a[i].file, "_student.png")) return false;
+    const std::string stem = a[i].file.substr(0, a[i].file.size() - 12);
+    return a[i + 1].file == stem + "_reference.png" && a[i + 2].file == stem + "_z.png";
+}
+
+// The three side by side, a third of the page's width each (never below the picture's own size,
+// pixels kept sharp); a click shows them over the whole window (CSS :target, no script, as the
+// page's Content-Security-Policy wants), and a click there goes back to the test.
+std::string imagePanels(const std::vector<Attachment>& a, std::size_t i, const std::string& zoomId,
+                        const std::string& backAnchor) {
+    std::string row, zoom;
+    for (std::size_t k = i; k < i + 3; ++k) {
+        const std::string url = escape(relativeUrl(a[k].file));
+        row += "<figure><a href=\"#" + zoomId + "\" title=\"click to enlarge\"><img src=\"" + url +
+               "\" alt=\"" + h(a[k].title) + "\" loading=\"lazy\"></a><figcaption>" +
+               h(a[k].title) + "</figcaption></figure>\n";
+        zoom += "<figure><img src=\"" + url + "\" alt=\"" + h(a[k].title) + "\"><figcaption>" +
+                h(a[k].title) + "</figcaption></figure>\n";
+    }
+    return "<div class=\"panels\">\n" + row + "</div>\n<a class=\"zoom\" id=\"" + zoomId +
+           "\" href=\"#" + backAnchor + "\" title=\"click to go back\">\n" + zoom + "</a>\n";
+}
+
 // Failed tests always get one; others when it would say more than their table row.
 bool hasDetailsBlock(const TestResult& t) {
     return t.status == Status::Failed || !t.attachments.empty() || !t.studentOutput.empty() ||
@@ -179,13 +218,20 @@ std::string detailsBlock(const TestResult& t, const std::string& anchor, const s
     for (const std::string& r : t.reliedOn)
         out += "<p class=\"relied\">Relied on: " + h(r) + "</p>\n";
     if (!t.attachments.empty()) {
-        out += "<div class=\"figures\">\n";
-        for (const Attachment& a : t.attachments) {
+        std::string figures;
+        for (std::size_t i = 0; i < t.attachments.size(); ++i) {
+            if (isImageTestTriple(t.attachments, i)) {
+                out += imagePanels(t.attachments, i, anchor + "-z" + std::to_string(i), anchor);
+                i += 2;
+                continue;
+            }
+            const Attachment& a = t.attachments[i];
             const std::string url = escape(relativeUrl(a.file));
-            out += "<figure><a href=\"" + url + "\"><img src=\"" + url + "\" alt=\"" + h(a.title) +
-                   "\" loading=\"lazy\"></a><figcaption>" + h(a.title) + "</figcaption></figure>\n";
+            figures += "<figure><a href=\"" + url + "\"><img src=\"" + url + "\" alt=\"" +
+                       h(a.title) + "\" loading=\"lazy\"></a><figcaption>" + h(a.title) +
+                       "</figcaption></figure>\n";
         }
-        out += "</div>\n";
+        if (!figures.empty()) out += "<div class=\"figures\">\n" + figures + "</div>\n";
     }
     const std::string output = cleanText(t.studentOutput);
     if (!output.empty())

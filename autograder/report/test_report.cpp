@@ -815,3 +815,41 @@ TEST_CASE("terminal report: the verdict first, passed checks and passed tests on
     CHECK(contains(onlyFailures, " not shown (--failures)"));
     CHECK(contains(onlyFailures, "Total"));
 }
+
+TEST_CASE("HTML report shows an image test's three pictures side by side, click to enlarge",
+          "[report]") {
+    GradeReport r = sampleReport();
+    TestResult t =
+        makeTest("04_area_light", "quad_image", "the quad light's image", Status::Failed, 0.0, 3.0);
+    t.attachments = {
+        {"quad: your image", "figs/04_area_light_quad_image_quad_student.png"},
+        {"quad: reference", "figs/04_area_light_quad_image_quad_reference.png"},
+        {"quad: z (blue below, red above)", "figs/04_area_light_quad_image_quad_z.png"},
+        // Not a triple (no z picture): shown as an ordinary figure.
+        {"disc: your image", "figs/04_area_light_quad_image_disc_student.png"},
+        {"disc: reference", "figs/04_area_light_quad_image_disc_reference.png"}};
+    r.tests.push_back(t);
+    const std::string html = htmlReport(r);
+    std::string why;
+    CHECK(htmlTagsBalance(html, &why));
+    INFO(why);
+    CHECK(countOf(html, "<div class=\"panels\">") == 1);
+    CHECK(countOf(html, "class=\"zoom\"") == 1);
+    // Each panel links to the overlay, which links back to the test and holds the same three.
+    const std::size_t panels = html.find("<div class=\"panels\">");
+    const std::size_t zoom = html.find("<a class=\"zoom\" id=\"");
+    REQUIRE(panels != std::string::npos);
+    REQUIRE(zoom != std::string::npos);
+    const std::size_t idStart = zoom + std::string("<a class=\"zoom\" id=\"").size();
+    const std::string id = html.substr(idStart, html.find('"', idStart) - idStart);
+    CHECK(countOf(html, "href=\"#" + id + "\" title=\"click to enlarge\"") == 3);
+    for (const char* file : {"quad_student.png", "quad_reference.png", "quad_z.png"})
+        CHECK(countOf(html, std::string("src=\"figs/04_area_light_quad_image_") + file + "\"") ==
+              2);
+    CHECK(html.find("quad_student.png") > panels);
+    CHECK(html.find("quad_z.png") < zoom);
+    // The incomplete pair stays among the ordinary figures.
+    CHECK(contains(html, "<figure><a href=\"figs/04_area_light_quad_image_disc_student.png\">"));
+    CHECK(contains(html, ".zoom:target"));
+    CHECK_FALSE(contains(lower(html), "<script"));
+}
