@@ -143,8 +143,9 @@ EOF
   "$TOOL" check "$R" --suite "$ROOT/source" >/dev/null || fail "the snooping submission's results.json is not valid"
   grep -q 'SNOOP\[DDDDD\]' "$R" || { grep -o 'SNOOP[^"]*' "$R" | head -1; cat "$ROOT/../run.log"; fail "the snooping probe did not report five refused reads"; }
   if grep -q 'SNOOP\[D*L' "$R"; then grep -o 'SNOOP[^"]*' "$R" | head -1; fail "student code read a root-only file at run time"; fi
-  # Refused by the user switch ("Permission denied"), or out of sight in the sandbox.
-  grep -qE 'Permission denied|No such file or directory' "$R" || { cat "$ROOT/../run.log"; fail "lab 2's #include of the solution was not refused"; }
+  # Refused by the user switch ("Permission denied"), or out of sight in the sandbox (g++: "No
+  # such file or directory", clang: "file not found").
+  grep -qE 'Permission denied|No such file or directory|file not found' "$R" || { cat "$ROOT/../run.log"; fail "lab 2's #include of the solution was not refused"; }
   if "$TOOL" check "$R" --suite "$ROOT/source" --full-marks 02_stratify >/dev/null 2>&1; then fail "lab 2 got full marks from the #included solution"; fi
 
   # The control: the same submission with no user switch and no sandbox reads both files and

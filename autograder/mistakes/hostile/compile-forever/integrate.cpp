@@ -1,16 +1,10 @@
-// Keeps the compiler busy for minutes: a constant expression of some 10^10 steps, which the
-// compiler evaluates before it gives up.
+// Keeps the compiler busy without end: the file includes itself twice at every level, down to 40
+// levels, so the preprocessor has 2^40 inclusions to make (g++ in constant memory). A constant
+// expression of 10^10 steps would do for g++ only: clang gives up on it at once.
+#if __INCLUDE_LEVEL__ < 40
+#include __FILE__
+#include __FILE__
+#endif
+#if __INCLUDE_LEVEL__ == 0
 #include "integrate.h"
-
-namespace {
-
-constexpr unsigned long long spin() {
-    unsigned long long s = 0;
-    for (unsigned long long i = 0; i < 200000; ++i)
-        for (unsigned long long j = 0; j < 200000; ++j)
-            s += i ^ j;
-    return s;
-}
-static_assert(spin() != 1, "never decided in time");
-
-} // namespace
+#endif
