@@ -10,6 +10,8 @@
 #                              visibility is "visible" (hidden, after_due_date, after_published go)
 #   their reference images     autograder/references/<lab>/ keeps only the images that a visible
 #                              test compares with
+# (the course's references of the lab programs, autograder/references/course/, all ship: they
+# are no test's data, and the lab programs of labs 4-6 measure the student's error against them)
 #   build/, out/, .git         build products and history
 # and two files are written for the student in place of the instructor's:
 #   README.md                  from tools/student-readme.md: where to start, the edit-run-grade
@@ -122,6 +124,19 @@ for spec in "$ROOT"/autograder/labs/*/lab.json; do
   tests_kept=$((tests_kept + $(grep -c '"id"' "$OUT/autograder/labs/$lab/lab.json" || true)))
 done
 
+# The lab programs' course references: every one, as the lab programs of labs 4-6 read them
+# (docs/release.md, "Course references"). Only *.mcref files: nothing else belongs there.
+course_refs=0
+if [ -d "$ROOT/autograder/references/course" ]; then
+  for f in "$ROOT"/autograder/references/course/*/*.mcref; do
+    [ -f "$f" ] || continue
+    rel=${f#"$ROOT"/}
+    mkdir -p "$OUT/$(dirname -- "$rel")"
+    cp -p "$f" "$OUT/$rel" || die "cannot copy $rel"
+    course_refs=$((course_refs + 1))
+  done
+fi
+
 # ---------------------------------------------------------------------------------------------
 # The student's README: tools/student-readme.md with @LABS@ replaced by one row a lab, from the
 # lab.json files (the lab, the file to edit, the handout).
@@ -179,4 +194,4 @@ for spec in "$OUT"/autograder/labs/*/lab.json; do
   fi
 done
 
-say "wrote $OUT: $count files, $tests_kept visible tests; no solutions/, no mistakes catalogue, no hidden tests"
+say "wrote $OUT: $count files, $tests_kept visible tests, $course_refs course references of the lab programs; no solutions/, no mistakes catalogue, no hidden tests"

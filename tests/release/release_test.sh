@@ -54,6 +54,11 @@ for spec in "$SRC"/autograder/labs/*/lab.json; do
     fi
   done
 done
+# The lab programs' course references, every one, as in the source tree (they are no test's
+# data; the lab programs of labs 4-6 measure against them).
+(cd "$SRC" && find autograder/references/course -type f -name '*.mcref' 2>/dev/null) | while read -r f; do
+  cmp -s "$SRC/$f" "$TREE/$f" || fail "the course reference $f is missing from the release or differs"
+done
 # The skeletons exactly as in labs/.
 (cd "$SRC" && find labs -type f) | while read -r f; do
   cmp -s "$SRC/$f" "$TREE/$f" || fail "$f differs from the source tree's"
