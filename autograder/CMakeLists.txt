@@ -18,7 +18,8 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/probe_toolchain.h
      INPUT ${CMAKE_CURRENT_BINARY_DIR}/probe_toolchain.h.in)
 
 add_library(mcgrade_core STATIC
-  core/result.cpp core/lab_spec.cpp core/lab_test.cpp core/object_cache.cpp core/probe_build.cpp
+  core/result.cpp core/lab_spec.cpp core/lab_test.cpp core/job_runner.cpp core/object_cache.cpp
+  core/probe_build.cpp
   core/quadrature.cpp
   core/estimator_checks.cpp core/heatmap_svg.cpp core/registry.cpp core/grading.cpp
   labs/01_integrate/judge.cpp labs/02_stratify/judge.cpp
@@ -58,7 +59,8 @@ if(MCLAB_BUILD_TESTS)
   add_executable(mcgrade_check_line_tests report/catch_main.cpp core/test_check_lines.cpp)
   target_link_libraries(mcgrade_check_line_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
   catch_discover_tests(mcgrade_check_line_tests TEST_PREFIX "check_lines/")
-  add_executable(mcgrade_object_cache_tests report/catch_main.cpp core/test_object_cache.cpp)
+  add_executable(mcgrade_object_cache_tests report/catch_main.cpp core/test_object_cache.cpp
+                 core/test_job_runner.cpp)
   target_link_libraries(mcgrade_object_cache_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
   catch_discover_tests(mcgrade_object_cache_tests)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mistakes/CMakeLists.txt) # not in a student release

@@ -94,6 +94,8 @@ const char* const kUsage =
         "  --html FILE         an HTML report, its figures in a folder beside it\n"
         "  --time-limit S      wall-clock seconds per probe run, overriding each lab.json\n"
         "  --compile-time-limit S   wall-clock seconds per student file's compile (default 120)\n"
+        "  --test-jobs J       tests run at once (default: one per core, at most 4; a test that\n"
+        "                      times the student's code always runs alone)\n"
         "  --strict            exit 1 when any test failed\n"
         "  --keep-work         keep the probe build folder afterwards (see --work-dir)\n"
         "  --work-dir DIR      build the probes here instead of a fresh temporary folder\n"
@@ -209,6 +211,8 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
             o.grade.timeLimit = positiveNumber(a, value(), 1e6);
         else if (a == "--compile-time-limit")
             o.grade.compileSeconds = positiveNumber(a, value(), 1e6);
+        else if (a == "--test-jobs")
+            o.grade.testJobs = unsigned(positiveNumber(a, value(), 64));
         else if (a == "--repeat")
             o.repeat = long(positiveNumber(a, value(), 1e7));
         else if (a == "--strict")

@@ -130,6 +130,10 @@ void gradeOne(Submission& s, const BatchOptions& o, const std::vector<LabSpec>& 
             argv.push_back("--time-limit");
             argv.push_back(std::to_string(o.timeLimit));
         }
+        // The submissions graded at once share the cores with the tests each runs at once.
+        argv.push_back("--test-jobs");
+        argv.push_back(std::to_string(std::max(
+            1u, std::max(1u, std::thread::hardware_concurrency()) / std::max(1u, o.jobs))));
         if (o.trustSubmission) argv.push_back("--trust-submission");
         if (!o.runAs.empty()) {
             argv.push_back("--run-as");

@@ -1,5 +1,6 @@
 #include "grading.h"
 
+#include "job_runner.h"
 #include "lab_test.h"
 #include "stats/stats.h"
 
@@ -8,7 +9,9 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <mutex>
 #include <set>
+#include <thread>
 
 namespace mc::grade {
 
@@ -90,6 +93,47 @@ std::string Grader::referenceProbe(Lab& lab) {
     return lab.referenceBinary;
 }
 
+TestResult Grader::runTest(Lab& lab, const TestSpec& t, std::uint64_t seed) {
+    const LabSpec& spec = lab.spec;
+    const TestDefinition& def = definition(spec.lab, t.id);
+    TestResult r;
+    r.lab = spec.lab;
+    r.id = t.id;
+    r.name = t.name;
+    r.maxScore = t.points;
+    r.visibility = t.visibility;
+    r.statisticalChecks = def.statisticalChecks(t);
+    r.reliedOn = lab.build.reliedOn;
+    if (!lab.build.ok) {
+        r.status = Status::Error;
+        r.summary = lab.build.missing.empty()
+                        ? "the submission does not compile (see the build log)"
+                        : "no " + lab.build.missing + " in the submission";
+    } else {
+        TestContext ctx(spec, t, lab.build.binary, testSeed(seed, spec.lab, t.id), perCheckAlpha_,
+                        [this, &lab] {
+                            const std::lock_guard<std::mutex> lock(referenceMutex_);
+                            return referenceProbe(lab);
+                        });
+        ctx.setAttachments(options_.attachmentsDir, options_.attachmentsPrefix);
+        ctx.setProbeUser(options_.probeUser);
+        if (options_.sandbox) ctx.setSandbox(probeSandbox(spec));
+        try {
+            def.body(ctx, r);
+        } catch (const ProbeFailure& f) {
+            r.status = f.status;
+            r.summary = f.what();
+        } catch (const std::exception& e) {
+            r.status = Status::Error;
+            r.summary = std::string("grader error: ") + e.what();
+        }
+        r.seconds = ctx.seconds();
+        r.studentOutput = ctx.studentOutput();
+    }
+    r.score = r.status == Status::Passed ? r.maxScore : 0.0;
+    return r;
+}
+
 GradeReport Grader::run(std::uint64_t seed,
                         const std::function<void(const GradeReport&)>& afterEachTest) {
     const auto start = std::chrono::steady_clock::now();
@@ -100,51 +144,50 @@ GradeReport Grader::run(std::uint64_t seed,
     report.perCheckAlpha = perCheckAlpha_;
     report.submission = fs::absolute(options_.submission).lexically_normal().string();
     report.startedAt = isoTimeNow();
+
+    struct Job {
+        Lab* lab;
+        const TestSpec* test;
+        TestResult result;
+    };
+    std::vector<Job> jobs;
+    for (Lab& lab : labs_)
+        for (const TestSpec& t : lab.spec.tests)
+            jobs.push_back({&lab, &t, {}});
+    auto runJob = [&](std::size_t i) {
+        Job& job = jobs[i];
+        try {
+            job.result = runTest(*job.lab, *job.test, seed);
+        } catch (const std::exception& e) { // runTest reports its own; never end a thread
+            job.result.lab = job.lab->spec.lab;
+            job.result.id = job.test->id;
+            job.result.name = job.test->name;
+            job.result.maxScore = job.test->points;
+            job.result.status = Status::Error;
+            job.result.summary = std::string("grader error: ") + e.what();
+        }
+    };
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    JobRunner runner(
+        jobs.size(), options_.testJobs ? options_.testJobs : std::min(cores, 4u),
+        [&](std::size_t i) { return definition(jobs[i].lab->spec.lab, jobs[i].test->id).timed; },
+        runJob);
+
+    // The report in the tests' order, each test as soon as it and those before it are judged.
+    std::size_t at = 0;
     for (Lab& lab : labs_) {
-        const LabSpec& spec = lab.spec;
         LabSummary summary;
-        summary.lab = spec.lab;
-        summary.title = spec.title;
+        summary.lab = lab.spec.lab;
+        summary.title = lab.spec.title;
         summary.built = lab.build.ok;
         summary.buildLog = lab.build.ok ? "" : lab.build.log;
         summary.notes = lab.build.notes;
-        for (const TestSpec& t : spec.tests) {
-            const TestDefinition& def = definition(spec.lab, t.id);
-            TestResult r;
-            r.lab = spec.lab;
-            r.id = t.id;
-            r.name = t.name;
-            r.maxScore = t.points;
-            r.visibility = t.visibility;
-            r.statisticalChecks = def.statisticalChecks(t);
-            r.reliedOn = lab.build.reliedOn;
-            if (!lab.build.ok) {
-                r.status = Status::Error;
-                r.summary = lab.build.missing.empty()
-                                ? "the submission does not compile (see the build log)"
-                                : "no " + lab.build.missing + " in the submission";
-            } else {
-                TestContext ctx(spec, t, lab.build.binary, testSeed(seed, spec.lab, t.id),
-                                perCheckAlpha_, [this, &lab] { return referenceProbe(lab); });
-                ctx.setAttachments(options_.attachmentsDir, options_.attachmentsPrefix);
-                ctx.setProbeUser(options_.probeUser);
-                if (options_.sandbox) ctx.setSandbox(probeSandbox(spec));
-                try {
-                    def.body(ctx, r);
-                } catch (const ProbeFailure& f) {
-                    r.status = f.status;
-                    r.summary = f.what();
-                } catch (const std::exception& e) {
-                    r.status = Status::Error;
-                    r.summary = std::string("grader error: ") + e.what();
-                }
-                r.seconds = ctx.seconds();
-                r.studentOutput = ctx.studentOutput();
-            }
-            r.score = r.status == Status::Passed ? r.maxScore : 0.0;
+        for (std::size_t k = 0; k < lab.spec.tests.size(); ++k, ++at) {
+            runner.waitFor(at);
+            TestResult& r = jobs[at].result;
             summary.score += r.score;
             summary.maxScore += r.maxScore;
-            report.tests.push_back(r);
+            report.tests.push_back(std::move(r));
             report.seconds =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             if (afterEachTest) {

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ struct GradeOptions {
     /// private files, processes and network, limits on the whole process tree. mclab-grade sets
     /// it wherever the machine can make one.
     bool sandbox = false;
+    /// Tests run at once (each in its own probe processes); 0: one per core, at most 4. A test
+    /// that times the student's code (TestDefinition::timed) always runs alone.
+    unsigned testJobs = 0;
 };
 
 class Grader {
@@ -62,9 +66,12 @@ private:
         std::string referenceBinary; ///< built from solutions/ on first use; "" if none
     };
     std::string referenceProbe(Lab& lab);
+    /// One test of `lab`, judged.
+    TestResult runTest(Lab& lab, const TestSpec& t, std::uint64_t seed);
 
     GradeOptions options_;
     std::vector<Lab> labs_;
+    std::mutex referenceMutex_; ///< guards the first build of a lab's reference probe
     int totalChecks_ = 0;
     double perCheckAlpha_ = 0.0;
 };

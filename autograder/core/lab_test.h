@@ -145,6 +145,9 @@ struct TestDefinition {
     std::string id;
     CheckCount statisticalChecks;
     TestBody body; ///< fills summary, details, diagnosis and status (Passed/Failed)
+    /// The test measures the student's CPU time (against the reference probe's): the grader runs
+    /// it with no other test beside it, so that the two do not share the machine's cores.
+    bool timed = false;
 };
 
 /// The tests implemented for `lab` ("01_integrate", ...). Empty for an unknown lab.

@@ -420,7 +420,7 @@ std::vector<TestDefinition> lab01Tests() {
         {"integrate_convergence", fixedChecks(1), convergence},
         {"standard_error", fixedChecks(2), standardError},
         {"uses_given_rng", fixedChecks(0), usesGivenRng},
-        {"efficiency", fixedChecks(0), efficiency},
+        {"efficiency", fixedChecks(0), efficiency, true},
     };
 }
 
