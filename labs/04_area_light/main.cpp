@@ -38,9 +38,6 @@ using lab4::Strategy;
 
 const char* const kLab = "04_area_light";
 const char* const kScenes[] = {"lab4_quad", "lab4_disc", "lab4_triangle", "lab4_lights"};
-// Light samples (k x k) of the course's stored references, at the full and the --quick
-// resolution: 16 times the most-sampled image's (256, --quick 64).
-const int kCourseSamples = 4096, kCourseSamplesQuick = 1024;
 // The light sample counts of each scene's series (--quick stops at 64).
 const std::vector<int> kCounts = {1, 4, 16, 64, 256};
 // The light-area render whose time the hemisphere strategies get in the equal-time comparison.
@@ -351,6 +348,9 @@ void run(const lab::DriverOptions& options) {
 // at the full and (always) the --quick resolution, or with --quick at the --quick one only.
 void courseReferences(const lab::DriverOptions& options,
                       const mc::CourseReferenceCommand& command) {
+    // Light samples (k x k) of the course's stored references, at the full and the --quick
+    // resolution: 16 times the most-sampled image's (256, --quick 64).
+    const int kCourseSamples = 4096, kCourseSamplesQuick = 1024;
     std::vector<mc::CourseReferenceTask> tasks;
     for (bool quick : {false, true}) {
         if (options.quick && !quick) continue;

@@ -47,9 +47,6 @@ const char* const kScenes[] = {"lab5_small", "lab5_medium", "lab5_large"};
 const Strategy kStrategies[] = {Strategy::Naive, Strategy::Area, Strategy::Cone};
 const int kCone = 2;
 const char* const kColours[] = {"#d62728", "#1f77b4", "#2ca02c"};
-// Cone samples of the course's stored references, at the full and the --quick resolution: their
-// relMSE is about 1/16 of the most-sampled image's (256, --quick 16... 64 at full).
-const int kCourseSamples = 4096, kCourseSamplesQuick = 1024;
 // The sample counts of each strategy's series (--quick stops at 16).
 const std::vector<int> kCounts = {1, 4, 16, 64, 256};
 // The equal-count comparison, and the cone render whose CPU time is the equal-time budget.
@@ -371,6 +368,9 @@ void run(const lab::DriverOptions& options) {
 // at the full and (always) the --quick resolution, or with --quick at the --quick one only.
 void courseReferences(const lab::DriverOptions& options,
                       const mc::CourseReferenceCommand& command) {
+    // Cone samples of the course's stored references, at the full and the --quick resolution: 16
+    // and 64 times the most-sampled image's (256, --quick 16).
+    const int kCourseSamples = 4096, kCourseSamplesQuick = 1024;
     std::vector<mc::CourseReferenceTask> tasks;
     for (bool quick : {false, true}) {
         if (options.quick && !quick) continue;

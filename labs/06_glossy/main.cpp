@@ -44,9 +44,6 @@ namespace {
 
 const char* const kLab = "06_glossy";
 const char* const kScene = "lab6_spheres";
-// Lobe (and light) samples of the course's stored references, at the full and the --quick
-// resolution: 16 and 64 times the most-sampled image's (256, --quick 16).
-const int kCourseSamples = 4096, kCourseSamplesQuick = 1024;
 
 std::string fourDigits(int n) {
     char buf[16];
@@ -379,6 +376,9 @@ void run(const lab::DriverOptions& options) {
 // the full and (always) the --quick resolution, or with --quick at the --quick one only.
 void courseReferences(const lab::DriverOptions& options,
                       const mc::CourseReferenceCommand& command) {
+    // Lobe (and light) samples of the course's stored references, at the full and the --quick
+    // resolution: 16 and 64 times the most-sampled image's (256, --quick 16).
+    const int kCourseSamples = 4096, kCourseSamplesQuick = 1024;
     std::vector<mc::CourseReferenceTask> tasks;
     for (bool quick : {false, true}) {
         if (options.quick && !quick) continue;
