@@ -125,4 +125,29 @@ int runCourseReferenceCommand(const CourseReferenceCommand& command,
     return failed;
 }
 
+LabReference courseOrOwnReference(const std::string& root, const std::string& lab,
+                                  const std::string& stem, const Scene& scene, std::uint64_t seed,
+                                  const std::string& indent, const std::string& sampleWord,
+                                  int ownSamples,
+                                  const std::function<Image(double* cpuSeconds)>& ownRender) {
+    LabReference ref;
+    std::string why;
+    if (auto course = findCourseReference(root, lab, stem, scene.camera.width(),
+                                          scene.camera.height(), seed, &why)) {
+        ref.image = std::move(course->image);
+        ref.course = true;
+        ref.samples = course->spp;
+        std::printf("%s%s: %s (the solution's %d %ssamples)\n", indent.c_str(), stem.c_str(),
+                    kCourseReferenceLabel, ref.samples, sampleWord.c_str());
+        return ref;
+    }
+    double cpu = 0.0;
+    ref.image = ownRender(&cpu);
+    ref.samples = ownSamples;
+    std::printf("%s%s: %s\n%s  (%s); %d of your %ssamples: %.2f cpu s\n", indent.c_str(),
+                stem.c_str(), kOwnReferenceLabel, indent.c_str(), why.c_str(), ownSamples,
+                sampleWord.c_str(), cpu);
+    return ref;
+}
+
 } // namespace mc

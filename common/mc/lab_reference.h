@@ -25,6 +25,24 @@ inline constexpr const char* kCourseReferenceLabel = "reference: course";
 inline constexpr const char* kOwnReferenceLabel =
     "reference: your own high-sample render (no course reference for this scene)";
 
+/// A lab program's reference image for one scene: the course's stored one, or its own render.
+struct LabReference {
+    Image image;
+    bool course = false; ///< the course's stored reference, not the student's own render
+    int samples = 0;     ///< samples per pixel it was made with
+};
+
+/// The course's stored reference of `stem` at the scene's resolution and `seed` under `root`
+/// (findCourseReference) when there is one, else `ownRender(&cpuSeconds)`, the program's own
+/// high-sample render with `ownSamples` samples of the student's estimator. Prints which, on
+/// stdout: "<indent><stem>: reference: course (the solution's N <sampleWord>samples)", or the
+/// kOwnReferenceLabel line with why there is no course reference and the render's CPU time.
+LabReference courseOrOwnReference(const std::string& root, const std::string& lab,
+                                  const std::string& stem, const Scene& scene, std::uint64_t seed,
+                                  const std::string& indent, const std::string& sampleWord,
+                                  int ownSamples,
+                                  const std::function<Image(double* cpuSeconds)>& ownRender);
+
 /// The solution programs' reference commands, taken off the command line before the program's
 /// own options are parsed:
 ///   --write-course-references ROOT   render the course references and write them under ROOT

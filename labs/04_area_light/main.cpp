@@ -52,11 +52,7 @@ struct Run {
     std::string png;
 };
 
-struct Reference {
-    mc::Image image;
-    bool course = false; ///< the course's stored reference, not the student's own render
-    int samples = 0;
-};
+using Reference = mc::LabReference;
 
 class Lab4Driver {
 public:
@@ -130,23 +126,9 @@ public:
     // The course's reference for this scene, resolution and seed when there is one, else a
     // high-sample render of the student's own directLight(); says which.
     Reference reference(const mc::Scene& scene, const std::string& stem, int ownSamples) {
-        Reference ref;
-        std::string why;
-        if (auto course =
-                mc::findCourseReference(MCLAB_SOURCE_DIR, kLab, stem, scene.camera.width(),
-                                        scene.camera.height(), options_.seed, &why)) {
-            ref.image = std::move(course->image);
-            ref.course = true;
-            ref.samples = course->spp;
-            std::printf("  %-14s %s (the solution's %d light samples)\n", stem.c_str(),
-                        mc::kCourseReferenceLabel, ref.samples);
-        } else {
-            double cpu = 0.0;
-            ref.image = lightReference(scene, stem, ownSamples, &cpu);
-            ref.samples = ownSamples;
-            std::printf("  %-14s %s\n  %-14s   (%s); %d of your light samples: %.2f cpu s\n",
-                        stem.c_str(), mc::kOwnReferenceLabel, "", why.c_str(), ownSamples, cpu);
-        }
+        Reference ref = mc::courseOrOwnReference(
+            MCLAB_SOURCE_DIR, kLab, stem, scene, options_.seed, "  ", "light ", ownSamples,
+            [&](double* cpu) { return lightReference(scene, stem, ownSamples, cpu); });
         write(ref.image, stem + "_reference", scene.render.exposure);
         return ref;
     }

@@ -59,11 +59,7 @@ struct Run {
     std::string png;
 };
 
-struct Reference {
-    mc::Image image;
-    bool course = false; ///< the course's stored reference, not the student's own render
-    int samples = 0;
-};
+using Reference = mc::LabReference;
 
 std::string samplesLabel(int n) {
     return std::to_string(n) + (n == 1 ? " sample" : " samples");
@@ -157,23 +153,9 @@ public:
     // The course's reference for this scene, resolution and seed when there is one, else a
     // high-sample render of the student's own cone estimator; says which.
     Reference reference(const mc::Scene& scene, const std::string& stem, int ownSamples) {
-        Reference ref;
-        std::string why;
-        if (auto course =
-                mc::findCourseReference(MCLAB_SOURCE_DIR, kLab, stem, scene.camera.width(),
-                                        scene.camera.height(), options_.seed, &why)) {
-            ref.image = std::move(course->image);
-            ref.course = true;
-            ref.samples = course->spp;
-            std::printf("  %-12s %s (the solution's %d cone samples)\n", stem.c_str(),
-                        mc::kCourseReferenceLabel, ref.samples);
-        } else {
-            double cpu = 0.0;
-            ref.image = coneReference(scene, stem, ownSamples, &cpu);
-            ref.samples = ownSamples;
-            std::printf("  %-12s %s\n  %-12s   (%s); %d of your cone samples: %.2f cpu s\n",
-                        stem.c_str(), mc::kOwnReferenceLabel, "", why.c_str(), ownSamples, cpu);
-        }
+        Reference ref = mc::courseOrOwnReference(
+            MCLAB_SOURCE_DIR, kLab, stem, scene, options_.seed, "  ", "cone ", ownSamples,
+            [&](double* cpu) { return coneReference(scene, stem, ownSamples, cpu); });
         write(ref.image, stem + "_reference", scene.render.exposure);
         return ref;
     }

@@ -245,32 +245,17 @@ mc::Scene loadScene(bool quick) {
     return scene;
 }
 
-struct Reference {
-    mc::Image image;
-    bool course = false; ///< the course's stored reference, not the student's own render
-    int samples = 0;
-};
+using Reference = mc::LabReference;
 
 // The course's reference for the scene, resolution and seed when there is one, else a
 // high-sample render of the student's own glossyReflection(); says which.
 Reference reference(const lab::DriverOptions& options, const mc::Scene& scene, int ownSamples,
                     std::uint64_t* nonFinite) {
-    Reference ref;
-    std::string why;
-    if (auto course = mc::findCourseReference(MCLAB_SOURCE_DIR, kLab, kScene, scene.camera.width(),
-                                              scene.camera.height(), options.seed, &why)) {
-        ref.image = std::move(course->image);
-        ref.course = true;
-        ref.samples = course->spp;
-        std::printf("  %s: %s (the solution's %d samples)\n", kScene, mc::kCourseReferenceLabel,
-                    ref.samples);
-    } else {
-        double cpu = 0.0;
-        ref.image = render(scene, ownSamples, options.seed, &cpu, nonFinite, true).mean;
-        ref.samples = ownSamples;
-        std::printf("  %s: %s\n    (%s); %d of your samples: %.2f cpu s\n", kScene,
-                    mc::kOwnReferenceLabel, why.c_str(), ownSamples, cpu);
-    }
+    Reference ref = mc::courseOrOwnReference(
+        MCLAB_SOURCE_DIR, kLab, kScene, scene, options.seed, "  ", "", ownSamples,
+        [&](double* cpu) {
+            return render(scene, ownSamples, options.seed, cpu, nonFinite, true).mean;
+        });
     writeImage(options, ref.image, std::string(kScene) + "_reference", scene.render.exposure);
     return ref;
 }
