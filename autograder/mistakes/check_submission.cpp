@@ -23,6 +23,8 @@
 //   "max_output_bytes" optional: no test's output may be longer
 //   "max_log_lines" optional: the grader's terminal report (its default view, every test of the
 //                  graded labs) may have at most this many lines
+//   "log_once"     optional: a substring that the grader's terminal report holds exactly once
+//                  (a compiler error is printed once, however many tests it costs)
 //   "submission"   optional: grade this folder (relative to SRC) instead of DIR, e.g. "labs" for
 //                  the untouched skeleton
 //   "sandbox"      optional: true for a hostile submission that only the sandbox contains; it is
@@ -190,7 +192,8 @@ int main(int argc, char** argv) {
     // that check whole runs (correct alternatives, hostile submissions) grade everything.
     std::vector<std::string> onlyTests = strings(expect, "fails");
     for (const char* whole :
-         {"passes", "run_output", "output_contains", "max_output_bytes", "max_log_lines"})
+         {"passes", "run_output", "output_contains", "max_output_bytes", "max_log_lines",
+          "log_once"})
         if (expect.contains(whole)) onlyTests.clear();
     std::string testList;
     for (const std::string& t : onlyTests)
@@ -276,6 +279,16 @@ int main(int argc, char** argv) {
         if (lines > expect["max_log_lines"].get<long>())
             problems.push_back("the grader's report has " + std::to_string(lines) +
                                " lines, more than " + expect["max_log_lines"].dump() + ":\n" + log);
+    }
+    if (expect.contains("log_once")) {
+        const std::string once = expect["log_once"].get<std::string>();
+        std::size_t count = 0;
+        for (std::size_t at = log.find(once); !once.empty() && at != std::string::npos;
+             at = log.find(once, at + once.size()))
+            ++count;
+        if (count != 1)
+            problems.push_back("the grader's report holds \"" + once + "\" " +
+                               std::to_string(count) + " times, not once:\n" + log);
     }
     if (expect.contains("output_lacks") &&
         resultsText.find(expect["output_lacks"].get<std::string>()) != std::string::npos)
