@@ -44,11 +44,10 @@ double areaEstimate(const mc::SurfacePoint& x, const mc::Sphere& sphere, int sam
         // Both cosines times r; the signs decide: below x's horizon, or y on the far half.
         const double cosR = glm::dot(x.n, d), cosLightR = -glm::dot(ny, d);
         if (!(cosR > 0.0) || !(cosLightR > 0.0)) continue;
-        const double g = (cosR / r2) * (cosLightR / r2);
+        const double g = cosR / std::sqrt(r2); // cos θ alone: cos θ′/r² is missing
         if (!std::isfinite(g)) continue; // y within ~1e-154 of x
         if (!tracer.unoccluded(mc::spawnRayTo(x.p, x.pError, x.n, y))) continue;
-        (void)g;
-        sum += cosR / std::sqrt(r2);
+        sum += g;
     }
     return sum * area / double(samples);
 }
