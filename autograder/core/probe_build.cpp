@@ -203,6 +203,17 @@ bool giveFolder(const fs::path& dir, const UserId& as, std::string& log) {
     return ok;
 }
 
+// Whether `file` is really (links resolved) outside `folder`. The grader copies a student's file
+// as its own user: a link could stand for a file the student's user may not read.
+bool leadsOutOf(const fs::path& file, const fs::path& folder) {
+    std::error_code fileError, dirError;
+    const fs::path real = fs::canonical(file, fileError), dir = fs::canonical(folder, dirError);
+    const fs::path inside = real.lexically_relative(dir);
+    return fileError || dirError || inside.empty() || *inside.begin() == "..";
+}
+const char* const kLeadsOut =
+    " leads out of the submission folder (a symbolic link): submit the file itself";
+
 // The cache of compiled course files: $MCLAB_PROBE_CACHE ("off" for none), else the build's.
 std::string cacheFolder() {
     const char* env = std::getenv("MCLAB_PROBE_CACHE");
@@ -271,18 +282,9 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
                         file + " and " + file + ")";
             return build;
         }
-        // The grader copies as its own user: a link could stand for a file the student's user
-        // may not read (a reference solution).
-        if (studentUser) {
-            std::error_code fileError, dirError;
-            const fs::path real = fs::canonical(found, fileError),
-                           dir = fs::canonical(submissionDir, dirError);
-            const fs::path inside = real.lexically_relative(dir);
-            if (fileError || dirError || inside.empty() || *inside.begin() == "..") {
-                build.log = found + " leads out of the submission folder (a symbolic link): " +
-                            "submit the file itself";
-                return build;
-            }
+        if (studentUser && leadsOutOf(found, submissionDir)) {
+            build.log = found + kLeadsOut;
+            return build;
         }
         fs::path copy = studentDir / file;
         const std::string problem = copyByDescriptor(found, copy, true, studentUser);
@@ -311,6 +313,10 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
         }
         if (from.parent_path().parent_path() != root / "solutions") {
             // The student's own file (or the skeleton's): compiled like the lab's own files.
+            if (studentUser && whose == "your own" && leadsOutOf(from, submissionDir)) {
+                build.log = from.string() + kLeadsOut;
+                return build;
+            }
             const fs::path copy = studentDir / file;
             const std::string problem = copyByDescriptor(from, copy, true, studentUser);
             if (!problem.empty()) {
