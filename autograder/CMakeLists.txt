@@ -4,9 +4,29 @@ add_subdirectory(runner)
 # Image tests and mclab-references (links mcgrade_core, defined below).
 add_subdirectory(image)
 
-# How mclab-grade compiles a submission's probe: the same compiler, definitions and libraries as
-# the suite itself.
+# How mclab-grade compiles a submission's probe: the same compiler, flags, definitions and
+# libraries as the suite itself (one program: every inline function has one definition).
 set(PROBE_COMPILER "${CMAKE_CXX_COMPILER}")
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _probe_config)
+set(PROBE_COMPILE_FLAGS "${CMAKE_CXX${CMAKE_CXX_STANDARD}_STANDARD_COMPILE_OPTION} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_probe_config}}")
+set(PROBE_LINK_FLAGS "")
+if(MCLAB_SANITIZE)
+  string(APPEND PROBE_COMPILE_FLAGS " -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
+  string(APPEND PROBE_LINK_FLAGS " -fsanitize=address,undefined")
+endif()
+# The link is a tenth of a probe build with gold, a third with GNU ld; the linker changes no code.
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-fuse-ld=gold" MCLAB_LINKER_GOLD)
+if(MCLAB_LINKER_GOLD AND NOT APPLE)
+  string(APPEND PROBE_LINK_FLAGS " -fuse-ld=gold")
+endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(PROBE_PRECOMPILED_HEADERS true)
+else()
+  set(PROBE_PRECOMPILED_HEADERS false)
+endif()
+separate_arguments(PROBE_COMPILE_FLAGS UNIX_COMMAND "${PROBE_COMPILE_FLAGS}")
+separate_arguments(PROBE_LINK_FLAGS UNIX_COMMAND "${PROBE_LINK_FLAGS}")
 set(PROBE_SOURCE_DIR "${PROJECT_SOURCE_DIR}")
 set(PROBE_DEFINITIONS "GLM_FORCE_CTOR_INIT;GLM_FORCE_XYZW_ONLY")
 set(PROBE_INCLUDE_DIRS "$<TARGET_PROPERTY:glm::glm,INTERFACE_INCLUDE_DIRECTORIES>;$<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>;${STB_INCLUDE_DIR}")
@@ -22,6 +42,7 @@ add_library(mcgrade_core STATIC
   core/probe_build.cpp
   core/quadrature.cpp
   core/estimator_checks.cpp core/heatmap_svg.cpp core/registry.cpp core/grading.cpp
+  core/diagnosis_rule.cpp
   labs/01_integrate/judge.cpp labs/02_stratify/judge.cpp
   labs/03_sampling/judge.cpp labs/03_sampling/catalogue.cpp
   labs/04_area_light/judge.cpp labs/04_area_light/cases.cpp labs/04_area_light/irradiance.cpp
@@ -59,10 +80,12 @@ if(MCLAB_BUILD_TESTS)
   add_executable(mcgrade_check_line_tests report/catch_main.cpp core/test_check_lines.cpp)
   target_link_libraries(mcgrade_check_line_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
   catch_discover_tests(mcgrade_check_line_tests TEST_PREFIX "check_lines/")
-  add_executable(mcgrade_object_cache_tests report/catch_main.cpp core/test_object_cache.cpp
-                 core/test_job_runner.cpp)
-  target_link_libraries(mcgrade_object_cache_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
-  catch_discover_tests(mcgrade_object_cache_tests)
+  add_executable(mcgrade_core_tests report/catch_main.cpp core/test_object_cache.cpp
+                 core/test_job_runner.cpp core/test_probe_flags.cpp core/test_diagnosis_rule.cpp)
+  target_link_libraries(mcgrade_core_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
+  target_include_directories(mcgrade_core_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  target_compile_definitions(mcgrade_core_tests PRIVATE MCLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  catch_discover_tests(mcgrade_core_tests)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mistakes/CMakeLists.txt) # not in a student release
     add_subdirectory(mistakes)
   endif()

@@ -1,5 +1,6 @@
 #include "grading.h"
 
+#include "diagnosis_rule.h"
 #include "job_runner.h"
 #include "lab_test.h"
 #include "stats/stats.h"
@@ -93,6 +94,11 @@ std::string Grader::referenceProbe(Lab& lab) {
     return lab.referenceBinary;
 }
 
+unsigned Grader::testWorkers() const {
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    return options_.testJobs ? options_.testJobs : std::min(cores, 4u);
+}
+
 TestResult Grader::runTest(Lab& lab, const TestSpec& t, std::uint64_t seed) {
     const LabSpec& spec = lab.spec;
     const TestDefinition& def = definition(spec.lab, t.id);
@@ -118,6 +124,7 @@ TestResult Grader::runTest(Lab& lab, const TestSpec& t, std::uint64_t seed) {
         ctx.setAttachments(options_.attachmentsDir, options_.attachmentsPrefix);
         ctx.setProbeUser(options_.probeUser);
         if (options_.sandbox) ctx.setSandbox(probeSandbox(spec));
+        ctx.setParallelRuns(def.timed ? 1 : testWorkers());
         try {
             def.body(ctx, r);
         } catch (const ProbeFailure& f) {
@@ -167,13 +174,12 @@ GradeReport Grader::run(std::uint64_t seed,
             job.result.summary = std::string("grader error: ") + e.what();
         }
     };
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     JobRunner runner(
-        jobs.size(), options_.testJobs ? options_.testJobs : std::min(cores, 4u),
+        jobs.size(), testWorkers(),
         [&](std::size_t i) { return definition(jobs[i].lab->spec.lab, jobs[i].test->id).timed; },
         runJob);
 
-    // The report in the tests' order, each test as soon as it and those before it are judged.
+    // The report in the tests' order, a lab's tests once all of them are judged.
     std::size_t at = 0;
     for (Lab& lab : labs_) {
         LabSummary summary;
@@ -182,8 +188,14 @@ GradeReport Grader::run(std::uint64_t seed,
         summary.built = lab.build.ok;
         summary.buildLog = lab.build.ok ? "" : lab.build.log;
         summary.notes = lab.build.notes;
+        // A lab's diagnoses are checked against all its tests' outcomes before any is reported.
+        std::vector<TestResult*> labResults;
+        for (std::size_t k = 0; k < lab.spec.tests.size(); ++k) {
+            runner.waitFor(at + k);
+            labResults.push_back(&jobs[at + k].result);
+        }
+        withholdUnfoundedDiagnoses(lab.spec, labResults);
         for (std::size_t k = 0; k < lab.spec.tests.size(); ++k, ++at) {
-            runner.waitFor(at);
             TestResult& r = jobs[at].result;
             summary.score += r.score;
             summary.maxScore += r.maxScore;

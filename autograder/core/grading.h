@@ -41,7 +41,9 @@ struct GradeOptions {
     /// it wherever the machine can make one.
     bool sandbox = false;
     /// Tests run at once (each in its own probe processes); 0: one per core, at most 4. A test
-    /// that times the student's code (TestDefinition::timed) always runs alone.
+    /// that times the student's code (TestDefinition::timed) always runs alone. It is also the
+    /// number of probe runs a test of many cases may have in flight (TestContext::forEachCase),
+    /// so at most testJobs² probes hold their memory limit at once.
     unsigned testJobs = 0;
 };
 
@@ -68,6 +70,8 @@ private:
     std::string referenceProbe(Lab& lab);
     /// One test of `lab`, judged.
     TestResult runTest(Lab& lab, const TestSpec& t, std::uint64_t seed);
+    /// Tests run at once; also the probe runs one test may have in flight.
+    unsigned testWorkers() const;
 
     GradeOptions options_;
     std::vector<Lab> labs_;

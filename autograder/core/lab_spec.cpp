@@ -88,7 +88,7 @@ LabSpec loadLabSpec(const std::string& path) {
         for (std::size_t i = 0; i < tests.size(); ++i) {
             const std::string where = "/tests/" + std::to_string(i);
             const json& t = tests[i];
-            onlyKeys(path, where, t, {"id", "name", "points", "visibility", "params"});
+            onlyKeys(path, where, t, {"id", "name", "points", "visibility", "params", "examines"});
             TestSpec test;
             test.id = t.at("id").get<std::string>();
             test.name = t.at("name").get<std::string>();
@@ -99,6 +99,14 @@ LabSpec loadLabSpec(const std::string& path) {
                 parseVisibility(path, where + "/visibility", t.value("visibility", "visible"));
             test.params = t.value("params", json::object());
             if (!test.params.is_object()) fail(path, where + "/params", "expected an object");
+            test.examines = t.value("examines", std::vector<std::string>{});
+            for (std::size_t k = 0; k < test.examines.size(); ++k)
+                if (test.examines[k].empty() ||
+                    test.examines[k].find_first_not_of(
+                        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
+                        std::string::npos)
+                    fail(path, where + "/examines/" + std::to_string(k),
+                         "a function's name, as the lab's header declares it, e.g. conePdf");
             spec.tests.push_back(test);
         }
     } catch (const json::exception& e) {

@@ -17,6 +17,10 @@ struct TestSpec {
     double points = 1.0;
     Visibility visibility = Visibility::Visible;
     nlohmann::json params; ///< the test's own parameters, an object
+    /// The student's functions this test calls itself (not through another student function),
+    /// e.g. {"conePdf"}. A diagnosis of any test may blame a function only while at least one
+    /// test that examines it has failed (Grader::run withholds it otherwise).
+    std::vector<std::string> examines;
 };
 
 struct LabSpec {

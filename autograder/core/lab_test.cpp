@@ -5,12 +5,15 @@
 #include "mc/text_file.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <random>
+#include <thread>
 
 namespace mc::grade {
 
@@ -51,11 +54,11 @@ const ChannelData& TestContext::runWith(const std::string& probe,
     }
     last_ = runChild(argv, limits);
     seconds_ += last_.seconds;
-    if (!last_.output.empty() && output_.size() < 8192) {
-        output_ += last_.output.substr(0, 8192 - output_.size());
-        if (last_.outputTruncated)
-            output_ += "\n[... " + std::to_string(last_.outputBytes) + " bytes in all]\n";
-    }
+    if (!last_.output.empty())
+        addOutput(last_.output +
+                  (last_.outputTruncated
+                       ? "\n[... " + std::to_string(last_.outputBytes) + " bytes in all]\n"
+                       : std::string()));
     using O = ChildResult::Outcome;
     switch (last_.outcome) {
     case O::Completed:
@@ -75,6 +78,46 @@ const ChannelData& TestContext::runWith(const std::string& probe,
         throw ProbeFailure(Status::Error, "your code " + last_.explanation());
     default:
         throw ProbeFailure(Status::Error, "your code " + last_.explanation());
+    }
+}
+
+void TestContext::addOutput(const std::string& text) {
+    if (output_.size() < 8192) output_ += text.substr(0, 8192 - output_.size());
+}
+
+void TestContext::forEachCase(std::size_t count,
+                              const std::function<void(TestContext&, std::size_t)>& work,
+                              const std::function<void(std::size_t)>& judge) {
+    std::vector<std::optional<TestContext>> items(count);
+    std::vector<std::exception_ptr> failures(count);
+    std::atomic<std::size_t> next{0}, firstFailure{count};
+    auto worker = [&] {
+        for (std::size_t i; (i = next++) < count && i < firstFailure.load();) {
+            items[i].emplace(*this);
+            items[i]->last_ = {};
+            items[i]->output_.clear();
+            items[i]->seconds_ = 0.0;
+            try {
+                work(*items[i], i);
+            } catch (...) {
+                failures[i] = std::current_exception();
+                for (std::size_t f = firstFailure.load();
+                     i < f && !firstFailure.compare_exchange_weak(f, i);) {
+                }
+            }
+        }
+    };
+    std::vector<std::thread> threads;
+    for (unsigned t = 1; t < std::min<std::size_t>(parallelRuns_, count); ++t)
+        threads.emplace_back(worker);
+    worker();
+    for (std::thread& t : threads)
+        t.join();
+    for (std::size_t i = 0; i < count && items[i]; ++i) {
+        seconds_ += items[i]->seconds_;
+        addOutput(items[i]->output_);
+        if (failures[i]) std::rethrow_exception(failures[i]);
+        judge(i);
     }
 }
 

@@ -95,6 +95,20 @@ public:
                             const std::vector<ReplayArray>& arrays, std::size_t items,
                             std::size_t picks = 8);
 
+    /// For a test of many independent cases: work(c, i) for each i in [0, count), several at
+    /// once (at most parallelRuns() in flight), each on a fresh copy `c` of this context, so
+    /// that its run(), values() and replays are its own; then, on the calling thread and in
+    /// order, judge(i) for each item before the first whose work threw, and that exception is
+    /// rethrown. So the checks recorded are those of the loop `work(*this, i); judge(i);`, and no
+    /// item starts once an earlier one has thrown. `work` must touch only its own item's state.
+    /// Every item's probe time and output are added to this context, in order.
+    void forEachCase(std::size_t count, const std::function<void(TestContext&, std::size_t)>& work,
+                     const std::function<void(std::size_t)>& judge);
+    /// Probe runs forEachCase may have in flight at once: the grader's share of the cores (1 for
+    /// a test that times the student's code, or where runs must hold one memory limit at a time).
+    void setParallelRuns(unsigned n) { parallelRuns_ = n ? n : 1; }
+    unsigned parallelRuns() const { return parallelRuns_; }
+
     /// What the student's code printed over all runs of this test (truncated).
     const std::string& studentOutput() const { return output_; }
     double seconds() const { return seconds_; }
@@ -112,6 +126,8 @@ private:
     std::string attachmentsDir_, attachmentsPrefix_;
     std::optional<UserId> probeUser_;
     std::optional<SandboxSpec> sandbox_;
+    unsigned parallelRuns_ = 1;
+    void addOutput(const std::string& text);
 };
 
 /// What a test body decides. A test passes when every check passes; no partial credit.

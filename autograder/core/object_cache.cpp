@@ -33,20 +33,47 @@ std::string stamp(const std::string& path) {
            std::to_string(st.st_mtim.tv_nsec);
 }
 
-// The preprocessed text without its line markers ("# 12 \"/path/file.h\" 2"), which hold paths.
-std::string withoutLineMarkers(const std::string& text) {
-    std::string out;
-    out.reserve(text.size());
+// The files a make-style dependency file lists after its target's colon ("a.o: a.cpp b.h", lines
+// continued by a backslash), with a backslash-escaped space read as a space in a name.
+std::vector<std::string> dependencies(const std::string& depfile) {
+    std::vector<std::string> files;
+    const std::size_t colon = depfile.find(": ");
+    if (colon == std::string::npos) return files;
+    std::string name;
+    for (std::size_t i = colon + 2; i <= depfile.size(); ++i) {
+        const char c = i < depfile.size() ? depfile[i] : '\n';
+        if (c == '\\' && i + 1 < depfile.size() && depfile[i + 1] == ' ') {
+            name += ' ';
+            ++i;
+        } else if (c == '\\' && i + 1 < depfile.size() && depfile[i + 1] == '\n') {
+            ++i;
+            if (!name.empty()) files.push_back(std::move(name));
+            name.clear();
+        } else if (c == ' ' || c == '\n' || c == '\t') {
+            if (!name.empty()) files.push_back(std::move(name));
+            name.clear();
+        } else {
+            name += c;
+        }
+    }
+    return files;
+}
+
+// Whether every file of a manifest ("<hash>\t<path>" lines) still has the content it had.
+bool manifestHolds(const std::string& manifest) {
     std::size_t begin = 0;
-    while (begin < text.size()) {
-        std::size_t end = text.find('\n', begin);
-        if (end == std::string::npos) end = text.size();
-        const bool marker = end - begin >= 3 && text[begin] == '#' && text[begin + 1] == ' ' &&
-                            text[begin + 2] >= '0' && text[begin + 2] <= '9';
-        if (!marker) out.append(text, begin, end - begin + 1);
+    while (begin < manifest.size()) {
+        const std::size_t tab = manifest.find('\t', begin), end = manifest.find('\n', begin);
+        if (tab == std::string::npos || end == std::string::npos || tab > end) return false;
+        const std::string path = manifest.substr(tab + 1, end - tab - 1);
+        std::ifstream in(path, std::ios::binary);
+        if (!in) return false;
+        const std::string text{std::istreambuf_iterator<char>(in),
+                               std::istreambuf_iterator<char>()};
+        if (hashText(text) != manifest.substr(begin, tab - begin)) return false;
         begin = end + 1;
     }
-    return out;
+    return true;
 }
 
 std::string joined(const std::vector<std::string>& items) {
@@ -89,32 +116,57 @@ ObjectCache::ObjectCache(std::string folder) {
 
 std::string ObjectCache::object(const std::vector<std::string>& flags, const std::string& source,
                                 const std::string& scratch, const Run& run) const {
+    return compiled(flags, source, {"-c"}, ".o", scratch, run);
+}
+
+std::string ObjectCache::precompiledHeader(const std::vector<std::string>& flags,
+                                           const std::string& header, const std::string& scratch,
+                                           const Run& run) const {
+    return compiled(flags, header, {"-x", "c++-header"}, ".gch", scratch, run);
+}
+
+std::string ObjectCache::compiled(const std::vector<std::string>& flags, const std::string& source,
+                                  const std::vector<std::string>& mode, const std::string& suffix,
+                                  const std::string& scratch, const Run& run) const {
     if (!enabled() || flags.empty()) return "";
-    const std::string preprocessed =
-        (fs::path(scratch) /
-         (hashText(source).substr(0, 8) + "-" + fs::path(source).stem().string() + ".ii"))
-            .string();
-    std::vector<std::string> argv = flags;
-    argv.insert(argv.end(), {"-E", source, "-o", preprocessed});
-    if (!run(argv, preprocessed)) return "";
-    const std::string key =
-        hashText(withoutLineMarkers(readAll(preprocessed)), joined(flags) + stamp(flags[0]));
-    const std::string cached = folder_ + "/" + key + ".o";
+    // The source by its content (so a copy elsewhere is the same source), the headers it
+    // includes by path and content, as the manifest written by its last compile lists them.
+    const std::string sourceKey =
+        hashText(readAll(source), joined(flags) + joined(mode) + stamp(flags[0]));
+    const std::string manifestFile = folder_ + "/" + sourceKey + ".deps";
     std::error_code ec;
-    if (fs::is_regular_file(cached, ec)) {
-        fs::last_write_time(cached, fs::file_time_type::clock::now(), ec); // recently used
-        fs::remove(preprocessed, ec);
-        return cached;
+    if (const std::string manifest = readAll(manifestFile);
+        !manifest.empty() && manifestHolds(manifest)) {
+        const std::string cached = folder_ + "/" + hashText(manifest, sourceKey) + suffix;
+        if (fs::is_regular_file(cached, ec)) {
+            const auto now = fs::file_time_type::clock::now(); // recently used
+            fs::last_write_time(cached, now, ec);
+            fs::last_write_time(manifestFile, now, ec);
+            return cached;
+        }
     }
-    const std::string temporary = temporaryName(folder_, key + ".o");
-    argv = flags;
-    argv.insert(argv.end(), {"-c", preprocessed, "-o", temporary});
+    const std::string depfile = (fs::path(scratch) / (hashText(source).substr(0, 8) + "-" +
+                                                      fs::path(source).filename().string() + ".d"))
+                                    .string();
+    const std::string temporary = temporaryName(folder_, sourceKey + suffix);
+    std::vector<std::string> argv = flags;
+    argv.insert(argv.end(), {"-MD", "-MF", depfile});
+    argv.insert(argv.end(), mode.begin(), mode.end());
+    argv.insert(argv.end(), {source, "-o", temporary});
     const bool ok = run(argv, temporary);
-    fs::remove(preprocessed, ec);
+    std::string manifest;
+    for (const std::string& file : dependencies(readAll(depfile)))
+        if (file != source) manifest += hashText(readAll(file)) + "\t" + file + "\n";
+    fs::remove(depfile, ec);
+    const std::string cached = folder_ + "/" + hashText(manifest, sourceKey) + suffix;
     if (!ok || rename(temporary.c_str(), cached.c_str()) != 0) {
         fs::remove(temporary, ec);
         return "";
     }
+    const std::string temporaryManifest = temporaryName(folder_, sourceKey + ".deps");
+    const bool written = bool(std::ofstream(temporaryManifest, std::ios::binary) << manifest);
+    if (!written || rename(temporaryManifest.c_str(), manifestFile.c_str()) != 0)
+        fs::remove(temporaryManifest, ec); // the entry stays; the next lookup compiles again
     prune();
     return cached;
 }

@@ -167,12 +167,15 @@ std::vector<std::string> elfSectionNames(const std::string& path) {
 
 // What the link's "multiple definition of `X'" lines say, as one sentence for the student.
 std::string harnessClash(const std::string& log) {
-    const std::string marker = "multiple definition of `";
+    // GNU ld quotes the name `so', gold 'so'.
+    const std::string marker = "multiple definition of ";
     std::vector<std::string> names;
     for (std::size_t at = log.find(marker); at != std::string::npos;
          at = log.find(marker, at + 1)) {
-        const std::size_t begin = at + marker.size(), end = log.find('\'', begin);
-        if (end == std::string::npos) break;
+        const std::size_t begin = at + marker.size() + 1, end = log.find('\'', begin);
+        if (begin >= log.size() || (log[begin - 1] != '`' && log[begin - 1] != '\'') ||
+            end == std::string::npos)
+            continue;
         const std::string name = log.substr(begin, end - begin);
         if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
     }
@@ -219,6 +222,39 @@ std::string cacheFolder() {
     const char* env = std::getenv("MCLAB_PROBE_CACHE");
     if (env && std::strcmp(env, "off") == 0) return "";
     return env && *env ? env : toolchain::kProbeCacheDir;
+}
+
+// A student's file begins with its own header ("sphere_light.h"), which brings in most of the
+// tracer, the standard library and glm: parsing them is most of the file's compile. With GCC,
+// each such header is precompiled once (in the cache, from the course's files) and put in
+// `folder`, which the returned flags search first: GCC then reads the precompiled form where
+// the file's first include is that header and the flags and macros match, and the header itself
+// otherwise, so the object is the same either way. Returns `flags` unchanged when nothing was
+// precompiled.
+std::vector<std::string> withPrecompiledHeaders(const std::vector<std::string>& flags,
+                                                const std::vector<fs::path>& headers,
+                                                const fs::path& folder, const ObjectCache& cache,
+                                                const ObjectCache::Run& compile) {
+    if (!toolchain::kPrecompiledHeaders || !cache.enabled()) return flags;
+    std::error_code ec;
+    if (mkdir(folder.c_str(), 0755) != 0) return flags;
+    bool any = false;
+    for (const fs::path& header : headers) {
+        if (!fs::is_regular_file(header, ec)) continue;
+        const std::string gch =
+            cache.precompiledHeader(flags, header.string(), folder.string(), compile);
+        if (gch.empty()) continue;
+        const fs::path into = folder / (header.filename().string() + ".gch");
+        fs::create_hard_link(gch, into, ec);
+        if (ec) fs::copy_file(gch, into, ec);
+        any = any || !ec;
+    }
+    if (!any) return flags;
+    std::vector<std::string> searched = flags;
+    const auto firstInclude = std::find_if(searched.begin(), searched.end(),
+                                           [](const auto& f) { return f.rfind("-I", 0) == 0; });
+    searched.insert(firstInclude, "-I" + folder.string());
+    return searched;
 }
 
 } // namespace
@@ -274,6 +310,7 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
 
     std::vector<std::pair<std::string, std::string>> copies; // (copy, the student's own path)
     std::vector<std::string> studentSources, gradersSources;
+    std::vector<fs::path> studentHeaders; // each student file's own header, "sphere_light.h"
     for (const std::string& file : spec.studentFiles) {
         std::string found = findStudentFile(submissionDir, spec.lab, file);
         if (found.empty()) {
@@ -293,6 +330,7 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
             return build;
         }
         studentSources.push_back(copy.string());
+        studentHeaders.push_back(labDir / (fs::path(file).stem().string() + ".h"));
         copies.emplace_back(copy.string(), found);
     }
     std::vector<std::string> usedIncludes;
@@ -324,6 +362,8 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
                 return build;
             }
             studentSources.push_back(copy.string());
+            studentHeaders.push_back(root / "labs" / usedLab /
+                                     (fs::path(file).stem().string() + ".h"));
             copies.emplace_back(copy.string(), from.string());
         } else {
             fs::path copy = usesDir / usedLab / file;
@@ -346,8 +386,10 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
     // The student's files and the grader's are compiled with the same flags (one program, one
     // definition of every inline function), but the student's see only the student-facing
     // headers: the lab's own folder first, so "integrate.h" is the suite's, never a copy.
-    std::vector<std::string> flags = {toolchain::kCompiler, "-std=c++17", "-O2", "-DNDEBUG",
-                                      "-pthread"};
+    std::vector<std::string> flags = {toolchain::kCompiler};
+    for (const std::string& f : splitList(toolchain::kCompileFlags))
+        flags.push_back(f);
+    flags.push_back("-pthread");
     for (const std::string& d : splitList(toolchain::kDefinitions))
         flags.push_back("-D" + d);
     flags.push_back("-I" + labDir.string());
@@ -385,6 +427,10 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
     auto courseCompile = [&](const std::vector<std::string>& argv, const std::string& output) {
         return compile(argv, output, std::nullopt, std::nullopt, kCompileSeconds, log, stopped);
     };
+    const std::vector<std::string> studentFlags =
+        withPrecompiledHeaders(flags, studentHeaders, work / "pch", cache, courseCompile);
+    if (compileSandbox && studentFlags != flags)
+        compileSandbox->readOnly.push_back((work / "pch").string());
     for (const std::string& source : studentSources) {
         if (courseFiles) {
             if (std::string cached = cache.object(flags, source, objectsDir, courseCompile);
@@ -393,7 +439,7 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
                 continue;
             }
         }
-        std::vector<std::string> argv = flags;
+        std::vector<std::string> argv = studentFlags;
         const std::string object = source + ".o";
         argv.insert(argv.end(), {"-c", source, "-o", object});
         build.ok = build.ok &&
@@ -435,9 +481,11 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
         }
         argv.insert(argv.end(), uncached.begin(), uncached.end());
         argv.insert(argv.end(), objects.begin(), objects.end());
-        // Every object of the suite's libraries is linked, used or not, so that a student's
-        // definition of one of their functions (the harness's runProbe, say) clashes at link
-        // time instead of silently replacing it.
+        for (const std::string& f : splitList(toolchain::kLinkFlags))
+            argv.push_back(f);
+            // Every object of the suite's libraries is linked, used or not, so that a student's
+            // definition of one of their functions (the harness's runProbe, say) clashes at link
+            // time instead of silently replacing it.
 #ifdef __APPLE__
         for (const std::string& lib : splitList(toolchain::kLibraries))
             argv.push_back("-Wl,-force_load," + lib);

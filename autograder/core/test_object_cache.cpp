@@ -1,5 +1,5 @@
-// The cache of compiled course files: a hit only for the same flags and preprocessed text, a miss
-// for any change to them (a header included), and no cache at all in a folder others can write.
+// The cache of compiled course files: a hit only for the same flags, source and included headers,
+// a miss for any change to them, and no cache at all in a folder others can write.
 #include "core/object_cache.h"
 #include "mclab_catch.h"
 
@@ -26,10 +26,11 @@ void write(const fs::path& path, const std::string& text) {
     std::ofstream(path) << text;
 }
 
-// A stand-in compiler: "-E" writes a line marker naming the source's path, the source and the
-// header it names on its first line ("include NAME"); "-c" writes the preprocessed text back.
+// A stand-in compiler: "-c SOURCE" writes an object holding the source and the header named on
+// its first line ("include NAME", looked up in the -I folder), and with "-MF FILE" a dependency
+// file naming both, as a compiler's -MD does.
 struct FakeCompiler {
-    int preprocessed = 0, compiled = 0;
+    int compiled = 0;
     ObjectCache::Run run() {
         return [this](const std::vector<std::string>& argv, const std::string& output) {
             const auto at = [&](const std::string& flag) {
@@ -37,18 +38,21 @@ struct FakeCompiler {
                     if (argv[i] == flag) return argv[i + 1];
                 return std::string();
             };
-            if (!at("-E").empty()) {
-                ++preprocessed;
-                const fs::path source = at("-E");
-                std::string text = readAll(source);
-                std::string header;
-                if (text.rfind("include ", 0) == 0)
-                    header = readAll(source.parent_path() / text.substr(8, text.find('\n') - 8));
-                write(output, "# 1 \"" + source.string() + "\"\n" + text + header);
-                return true;
-            }
+            std::string includeDir;
+            for (const std::string& a : argv)
+                if (a.rfind("-I", 0) == 0) includeDir = a.substr(2);
             ++compiled;
-            write(output, "object of " + readAll(at("-c")));
+            const fs::path source = at("-c");
+            const std::string text = readAll(source);
+            std::string deps = output + ": " + source.string();
+            std::string header;
+            if (text.rfind("include ", 0) == 0) {
+                const fs::path h = fs::path(includeDir) / text.substr(8, text.find('\n') - 8);
+                header = readAll(h);
+                deps += " \\\n " + h.string();
+            }
+            if (!at("-MF").empty()) write(at("-MF"), deps + "\n");
+            write(output, "object of " + text + header);
             return true;
         };
     }
@@ -72,46 +76,57 @@ struct Scratch {
 
 } // namespace
 
-TEST_CASE("object cache: the same source and flags compile once", "[object_cache]") {
+TEST_CASE("object cache: the same source and headers compile once", "[object_cache]") {
     Scratch s;
+    fs::create_directories(s.root / "include");
     write(s.root / "src" / "probe.cpp", "include lab.h\nint main() {}\n");
-    write(s.root / "src" / "lab.h", "int f();\n");
+    write(s.root / "include" / "lab.h", "int f();\n");
     const ObjectCache cache((s.root / "cache").string());
     REQUIRE(cache.enabled());
     FakeCompiler cc;
-    const std::vector<std::string> flags{"/bin/true", "-O2"};
+    const std::vector<std::string> flags{"/bin/true", "-O2", "-I" + (s.root / "include").string()};
     const std::string scratch = (s.root / "scratch").string();
+    const std::string probe = (s.root / "src" / "probe.cpp").string();
 
-    const std::string first =
-        cache.object(flags, (s.root / "src" / "probe.cpp").string(), scratch, cc.run());
+    const std::string first = cache.object(flags, probe, scratch, cc.run());
     REQUIRE(!first.empty());
     CHECK(cc.compiled == 1);
     CHECK(readAll(first).find("int main()") != std::string::npos);
 
-    // Again: a hit, preprocessed but not compiled.
-    CHECK(cache.object(flags, (s.root / "src" / "probe.cpp").string(), scratch, cc.run()) == first);
+    // Again: a hit, without running the compiler.
+    CHECK(cache.object(flags, probe, scratch, cc.run()) == first);
     CHECK(cc.compiled == 1);
-    CHECK(cc.preprocessed == 2);
 
-    // A copy in another folder (its line markers name another path): the same object.
-    fs::copy_file(s.root / "src" / "probe.cpp", s.root / "other" / "probe.cpp");
-    fs::copy_file(s.root / "src" / "lab.h", s.root / "other" / "lab.h");
+    // A copy of the source in another folder (the grader's scratch copies): the same object.
+    fs::copy_file(probe, s.root / "other" / "probe.cpp");
     CHECK(cache.object(flags, (s.root / "other" / "probe.cpp").string(), scratch, cc.run()) ==
           first);
     CHECK(cc.compiled == 1);
 
-    // Other flags, or a changed header: compiled anew.
-    const std::string optimised = cache.object(
-        {"/bin/true", "-O3"}, (s.root / "src" / "probe.cpp").string(), scratch, cc.run());
+    // Other flags, a changed header, a changed source: compiled anew.
+    std::vector<std::string> optimisedFlags = flags;
+    optimisedFlags[1] = "-O3";
+    const std::string optimised = cache.object(optimisedFlags, probe, scratch, cc.run());
     CHECK(optimised != first);
     CHECK(cc.compiled == 2);
-    write(s.root / "src" / "lab.h", "int f(int);\n");
-    const std::string changed =
-        cache.object(flags, (s.root / "src" / "probe.cpp").string(), scratch, cc.run());
+    write(s.root / "include" / "lab.h", "int f(int);\n");
+    const std::string changed = cache.object(flags, probe, scratch, cc.run());
     CHECK(changed != first);
     CHECK(changed != optimised);
     CHECK(cc.compiled == 3);
-    // No preprocessed text is left in the caller's scratch folder.
+    CHECK(readAll(changed).find("int f(int);") != std::string::npos);
+    // Back to the first header: the first object again, still cached.
+    write(s.root / "include" / "lab.h", "int f();\n");
+    CHECK(cache.object(flags, probe, scratch, cc.run()) == first);
+    CHECK(cc.compiled == 4); // the manifest named the other header's content: compiled, same key
+    write(s.root / "src" / "probe.cpp", "include lab.h\nint main() { return 1; }\n");
+    CHECK(cache.object(flags, probe, scratch, cc.run()) != first);
+    CHECK(cc.compiled == 5);
+    // A header that is gone is a miss, not an error.
+    fs::remove(s.root / "include" / "lab.h");
+    CHECK(cache.object(flags, probe, scratch, cc.run()) != "");
+    CHECK(cc.compiled == 6);
+    // No dependency file is left in the caller's scratch folder.
     CHECK(fs::is_empty(scratch));
 }
 
@@ -120,12 +135,8 @@ TEST_CASE("object cache: a failed compile is not cached", "[object_cache]") {
     write(s.root / "src" / "bad.cpp", "int broken(\n");
     const ObjectCache cache((s.root / "cache").string());
     int calls = 0;
-    auto failing = [&](const std::vector<std::string>& argv, const std::string& output) {
+    auto failing = [&](const std::vector<std::string>&, const std::string&) {
         ++calls;
-        if (std::find(argv.begin(), argv.end(), "-E") != argv.end()) {
-            write(output, readAll(s.root / "src" / "bad.cpp"));
-            return true;
-        }
         return false;
     };
     CHECK(cache
@@ -136,7 +147,7 @@ TEST_CASE("object cache: a failed compile is not cached", "[object_cache]") {
               .object({"/bin/true"}, (s.root / "src" / "bad.cpp").string(),
                       (s.root / "scratch").string(), failing)
               .empty());
-    CHECK(calls == 4); // both times preprocessed and compiled
+    CHECK(calls == 2); // compiled both times
     for (const auto& entry : fs::directory_iterator(s.root / "cache"))
         FAIL("left in the cache: " << entry.path());
 }
@@ -160,7 +171,7 @@ TEST_CASE("object cache: off in a folder that is not the grader's alone", "[obje
               .object({"/bin/true"}, (s.root / "src" / "a.cpp").string(),
                       (s.root / "scratch").string(), cc.run())
               .empty());
-    CHECK(cc.preprocessed + cc.compiled == 0);
+    CHECK(cc.compiled == 0);
 }
 
 TEST_CASE("object cache: a linked program is keyed by its objects, libraries and flags",

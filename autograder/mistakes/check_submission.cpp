@@ -35,7 +35,8 @@
 //   "output_lacks" optional: a substring that no part of results.json may contain
 //   "no_file"      optional: paths that must not exist after grading (and after_seconds), e.g.
 //                  what a submission tried to write outside its sandbox
-// Every entry: no probe process may be left running once mclab-grade has exited.
+// Every entry: no probe process may be left running once mclab-grade has exited, and no
+// "Looks like" names a function (lab.json's "examines") every test of which passed.
 // Whatever expect.json says, results.json must be valid and complete: every test of every
 // graded lab present once, a finite score no larger than max_score, 0 for a failed test, and a
 // total that is the sum.
@@ -143,6 +144,19 @@ std::vector<std::string> strings(const json& expect, const char* key) {
     return expect[key].get<std::vector<std::string>>();
 }
 
+bool identifierChar(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+
+// Whether `text` holds `name` as a whole identifier ("integrate" is not in "integrateStratified").
+bool namesIdentifier(const std::string& text, const std::string& name) {
+    for (std::size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + 1))
+        if ((at == 0 || !identifierChar(text[at - 1])) &&
+            (at + name.size() == text.size() || !identifierChar(text[at + name.size()])))
+            return true;
+    return false;
+}
+
 struct TestInfo {
     std::string lab, id;
 };
@@ -181,27 +195,15 @@ int main(int argc, char** argv) {
         labs.push_back(fs::path(caseDir).lexically_normal().parent_path().filename().string());
     std::map<std::string, TestInfo> byName; // results.json names tests by their lab.json name
     std::map<std::string, std::string> nameOf;
+    std::map<std::string, std::vector<std::string>> examinedBy; // "<lab>/<function>": its tests
     const std::string submission =
         expect.contains("submission")
             ? (fs::path(root) / expect["submission"].get<std::string>()).string()
             : caseDir;
     std::vector<std::string> gradeArgs{grader,   "--submission", submission,
                                        "--seed", seed,           "--no-color"};
-    // A catalogued mistake only needs the tests it must fail: grade just those (mclab-grade
-    // judges them with the full run's α, so the verdicts are those of a full grade). Entries
-    // that check whole runs (correct alternatives, hostile submissions) grade everything.
-    std::vector<std::string> onlyTests = strings(expect, "fails");
-    for (const char* whole :
-         {"passes", "run_output", "output_contains", "max_output_bytes", "max_log_lines",
-          "log_once"})
-        if (expect.contains(whole)) onlyTests.clear();
-    std::string testList;
-    for (const std::string& t : onlyTests)
-        testList += (testList.empty() ? "" : ",") + t.substr(t.find('/') + 1);
-    if (!testList.empty()) {
-        gradeArgs.push_back("--test");
-        gradeArgs.push_back(testList);
-    }
+    // Every test of the graded labs runs, so that each diagnosis can be checked against the
+    // outcomes of the other tests (below: no blame for a function whose own tests all passed).
     for (std::string& lab : labs) {
         lab = labFolder(root, lab);
         gradeArgs.push_back("--lab");
@@ -209,14 +211,10 @@ int main(int argc, char** argv) {
         const json spec = readJson(root / "autograder" / "labs" / lab / "lab.json");
         for (const json& t : spec.at("tests")) {
             const std::string id = t.at("id"), name = t.at("name");
-            const bool graded =
-                onlyTests.empty() ||
-                std::any_of(onlyTests.begin(), onlyTests.end(), [&](const std::string& only) {
-                    return only == id || only == lab + "/" + id;
-                });
-            if (!graded) continue;
             byName[name] = {lab, id};
             nameOf[lab + "/" + id] = name;
+            for (const std::string& f : t.value("examines", std::vector<std::string>{}))
+                examinedBy[lab + "/" + f].push_back(lab + "/" + id);
         }
     }
     if (!runAs.empty()) {
@@ -412,6 +410,26 @@ int main(int argc, char** argv) {
             problems.push_back(id + " should pass with full marks but " +
                                t["status"].get<std::string>() + " with score " + t["score"].dump());
             show(id);
+        }
+    }
+    // A diagnosis blames a function only on evidence: some test that examines it failed.
+    for (const auto& [id, t] : found) {
+        const std::string text = output(id), marker = "Looks like: ";
+        const std::size_t at = text.find(marker);
+        if (at == std::string::npos) continue;
+        const std::string lab = id.substr(0, id.find('/'));
+        const std::string looks = text.substr(at, text.find('\n', at) - at);
+        for (const auto& [key, tests] : examinedBy) {
+            if (key.compare(0, lab.size() + 1, lab + "/") != 0 ||
+                !namesIdentifier(looks, key.substr(lab.size() + 1)))
+                continue;
+            const bool evidence =
+                std::any_of(tests.begin(), tests.end(), [&](const std::string& e) {
+                    return found.count(e) && (*found.at(e))["status"] != "passed";
+                });
+            if (!evidence)
+                problems.push_back(id + ": its diagnosis names " + key.substr(lab.size() + 1) +
+                                   ", every test of which passed: \"" + looks + "\"");
         }
     }
     if (expect.contains("run_output") && results.is_object()) {

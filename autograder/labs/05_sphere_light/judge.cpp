@@ -303,13 +303,17 @@ void casesTest(TestContext& ctx, TestResult& r, const std::string& passed,
     const int samples = ctx.param("samples"), reps = ctx.param("reps");
     const int channels = channelsOf(spec);
     Verdicts v;
-    std::vector<CaseRun> runs;
-    std::uint64_t k = 0;
+    std::vector<std::pair<std::string, std::string>> plan; // (strategy, case), in report order
     for (const std::string& strategy : strategiesOf(spec))
-        for (const std::string& name : names) {
-            runs.push_back(runCase(ctx, name, strategy, samples, reps, ctx.seed() + k++));
-            checkRun(ctx, r, runs.back(), channels, v);
-        }
+        for (const std::string& name : names)
+            plan.emplace_back(strategy, name);
+    std::vector<CaseRun> runs(plan.size());
+    ctx.forEachCase(
+        plan.size(),
+        [&](TestContext& c, std::size_t k) {
+            runs[k] = runCase(c, plan[k].second, plan[k].first, samples, reps, ctx.seed() + k);
+        },
+        [&](std::size_t k) { checkRun(ctx, r, runs[k], channels, v); });
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = v.passed ? passed : failed;
     if (!v.passed) {

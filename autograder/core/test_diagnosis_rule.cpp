@@ -1,0 +1,69 @@
+// A diagnosis may blame a student function only while some test that examines it has failed.
+#include "core/diagnosis_rule.h"
+#include "mclab_catch.h"
+
+using namespace mc::grade;
+
+namespace {
+
+LabSpec lab() {
+    LabSpec spec;
+    spec.lab = "05_sphere_light";
+    for (const auto& [id, examines] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+             {"closed_form", {"sphereLightNaive", "sphereLightCone"}},
+             {"cone_distribution", {"squareToCone"}},
+             {"cone_pdf", {"conePdf"}},
+             {"stress", {"sphereLightNaive", "sphereLightCone"}}}) {
+        TestSpec t;
+        t.id = id;
+        t.examines = examines;
+        spec.tests.push_back(t);
+    }
+    return spec;
+}
+
+TestResult result(const std::string& id, Status status, const std::string& diagnosis = "") {
+    TestResult r;
+    r.id = id;
+    r.status = status;
+    r.diagnosis = diagnosis;
+    return r;
+}
+
+} // namespace
+
+TEST_CASE("diagnosis rule: blame needs a failed test of the function", "[diagnosis_rule]") {
+    const LabSpec spec = lab();
+    TestResult closed = result("closed_form", Status::Failed,
+                               "squareToCone() points its directions about the wrong axis");
+    TestResult cone = result("cone_distribution", Status::Passed);
+    TestResult pdf = result("cone_pdf", Status::Passed);
+    TestResult stress =
+        result("stress", Status::Failed, "sphereLightCone() is NaN with the axis on +y");
+    const std::vector<const TestResult*> all{&closed, &cone, &pdf, &stress};
+
+    CHECK(unfoundedBlame(closed.diagnosis, spec, all) == std::vector<std::string>{"squareToCone"});
+    CHECK(unfoundedBlame(stress.diagnosis, spec, all).empty()); // its own tests failed
+    // A function's name inside a longer identifier is not that function.
+    CHECK(unfoundedBlame("conePdfTable is off", spec, all).empty());
+    CHECK(unfoundedBlame("conePdf() is off", spec, all) == std::vector<std::string>{"conePdf"});
+
+    withholdUnfoundedDiagnoses(spec, {&closed, &cone, &pdf, &stress});
+    CHECK(closed.diagnosis.empty());
+    CHECK(stress.diagnosis == "sphereLightCone() is NaN with the axis on +y");
+
+    // Once the function's own test fails, the same diagnosis stands.
+    TestResult closedAgain = result("closed_form", Status::Failed,
+                                    "squareToCone() points its directions about the wrong axis");
+    TestResult coneFailed = result("cone_distribution", Status::Failed);
+    withholdUnfoundedDiagnoses(spec, {&closedAgain, &coneFailed, &pdf, &stress});
+    CHECK_FALSE(closedAgain.diagnosis.empty());
+}
+
+TEST_CASE("diagnosis rule: a test that did not run is no evidence either way", "[diagnosis_rule]") {
+    const LabSpec spec = lab();
+    // --test closed_form alone: cone_distribution was not run, so the name stands.
+    TestResult closed = result("closed_form", Status::Failed, "squareToCone() is off");
+    withholdUnfoundedDiagnoses(spec, {&closed});
+    CHECK(closed.diagnosis == "squareToCone() is off");
+}
