@@ -10,6 +10,7 @@
 #include "labs/judges.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 namespace mc::grade {
@@ -72,107 +73,186 @@ bool looksLikeExponentN(const std::vector<Vec2>& us, const std::vector<double>& 
 
 // ---------------------------------------------------------------------------------------------
 
+// n directions of squareToPhongLobe() at exponent index k, binned: s = cos^(n+1) θ is uniform on
+// [0, 1] for the lobe (its CDF), and so is φ/2π, so sCells × phiCells cells of equal probability
+// resolve the lobe at every n.
+struct LobeSample {
+    std::string nonFinite;     ///< describeNonFinite's text, "" when every value is finite
+    std::size_t offLength = 0; ///< directions not of unit length (to 1e-9)
+    std::size_t below = 0;     ///< directions with z < 0
+    std::vector<double> zs;    ///< each direction's z
+    ChiSquareResult chi;       ///< of the directions above the plane
+};
+
+LobeSample sampleLobe(TestContext& ctx, std::size_t k, std::size_t n, int sCells, int phiCells,
+                      std::uint64_t seed, bool replay) {
+    const double e = lobeExponents()[k];
+    const std::vector<std::string> args{"lobe", arg("exponent", k), arg("n", n), arg("seed", seed)};
+    ctx.run(args);
+    const std::vector<double>& d = ctx.values("directions", 3 * n);
+    // A function of its input: a fresh process must map a few of the same inputs to the same
+    // directions, bit for bit (docs/autograder.md, "What the grader verifies itself").
+    if (replay) ctx.replayInFreshChild(args, {{"directions", 3}}, n);
+    LobeSample sample;
+    sample.nonFinite = describeNonFinite(d, "directions");
+    if (!sample.nonFinite.empty()) return sample;
+    std::vector<double> observed(std::size_t(sCells * phiCells), 0.0);
+    sample.zs.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 w = at(d, i);
+        sample.zs[i] = w.z;
+        if (!(std::fabs(glm::length(w) - 1.0) <= 1e-9)) ++sample.offLength;
+        if (!(w.z >= 0.0)) {
+            ++sample.below;
+            continue;
+        }
+        const double s = std::exp((e + 1.0) * std::log(std::fmin(w.z, 1.0)));
+        double phi = std::atan2(w.y, w.x);
+        if (phi < 0.0) phi += kTwoPi;
+        const int i1 = std::min(sCells - 1, int(s * sCells)),
+                  i2 = std::min(phiCells - 1, int(phi / kTwoPi * phiCells));
+        observed[std::size_t(i2 * sCells + i1)] += 1.0;
+    }
+    const std::vector<double> expected(observed.size(), double(n - sample.below) / observed.size());
+    sample.chi = chiSquareGoodnessOfFit(observed, expected);
+    return sample;
+}
+
 void lobeDistribution(TestContext& ctx, TestResult& r) {
     const int sCells = ctx.param("s_cells"), phiCells = ctx.param("phi_cells");
     const std::size_t n = std::size_t(sCells * phiCells * ctx.param("per_cell"));
     Verdicts v;
     for (std::size_t k = 0; k < lobeExponents().size(); ++k) {
         const double e = lobeExponents()[k];
-        const std::vector<std::string> args{"lobe", arg("exponent", k), arg("n", n),
-                                            arg("seed", ctx.seed())};
-        ctx.run(args);
-        const std::vector<double>& d = ctx.values("directions", 3 * n);
-        // A function of its input: a fresh process must map a few of the same inputs to the same
-        // directions, bit for bit (docs/autograder.md, "What the grader verifies itself").
-        ctx.replayInFreshChild(args, {{"directions", 3}}, n);
+        const LobeSample sample = sampleLobe(ctx, k, n, sCells, phiCells, ctx.seed(), true);
         const std::string where = "n = " + num(e) + ": ";
-        const std::string bad = describeNonFinite(d, "directions");
-        if (!bad.empty()) {
-            v.check(false, where + bad, r.details);
+        if (!sample.nonFinite.empty()) {
+            v.check(false, where + sample.nonFinite, r.details);
             continue;
         }
-        // s = cos^(n+1) θ is uniform on [0, 1] for the lobe (its CDF), and so is φ/2π: cells
-        // of equal probability that resolve the lobe at every n.
-        std::vector<double> observed(std::size_t(sCells * phiCells), 0.0);
-        std::size_t offLength = 0, below = 0;
-        std::vector<double> zs(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            const Vec3 w = at(d, i);
-            zs[i] = w.z;
-            if (!(std::fabs(glm::length(w) - 1.0) <= 1e-9)) ++offLength;
-            if (!(w.z >= 0.0)) {
-                ++below;
-                continue;
-            }
-            const double s = std::exp((e + 1.0) * std::log(std::fmin(w.z, 1.0)));
-            double phi = std::atan2(w.y, w.x);
-            if (phi < 0.0) phi += kTwoPi;
-            const int i1 = std::min(sCells - 1, int(s * sCells)),
-                      i2 = std::min(phiCells - 1, int(phi / kTwoPi * phiCells));
-            observed[std::size_t(i2 * sCells + i1)] += 1.0;
-        }
-        v.check(offLength == 0 && below == 0,
-                where + str(offLength) + " of " + str(n) + " directions not of unit length (to " +
-                    "1e-9), " + str(below) + " below the lobe's plane (z < 0)",
+        v.check(sample.offLength == 0 && sample.below == 0,
+                where + str(sample.offLength) + " of " + str(n) +
+                    " directions not of unit length (to 1e-9), " + str(sample.below) +
+                    " below the lobe's plane (z < 0)",
                 r.details);
-        const std::vector<double> expected(observed.size(), double(n - below) / observed.size());
-        const ChiSquareResult chi = chiSquareGoodnessOfFit(observed, expected);
-        const Verdict t = judge(chi, ctx.alpha());
+        const Verdict t = judge(sample.chi, ctx.alpha());
         v.check(t.pass,
                 where + "chi-square of " + str(n) + " directions in " + str(sCells) + " x " +
                     str(phiCells) + " cells of equal probability (cos^(n+1) θ by φ): " + t.text,
                 r.details);
         if (!t.pass && r.diagnosis.empty() &&
-            looksLikeExponentN(uniformInputs(ctx.seed(), k, n), zs, e))
+            looksLikeExponentN(uniformInputs(ctx.seed(), k, n), sample.zs, e))
             r.diagnosis = kExponentN;
     }
     finish(r, v, "squareToPhongLobe() has the lobe's density at every exponent",
            "squareToPhongLobe() does not have the lobe's density");
 }
 
+// pdf(warp(u)) |det J(u)| is the number of u that reach warp(u): 1 for the named map or any other
+// one-to-one map, k for a k-to-1 one (φ = 4πv wraps the circle twice), which the contract allows,
+// since it asks for the lobe's density. For k > 1 the Jacobian alone cannot see whether every
+// direction has k preimages, so the map's own directions must also pass the chi-square test and
+// the pdf must be the lobe's density at them.
 void lobeJacobian(TestContext& ctx, TestResult& r) {
     const std::size_t n = std::size_t(ctx.param("n"));
     const double tolerance = ctx.paramNumber("tolerance");
     const std::vector<Vec2> us = jacobianInputs(ctx.seed(), n);
     ctx.run({"jacobian", arg("n", n), arg("seed", ctx.seed())});
     const std::size_t ne = lobeExponents().size();
-    const std::vector<double>& pts = ctx.values("points", ne * n * 15);
-    const std::vector<double>& pdf = ctx.values("pdf", ne * n);
+    // Copies: a many-to-one map's chi-square test below runs the probe again.
+    const std::vector<double> pts = ctx.values("points", ne * n * 15);
+    const std::vector<double> pdf = ctx.values("pdf", ne * n);
     requireFinite(pts, "squareToPhongLobe directions");
     requireFinite(pdf, "phongLobePdf values");
     Verdicts v;
     for (std::size_t k = 0; k < ne; ++k) {
         const double e = lobeExponents()[k], h = kJacobianStep;
-        double worst = 0.0, low = HUGE_VAL, high = -HUGE_VAL;
+        double worst = 0.0, low = HUGE_VAL, high = -HUGE_VAL, pdfOff = 0.0;
+        long kLow = LONG_MAX, kHigh = 0;
+        std::size_t seams = 0, used = 0;
         std::string worstAt;
         std::vector<double> zs(n);
         for (std::size_t i = 0; i < n; ++i) {
             auto P = [&](int s) { return at(pts, (k * n + i) * 5 + std::size_t(s)); };
             zs[i] = P(0).z;
-            const Vec3 du = (P(1) - P(2)) / (2.0 * h), dv = (P(3) - P(4)) / (2.0 * h);
-            const double ratio = pdf[k * n + i] * glm::length(glm::cross(du, dv));
+            auto det = [](const Vec3& a, const Vec3& b) { return glm::length(glm::cross(a, b)); };
+            const double central = det((P(1) - P(2)) / (2.0 * h), (P(3) - P(4)) / (2.0 * h));
+            const double forward = det((P(1) - P(0)) / h, (P(3) - P(0)) / h);
+            const double backward = det((P(0) - P(2)) / h, (P(0) - P(4)) / h);
+            // Where the one-sided differences disagree with the central one, the stencil
+            // straddles a seam of the student's map (φ wrapping around): skip that u.
+            const double slack = 1e-3 * std::max(central, 1e-300);
+            if (std::fabs(forward - central) > slack || std::fabs(backward - central) > slack) {
+                ++seams;
+                continue;
+            }
+            ++used;
+            const double ratio = pdf[k * n + i] * central;
             low = std::min(low, ratio);
             high = std::max(high, ratio);
-            if (!(std::fabs(ratio - 1.0) <= worst)) {
-                worst = std::fabs(ratio - 1.0);
+            const long preimages = std::isfinite(ratio) ? std::max(1L, std::lround(ratio)) : 1L;
+            const double off = std::fabs(ratio - double(preimages)) / double(preimages);
+            if (!(off <= worst)) {
+                worst = off;
                 worstAt = "u = (" + num(us[i].x) + ", " + num(us[i].y) +
                           "): " + numTo(ratio, 0.1 * tolerance);
             }
+            if (off <= tolerance) {
+                kLow = std::min(kLow, preimages);
+                kHigh = std::max(kHigh, preimages);
+            }
+            const double z = std::clamp(P(0).z, 0.0, 1.0);
+            const double lobe = (e + 1.0) / kTwoPi * std::pow(z, e);
+            pdfOff = std::max(pdfOff, std::fabs(pdf[k * n + i] / lobe - 1.0));
         }
-        const bool ok = worst <= tolerance;
-        v.check(ok,
-                "n = " + num(e) + ": pdf(warp(u)) |det J(u)| at " + str(n) +
-                    " u (central differences, h = " + num(h) + "): largest |value - 1| = " +
-                    atMostText(worst, tolerance) + (ok ? "" : ", at " + worstAt),
+        const bool integral = seams * 10 <= n && worst <= tolerance && used > 0;
+        const bool oneToOne = integral && kHigh == 1;
+        const std::string where = "n = " + num(e) + ": pdf(warp(u)) |det J(u)| at " + str(used) +
+                                  " u (central differences, h = " + num(h) +
+                                  (seams ? "; " + str(seams) + " skipped beside a seam" : "") +
+                                  "): ";
+        v.check(integral,
+                where + (oneToOne ? "1 at every u, a one-to-one map; largest |value - 1| = " +
+                                        atMostText(worst, tolerance)
+                         : integral ? (kLow == kHigh ? str(std::size_t(kHigh)) + " at every u"
+                                                     : "an integer from " + str(std::size_t(kLow)) +
+                                                           " to " + str(std::size_t(kHigh))) +
+                                          ": a many-to-one map, each direction reached from that "
+                                          "many u"
+                                    : "largest distance from a whole number of preimages, "
+                                      "relative: " +
+                                          atMostText(worst, tolerance) + ", at " + worstAt),
                 r.details);
-        if (ok || !r.diagnosis.empty()) continue;
+        if (integral && !oneToOne) {
+            const bool pdfRight = pdfOff <= 1e-9;
+            v.check(pdfRight,
+                    "n = " + num(e) + ": phongLobePdf at the " + str(used) +
+                        " directions: the lobe's (n+1)/(2π)·cosⁿθ to within " +
+                        atMostText(pdfOff, 1e-9) + " relative",
+                    r.details);
+            const LobeSample sample = sampleLobe(
+                ctx, k, std::size_t(ctx.param("chi_directions")), ctx.param("chi_s_cells"),
+                ctx.param("chi_phi_cells"), ctx.seed() ^ 0x6a09e667ULL, false);
+            const Verdict t = sample.nonFinite.empty() ? judge(sample.chi, ctx.alpha())
+                                                       : Verdict{false, sample.nonFinite};
+            v.check(t.pass,
+                    "n = " + num(e) +
+                        ": squareToPhongLobe as a many-to-one map: chi-square of its "
+                        "directions in cells of equal probability: " +
+                        t.text,
+                    r.details);
+            continue;
+        }
+        if (integral || !r.diagnosis.empty()) continue;
         if (std::fabs(high / low - 1.0) < 1e-4 && std::fabs(low - (e + 2.0) / (e + 1.0)) < 1e-4)
             r.diagnosis = kPdfN2;
         else if (looksLikeExponentN(us, zs, e))
             r.diagnosis = kExponentN;
     }
-    finish(r, v, "pdf(warp(u)) |det J(u)| = 1: the pdf is the warp's density",
-           "pdf(warp(u)) |det J(u)| is not 1: the warp or its pdf is wrong");
+    finish(r, v,
+           "pdf(warp(u)) |det J(u)| is a whole number of preimages: the pdf is the warp's density",
+           "the warp or its pdf is wrong: pdf(warp(u)) |det J(u)| is not a whole number of "
+           "preimages, or a many-to-one map's pdf is not the lobe's density");
 }
 
 void lobePdf(TestContext& ctx, TestResult& r) {
@@ -686,7 +766,7 @@ CheckCount perExponent(int perOne) {
 std::vector<TestDefinition> lab06Tests() {
     return {
         {"lobe_distribution", perExponent(1), lobeDistribution},
-        {"lobe_jacobian", fixedChecks(0), lobeJacobian},
+        {"lobe_jacobian", perExponent(1), lobeJacobian},
         {"lobe_pdf", fixedChecks(0), lobePdf},
         {"lobe_stress", fixedChecks(int(singularCases().size())), lobeStress},
         {"reflect", fixedChecks(0), reflectTest},
