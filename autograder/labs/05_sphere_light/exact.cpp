@@ -124,26 +124,41 @@ SampleVariances sampleVariances(const ProbeCase& c, int channel) {
 }
 
 bool naiveLawKnown(const ProbeCase& c) {
-    if (c.known != Known::Exact || !c.blockers.empty() || c.lights.size() != 1) return false;
-    const SphereLightSpec& l = c.lights[0];
-    return glm::length(l.centre - c.x) > l.radius;
+    if (c.known != Known::Exact || !c.blockers.empty() || c.lights.empty()) return false;
+    for (std::size_t i = 0; i < c.lights.size(); ++i) {
+        const SphereLightSpec& l = c.lights[i];
+        const double d = glm::length(l.centre - c.x);
+        if (!(d > l.radius)) return false;
+        // A direction must reach at most one light: the lights' cones seen from x are disjoint
+        // (the angle between two centres exceeds the sum of their half-angles).
+        for (std::size_t j = 0; j < i; ++j) {
+            const SphereLightSpec& o = c.lights[j];
+            const double e = glm::length(o.centre - c.x);
+            const double between = std::acos(
+                std::clamp(glm::dot(l.centre - c.x, o.centre - c.x) / (d * e), -1.0, 1.0));
+            if (!(between > std::asin(l.radius / d) + std::asin(o.radius / e))) return false;
+        }
+    }
+    return true;
 }
 
 double naiveMaxWeight(const ProbeCase& c, int channel) {
-    return 2.0 * c.albedo[channel] * c.lights.at(0).radiance[channel];
+    double most = 0.0;
+    for (const SphereLightSpec& l : c.lights)
+        most = std::max(most, 2.0 * c.albedo[channel] * l.radiance[channel]);
+    return most;
 }
 
 namespace {
 
 constexpr int kCosineBins = 4096;
 
-// The probability that one naive sample hits the light with n·ω in each of kCosineBins equal
+// The probability that one naive sample hits light l with n·ω in each of kCosineBins equal
 // bins of [0, 1], by quadrature over the cone's rings (the φ range of each ring above the
 // horizon in closed form), computed once per geometry.
-std::vector<double> naiveCosineBins(const ProbeCase& c) {
+std::vector<double> naiveCosineBins(const ProbeCase& c, const SphereLightSpec& l) {
     static std::mutex mutex;
     static std::map<std::array<double, 10>, std::vector<double>> cache;
-    const SphereLightSpec& l = c.lights.at(0);
     const std::array<double, 10> key = {c.x.x, c.x.y,      c.x.z,      c.n.x,      c.n.y,
                                         c.n.z, l.centre.x, l.centre.y, l.centre.z, l.radius};
     std::lock_guard<std::mutex> lock(mutex);
@@ -195,13 +210,17 @@ double naiveMgfMinusOne(const ProbeCase& c, int channel, double s) {
     // Each bin's weight taken at the end that makes e^{sW} larger (its top for s > 0, its
     // bottom for s < 0): an upper bound on E[e^{sW}] within 1/4096 of W's range, so the
     // Chernoff bound built on it stays a bound.
-    const std::vector<double> bins = naiveCosineBins(c);
-    const double lambda = s * naiveMaxWeight(c, channel);
+    // The lights' cones are disjoint, so a sample hits one light or none: E[e^{sW}] − 1 is the
+    // sum over the lights of each one's hits.
     double sum = 0.0;
-    for (int k = 0; k < kCosineBins; ++k) {
-        if (bins[std::size_t(k)] == 0.0) continue;
-        const double cosine = double(k + (s > 0.0 ? 1 : 0)) / kCosineBins;
-        sum += bins[std::size_t(k)] * std::expm1(lambda * cosine);
+    for (const SphereLightSpec& l : c.lights) {
+        const std::vector<double> bins = naiveCosineBins(c, l);
+        const double lambda = s * 2.0 * c.albedo[channel] * l.radiance[channel];
+        for (int k = 0; k < kCosineBins; ++k) {
+            if (bins[std::size_t(k)] == 0.0) continue;
+            const double cosine = double(k + (s > 0.0 ? 1 : 0)) / kCosineBins;
+            sum += bins[std::size_t(k)] * std::expm1(lambda * cosine);
+        }
     }
     return sum;
 }

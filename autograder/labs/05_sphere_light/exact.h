@@ -38,16 +38,17 @@ struct SampleVariances {
 };
 SampleVariances sampleVariances(const ProbeCase& c, int channel);
 
-/// The law of ONE naive sample at a case with one sphere light, nothing in the way and x
-/// outside the light (naiveLawKnown): the direction ω is uniform over x's hemisphere, and the
-/// sample's weight in channel k is W = 2·ρ·Lₑ·(n·ω) when ω lies in the light's cone, else 0 (a
-/// rare hit times a large weight for a small light). naiveMgfMinusOne returns an upper bound on
-/// E[e^{s·W}] − 1 within 1/4096 of W's range: the hit probability of each of 4096 bins of n·ω
-/// by quadrature over the part of the cone above the horizon (cached per geometry), each bin
-/// taken at the end that makes e^{sW} larger. Its central difference at 0 is the exact mean.
+/// The law of ONE naive sample at a case of sphere lights whose cones seen from x are disjoint,
+/// nothing in the way and x outside every light (naiveLawKnown): the direction ω is uniform over
+/// x's hemisphere, and the sample's weight in channel k is W = 2·ρ·Lₑ·(n·ω) when ω lies in the
+/// cone of a light of radiance Lₑ, else 0 (a rare hit times a large weight for a small light).
+/// naiveMgfMinusOne returns an upper bound on E[e^{s·W}] − 1 within 1/4096 of each light's
+/// range of W: the hit probability of each of 4096 bins of n·ω by quadrature over the part of
+/// each cone above the horizon (cached per geometry), each bin taken at the end that makes
+/// e^{sW} larger, summed over the lights. Its central difference at 0 is the exact mean.
 bool naiveLawKnown(const ProbeCase& c);
 double naiveMgfMinusOne(const ProbeCase& c, int channel, double s);
-/// The largest weight one naive sample can have in channel k: 2·ρ·Lₑ.
+/// The largest weight one naive sample can have in channel k: 2·ρ·Lₑ of the brightest light.
 double naiveMaxWeight(const ProbeCase& c, int channel);
 
 /// The test of the naive estimator's mean at such a case: `reps` estimates of `samples`

@@ -153,28 +153,33 @@ TEST_CASE("the area-without-solid-angle prediction matches its integrand", "[lab
 namespace {
 
 // The naive estimator by its definition, independent of the tracer: `samples` directions
-// uniform over x's hemisphere, each counting 2·ρ·Lₑ·(n·ω) in channel 0 when the ray meets the
-// sphere (analytic intersection), times `scale` (1 for the correct estimator). The mean of
-// `reps` estimates.
-double simulatedNaiveMean(const ProbeCase& c, int samples, int reps, Rng& rng, double scale) {
-    const SphereLightSpec& l = c.lights.at(0);
+// uniform over x's hemisphere, each counting 2·ρ·Lₑ·(n·ω) in `channel` for the nearest sphere
+// the ray meets (analytic intersection), times `scale` (1 for the correct estimator). The mean
+// of `reps` estimates.
+double simulatedNaiveMean(const ProbeCase& c, int samples, int reps, Rng& rng, double scale,
+                          int channel = 0) {
     const Frame frame(c.n);
-    const Vec3 v = l.centre - c.x;
-    const double vv = glm::dot(v, v), R2 = l.radius * l.radius;
-    const double w = 2.0 * c.albedo[0] * l.radiance[0] * scale;
     double sum = 0.0;
     for (long i = 0; i < long(samples) * reps; ++i) {
         const double u1 = rng.uniform(), u2 = rng.uniform();
         const Vec3 dir = frame.toWorld(squareToUniformHemisphere({u1, u2}));
-        const double b = glm::dot(dir, v);
-        if (b > 0.0 && b * b >= vv - R2) sum += w * glm::dot(dir, c.n);
+        double nearest = HUGE_VAL, weight = 0.0;
+        for (const SphereLightSpec& l : c.lights) {
+            const Vec3 v = l.centre - c.x;
+            const double b = glm::dot(dir, v), disc = b * b - (glm::dot(v, v) - sqr(l.radius));
+            if (b > 0.0 && disc >= 0.0 && b - std::sqrt(disc) < nearest) {
+                nearest = b - std::sqrt(disc);
+                weight = 2.0 * c.albedo[channel] * l.radiance[channel] * scale;
+            }
+        }
+        sum += weight * glm::dot(dir, c.n);
     }
     return sum / (double(samples) * reps);
 }
 
-double naiveMean(const ProbeCase& c) {
-    const double h = 1e-6 / naiveMaxWeight(c, 0);
-    return (naiveMgfMinusOne(c, 0, h) - naiveMgfMinusOne(c, 0, -h)) / (2 * h);
+double naiveMean(const ProbeCase& c, int channel = 0) {
+    const double h = 1e-6 / naiveMaxWeight(c, channel);
+    return (naiveMgfMinusOne(c, channel, h) - naiveMgfMinusOne(c, channel, -h)) / (2 * h);
 }
 
 } // namespace
@@ -195,8 +200,29 @@ TEST_CASE("the naive law's moment generating function has the exact mean and hit
                   Approx(1.0 - double(exactCosThetaMax(l.radius, glm::length(l.centre - c.x))))
                       .epsilon(1e-9));
     }
-    CHECK_FALSE(naiveLawKnown(named("two_lights")));
     CHECK_FALSE(naiveLawKnown(named("umbra")));
+}
+
+TEST_CASE("the naive law of two lights whose cones are disjoint is the sum of each one's") {
+    const ProbeCase& c = named("two_lights");
+    REQUIRE(naiveLawKnown(c));
+    for (int channel = 0; channel < 3; ++channel) {
+        INFO("channel " << channel);
+        CHECK(naiveMean(c, channel) == Approx(exactRadiance(c)[channel]).epsilon(1e-4));
+    }
+    // The hit probability is the sum of the two cones' solid angles over 2π (both lie wholly
+    // above the horizon).
+    double hit = 0.0;
+    for (const SphereLightSpec& l : c.lights)
+        hit += 1.0 - double(exactCosThetaMax(l.radius, glm::length(l.centre - c.x)));
+    CHECK(-naiveMgfMinusOne(c, 0, -1e9) == Approx(hit).epsilon(1e-9));
+    CHECK(naiveMaxWeight(c, 2) == Approx(2.0 * c.albedo[2] * 9.0));
+
+    // Cones that overlap (one light behind the other, as seen from x): a direction may meet
+    // both, the sum would count it twice, so the law is not taken as known.
+    ProbeCase overlapping = c;
+    overlapping.lights[1].centre = c.x + 2.0 * (c.lights[0].centre - c.x);
+    CHECK_FALSE(naiveLawKnown(overlapping));
 }
 
 TEST_CASE(
@@ -221,21 +247,32 @@ TEST_CASE(
 
 // Calibration: the check alone, on the correct estimator, many times at α = 0.01. A valid test
 // fails at most 1% of the runs. False-failure probability of this test case: the count bound
-// 12 of 300 has P(Bin(300, 0.01) ≥ 13) ≈ 5e-6.
-TEST_CASE("the naive mean test is calibrated at grid_2_3 (300 runs at alpha = 0.01)") {
-    const ProbeCase& c = named("grid_2_3");
-    Rng rng(20261219, 7);
-    int failed = 0;
-    for (int run = 0; run < 300; ++run)
-        failed += naiveMeanTest(c, 0, simulatedNaiveMean(c, 4, 10000, rng, 1.0), 10000, 4).p < 0.01;
-    INFO(failed << " of 300 runs failed at alpha = 0.01");
-    CHECK(failed <= 12);
+// 12 of 300 has P(Bin(300, 0.01) ≥ 13) ≈ 5e-6 for each of the two cases.
+TEST_CASE("the naive mean test is calibrated at grid_2_3 and two_lights (300 runs each at "
+          "alpha = 0.01)") {
+    for (const auto& [name, channel] :
+         {std::pair<const char*, int>{"grid_2_3", 0}, {"two_lights", 2}}) {
+        const ProbeCase& c = named(name);
+        Rng rng(20261219, 7);
+        int failed = 0;
+        for (int run = 0; run < 300; ++run)
+            failed += naiveMeanTest(c, channel, simulatedNaiveMean(c, 4, 10000, rng, 1.0, channel),
+                                    10000, 4)
+                          .p < 0.01;
+        INFO(name << ": " << failed << " of 300 runs failed at alpha = 0.01");
+        CHECK(failed <= 12);
+        // And it has power there: a third off the mean is rejected at a full run's α.
+        if (std::string(name) == "two_lights")
+            for (double scale : {2.0 / 3.0, 4.0 / 3.0})
+                CHECK(naiveMeanTest(c, channel, scale * exactRadiance(c)[channel], 10000, 4).p <
+                      2.5e-7);
+    }
 }
 
 // The full calibration, 10^4 runs, with the t-test's rate beside it (hidden: run it with
 // mcgrade_judge_tests "[.calibration]"; it prints both counts).
 TEST_CASE("naive mean test calibration, 10^4 runs", "[.calibration]") {
-    for (const char* name : {"grid_2_3", "grid_2_2", "grid_3_3"}) {
+    for (const char* name : {"grid_2_3", "grid_2_2", "grid_3_3", "two_lights"}) {
         const ProbeCase& c = named(name);
         const double mu = exactRadiance(c)[0];
         Rng rng(5550123, 3);
