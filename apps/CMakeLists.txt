@@ -1,8 +1,8 @@
 # Programs built on `mc`.
 
 # The lecture demo: renders the scenes in scenes/ and writes an HTML page showing them.
-add_executable(mclab-demo demo_main.cpp html_page.cpp preview_shading.cpp)
-target_link_libraries(mclab-demo PRIVATE mc mclab_warnings)
+add_executable(mclab-demo demo_main.cpp html_page.cpp lecture_page.cpp preview_shading.cpp)
+target_link_libraries(mclab-demo PRIVATE mc nlohmann_json::nlohmann_json mclab_warnings)
 target_compile_definitions(mclab-demo PRIVATE MCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The demo page lists every lab: run lab 1's and lab 6's programs (lab 6 stops at lab 4's function

@@ -1,10 +1,12 @@
 // mclab-demo: renders the scenes of scenes/ into OUT/scenes/ and writes OUT/index.html, showing
-// them after the sections the lab drivers left in OUT/<lab>/section.json (in lab order). Every
-// lab of labs/ (--labs) is on the page: one that left no section is listed as not shown.
+// them after the sections the lab drivers left in OUT/<lab>/section.json (in lab order), and
+// OUT/lecture.html, the lecture's slides (lecture_page.h). Every lab of labs/ (--labs) is on
+// the page: one that left no section is listed as not shown.
 //
 //   mclab-demo [--out DIR] [--scenes DIR] [--labs DIR] [--spp N] [--threads N]
 
 #include "html_page.h"
+#include "lecture_page.h"
 #include "mc/render.h"
 #include "mc/scene_file.h"
 #include "preview_shading.h"
@@ -191,11 +193,15 @@ int main(int argc, char** argv) {
     sections.push_back({"scenes", previews});
 
     const std::string page = (fs::path(options.outDir) / "index.html").string();
+    const std::string lecture = (fs::path(options.outDir) / "lecture.html").string();
     std::string error;
-    if (!mc::writeHtmlPage(page, "mclab: Monte Carlo rendering labs", sections, &error)) {
+    if (!mc::writeLecturePage(lecture, MCLAB_SOURCE_DIR "/apps/lecture/slides.json",
+                              MCLAB_SOURCE_DIR "/apps/lecture", sections, &error) ||
+        !mc::writeHtmlPage(page, "mclab: Monte Carlo rendering labs", sections, &error,
+                           {{"lecture.html", "The lecture, as slides for a projector"}})) {
         std::fprintf(stderr, "mclab-demo: %s\n", error.c_str());
         return 1;
     }
-    std::printf("%s\n", page.c_str());
+    std::printf("%s\n%s\n", page.c_str(), lecture.c_str());
     return failures ? 1 : 0;
 }

@@ -13,6 +13,7 @@ const char* kStyle = R"(
 body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 1200px; padding: 0 1em; color: #222; }
 h1 { font-weight: 600; }
 nav a { margin-right: 1em; }
+p.links a { font-size: 1.2em; font-weight: 600; }
 section { margin-bottom: 3em; border-top: 1px solid #ddd; padding-top: 1em; }
 .figures { display: flex; flex-wrap: wrap; gap: 1.5em; align-items: flex-start; }
 figure { margin: 0; }
@@ -79,11 +80,16 @@ std::string pendingClass(const DemoSection& s) {
 } // namespace
 
 bool writeHtmlPage(const std::string& path, const std::string& title,
-                   const std::vector<PageSection>& sections, std::string* error) {
+                   const std::vector<PageSection>& sections, std::string* error,
+                   const std::vector<PageLink>& links) {
     std::ostringstream html;
     html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
          << "<title>" << escapeMarkup(title) << "</title>\n<style>" << kStyle << "</style>\n"
-         << "</head>\n<body>\n<h1>" << escapeMarkup(title) << "</h1>\n<nav>";
+         << "</head>\n<body>\n<h1>" << escapeMarkup(title) << "</h1>\n";
+    for (const PageLink& l : links)
+        html << "<p class=\"links\"><a href=\"" << escapeMarkup(l.href) << "\">"
+             << escapeMarkup(l.text) << "</a></p>\n";
+    html << "<nav>";
     for (std::size_t i = 0; i < sections.size(); ++i)
         html << "<a href=\"#" << anchor(i) << "\"" << pendingClass(sections[i].section) << ">"
              << escapeMarkup(sections[i].section.heading) << "</a>";

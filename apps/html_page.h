@@ -15,8 +15,14 @@ struct PageSection {
     DemoSection section;
 };
 
+/// A link the page's header shows (another page beside it).
+struct PageLink {
+    std::string href, text;
+};
+
 /// Write the page to `path` (atomically). Returns false and sets `error` on failure.
 bool writeHtmlPage(const std::string& path, const std::string& title,
-                   const std::vector<PageSection>& sections, std::string* error);
+                   const std::vector<PageSection>& sections, std::string* error,
+                   const std::vector<PageLink>& links = {});
 
 } // namespace mc
