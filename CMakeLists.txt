@@ -79,11 +79,12 @@ add_subdirectory(apps)
 add_subdirectory(labs)
 add_subdirectory(autograder)
 add_subdirectory(tools)
-if(MCLAB_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()
+# The benchmarks before the tests: the browser test runs three of them (tests/browser/).
 if(MCLAB_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(MCLAB_BUILD_TESTS)
+  add_subdirectory(tests)
 endif()
 
 # mclab-demo-programs: only what ./mclab demo runs, so a first demo builds no test, catalogue or

@@ -27,6 +27,7 @@
     var series = Array.prototype.slice.call(slide.querySelectorAll('figure.series'));
     if (!series.length) return;
     var frames = series.map(function (fig) { return JSON.parse(fig.getAttribute('data-frames')); });
+    var captions = series.map(function (fig) { return fig.querySelector('.frame'); });
     var longest = Math.max.apply(null, frames.map(function (f) { return f.length; }));
     var controls = document.createElement('div');
     controls.className = 'controls';
@@ -45,7 +46,7 @@
       series.forEach(function (fig, k) {
         var f = frames[k][Math.min(i, frames[k].length - 1)];
         fig.querySelectorAll('img').forEach(function (img) { img.src = f.src; });
-        fig.querySelector('.frame').textContent = ' — ' + f.label;
+        captions[k].textContent = ' — ' + f.label;
       });
       buttons.forEach(function (b, k) { b.setAttribute('aria-pressed', k === i ? 'true' : 'false'); });
       var wipe = slide.querySelector('.wipe-frame');
@@ -77,10 +78,12 @@
     frame.appendChild(under);
     frame.appendChild(top);
     frame.appendChild(handle);
+    // One caption for both: the first's, "◀ wipe ▶", the second's (its label still stepping).
     figs[1].style.display = 'none';
-    figs[0].querySelector('figcaption').textContent =
-      figs[0].querySelector('figcaption').textContent + '  ◀ wipe ▶  ' +
-      figs[1].querySelector('figcaption').textContent;
+    var caption = figs[0].querySelector('figcaption');
+    caption.appendChild(document.createTextNode('  ◀ wipe ▶  '));
+    Array.prototype.slice.call(figs[1].querySelector('figcaption').childNodes)
+      .forEach(function (node) { caption.appendChild(node); });
     var at = 0.5;
     // Both images at the largest size the frame holds, centred, the top one cut at the handle.
     frame.update = function () {

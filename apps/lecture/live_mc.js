@@ -8,7 +8,7 @@
 
   // f(x) = exp(sin(3x²)) on [0, 1] and its integral (REFERENCES: 1.7760990452...).
   function f(x) { return Math.exp(Math.sin(3 * x * x)); }
-  var EXACT = 1.7760990451550; // the integral, to 13 digits
+  var EXACT = 1.7760990452428437; // the integral (REFERENCES.md)
 
   // σ² of f(U), U uniform: ∫f² − I², by Simpson's rule (20 000 intervals; f is smooth).
   function varianceOfF() {
@@ -100,6 +100,7 @@
   // and the envelope I ± 2σ/√N.
   function plotRunning(c, history) {
     var p = fit(c), g = p.g, w = p.w, h = p.h, font = Math.max(16, Math.min(28, h / 24));
+    if (w < 50 || h < 50) return; // on a slide not shown: drawn when it is
     var left = 4.5 * font, bottom = 2.8 * font, right = 2 * font;
     g.clearRect(0, 0, w, h);
     var nMax = Math.max(10, history.length ? history[history.length - 1].n : 10);
@@ -191,6 +192,7 @@
     });
     function plot(side, errors, slope) {
       var p = fit(side.c), g = p.g, w = p.w, h = p.h, font = Math.max(16, Math.min(26, h / 24));
+      if (w < 50 || h < 50) return; // on a slide not shown: drawn when it is
       var left = 4.5 * font, bottom = 2.8 * font, right = 2 * font;
       g.clearRect(0, 0, w, h);
       var X = function (m) { return left + (w - left - right) * Math.log10(m) / 6; };
@@ -267,6 +269,7 @@
     function show() {
       kinds.forEach(function (k, i) {
         var p = fit(k.c), g = p.g, s = Math.min(p.w, p.h) / 2 - 6, cx = p.w / 2, cy = p.h / 2;
+        if (s < 20) return; // on a slide not shown: drawn when it is
         g.clearRect(0, 0, p.w, p.h);
         g.strokeStyle = '#666';
         g.beginPath(); g.arc(cx, cy, s, 0, 7); g.stroke();

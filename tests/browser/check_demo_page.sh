@@ -5,8 +5,12 @@
 # script error or console.error. Saves a screenshot of the page.
 #
 #   check_demo_page.sh --demo MCLAB_DEMO --work DIR [--driver LAB=EXE ...]
-#                      [--screenshot FILE ...] [--self-test]
+#                      [--screenshot FILE ...] [--lecture] [--slides DIR] [--self-test]
 #
+# --lecture checks lecture.html too, with lecture_checker.js beside page_checker.js: every slide
+# by its keys, its figures loaded and large, the series steppers, the wipe, the live estimator
+# after 10^4 samples and the browser's estimators in distribution. --slides DIR saves a
+# screenshot of every slide at 1920 x 1080 there (slide-01.png, ...).
 # --driver runs a lab's driver with --quick into DIR/page/LAB first, so the page has the lab's
 # section. --self-test checks the checker instead: a page with a missing PNG, one with a broken
 # SVG and one with a console error must each fail, naming the problem.
@@ -21,6 +25,8 @@ WORK=""
 DRIVERS=""
 SHOTS=""
 SELF_TEST=0
+LECTURE=0
+SLIDES=""
 
 die() {
   printf 'check_demo_page: %s\n' "$*" >&2
@@ -34,6 +40,8 @@ while [ $# -gt 0 ]; do
   --driver) DRIVERS="$DRIVERS ${2:?--driver needs LAB=EXE}"; shift 2 ;;
   --screenshot) SHOTS="$SHOTS ${2:?--screenshot needs a file}"; shift 2 ;;
   --self-test) SELF_TEST=1; shift ;;
+  --lecture) LECTURE=1; shift ;;
+  --slides) SLIDES=${2:?--slides needs a folder}; shift 2 ;;
   *) die "unknown option '$1'" ;;
   esac
 done
@@ -95,24 +103,27 @@ make_page() {
   [ -s "$dir/index.html" ] || { echo "FAIL: $DEMO wrote no index.html"; return 1; }
 }
 
-# Checks the page $1/index.html; prints "ok: ..." or the problems, one a line. Returns 1 when
-# there are problems.
+# Checks the page $1/${2:-index.html} (with the checker $3 too, when given); prints "ok: ..." or
+# the problems, one a line. Returns 1 when there are problems.
 check_page() {
   dir=$1
+  page=${2:-index.html}
+  extra=${3:-}
   # A copy in the same folder, so that its relative paths resolve as the page's own do, with the
-  # checker as the first thing in <head> (so it sees every load error).
-  awk -v checker="$HERE/page_checker.js" '
+  # checkers as the first thing in <head> (so they see every load error).
+  awk -v checker="$HERE/page_checker.js" -v extra="$extra" '
     { print }
     /<head>/ && !done {
       print "<script>"
       while ((getline line < checker) > 0) print line
+      if (extra != "") while ((getline line < extra) > 0) print line
       print "</script>"
       done = 1
-    }' "$dir/index.html" >"$dir/mclab-check.html"
-  grep -q 'CHECK-OK' "$dir/mclab-check.html" || { echo "FAIL: index.html has no <head>"; return 1; }
+    }' "$dir/$page" >"$dir/mclab-check.html"
+  grep -q 'CHECK-OK' "$dir/mclab-check.html" || { echo "FAIL: $page has no <head>"; return 1; }
   status=0
-  browser --enable-logging=stderr --v=1 --virtual-time-budget=5000 --dump-dom \
-    "file://$dir/mclab-check.html" >"$dir/dom.html" 2>"$dir/browser.log" || status=$?
+  browser --enable-logging=stderr --v=1 --virtual-time-budget=5000 --window-size=1920,1080 \
+    --dump-dom "file://$dir/mclab-check.html" >"$dir/dom.html" 2>"$dir/browser.log" || status=$?
   rm -f "$dir/mclab-check.html"
   if [ "$status" -ne 0 ]; then
     echo "FAIL: chromium exited with status $status; the end of its log:"
@@ -137,9 +148,10 @@ check_page() {
   echo "ok: ${ok#MCLAB-CHECK-OK }, no load error, no console error"
 }
 
-# $1: what was broken; $2: a word the report must contain. The page in $WORK/broken must fail.
+# $1: what was broken; $2: a word the report must contain. The page in $WORK/broken must fail
+# ($3 and $4: the page and extra checker, as check_page takes them).
 expect_failure() {
-  if report=$(check_page "$WORK/broken"); then
+  if report=$(check_page "$WORK/broken" "${3:-}" "${4:-}"); then
     echo "FAIL: a page with $1 passed the check: $report"
     return 1
   fi
@@ -187,6 +199,24 @@ if [ "$SELF_TEST" -eq 1 ]; then
     "$WORK/page/index.html" >"$WORK/broken/index.html"
   expect_failure "an image from the network" "not offline" || failed=1
 
+  if [ "$LECTURE" -eq 1 ]; then
+    lecture_checker="$HERE/lecture_checker.js"
+    fresh
+    sed 's|return s / n;|return s / (n + 1);|' "$WORK/page/lecture.html" >"$WORK/broken/lecture.html"
+    expect_failure "a biased live estimator" "plain estimator" lecture.html "$lecture_checker" || failed=1
+
+    fresh
+    sed "s|case 'ArrowRight': case 'PageDown': case ' ': show(current + 1); break;||" \
+      "$WORK/page/lecture.html" >"$WORK/broken/lecture.html"
+    expect_failure "slides the right arrow does not advance" "the right arrow did not" lecture.html \
+      "$lecture_checker" || failed=1
+
+    fresh
+    sed 's|figure img { width: 100%; height: calc(100% - 5vh);|figure img { width: 10%; height: 10%;|' \
+      "$WORK/page/lecture.html" >"$WORK/broken/lecture.html"
+    expect_failure "figures shown small" "px high in a" lecture.html "$lecture_checker" || failed=1
+  fi
+
   [ "$failed" -eq 0 ] && echo "PASSED: every broken page was caught" && exit 0
   exit 1
 fi
@@ -198,6 +228,27 @@ if ! report=$(check_page "$WORK/page"); then
   exit 1
 fi
 echo "$report"
+if [ "$LECTURE" -eq 1 ]; then
+  if ! report=$(check_page "$WORK/page" lecture.html "$HERE/lecture_checker.js"); then
+    echo "FAIL: the lecture ($WORK/page/lecture.html) has problems:"
+    printf '%s\n' "$report"
+    exit 1
+  fi
+  echo "lecture: $report"
+fi
+if [ -n "$SLIDES" ]; then
+  mkdir -p "$SLIDES"
+  count=$(grep -c '<section class="slide"' "$WORK/page/lecture.html" || true)
+  i=1
+  while [ "$i" -le "$count" ]; do
+    shot=$(printf '%s/slide-%02d.png' "$SLIDES" "$i")
+    browser --window-size=1920,1080 --hide-scrollbars --virtual-time-budget=3000 --screenshot="$shot" \
+      "file://$WORK/page/lecture.html#$i" >"$WORK/slide.log" 2>&1 || true
+    [ -s "$shot" ] || { echo "FAIL: no screenshot of slide $i; the end of Chromium's log:"; tail -n 20 "$WORK/slide.log"; exit 1; }
+    i=$((i + 1))
+  done
+  echo "slides: $count screenshots at 1920 x 1080 in $SLIDES"
+fi
 
 # The screenshot: the top of the page at a laptop's width, taken once and copied.
 if [ -n "$SHOTS" ]; then

@@ -5,6 +5,7 @@
 (function () {
   var problems = [];
   var checked = 0;
+  var pending = [];
   window.addEventListener('error', function (e) {
     var t = e.target;
     if (t && t !== window && t.getAttribute) {
@@ -40,7 +41,6 @@
     });
   }
   window.addEventListener('load', function () {
-    var pending = [];
     Array.prototype.forEach.call(document.images, function (img) {
       var src = img.getAttribute('src');
       ++checked;
@@ -59,13 +59,20 @@
       });
     performance.getEntriesByType('resource').forEach(function (r) { offline(r.name, 'resource'); });
     if (checked === 0) problems.push('the page shows no image at all');
-    Promise.all(pending).then(function () {
+    // After the other load handlers (a page's own checker, lecture_checker.js) have added theirs.
+    setTimeout(function () { Promise.all(pending).then(report); }, 0);
+    function report() {
       var pre = document.createElement('pre');
       pre.id = 'mclab-check';
       pre.textContent = problems.length
         ? 'MCLAB-' + 'CHECK-FAIL\n' + problems.join('\n') + '\nMCLAB-' + 'CHECK-END'
         : 'MCLAB-' + 'CHECK-OK ' + checked + ' images';
       document.body.appendChild(pre);
-    });
+    }
   });
+  // For other checkers injected after this one: record a problem, or wait for a promise.
+  window.mclabCheck = {
+    problem: function (text) { problems.push(text); },
+    wait: function (promise) { pending.push(promise); }
+  };
 })();
