@@ -53,8 +53,11 @@ void run(const lab::DriverOptions& options) {
     lab::writeOutputFile(options.outDir, "table.txt", table);
 
     const int runs = options.quick ? 40 : 400;
-    mc::PlotSeries measured{
-        "your integrate(N), RMSE over " + std::to_string(runs) + " seeds", {}, {}, "#1f77b4"};
+    mc::PlotSeries measured{"plain Monte Carlo, integrate(N): RMSE over " + std::to_string(runs) +
+                                " seeds",
+                            {},
+                            {},
+                            "#1f77b4"};
     std::printf("\n%8s  %12s  %14s\n", "N", "RMSE", "sigma/sqrt(N)");
     for (int n : {1, 3, 10, 30, 100, 300, 1000, 3000, 10000, 30000, 100000}) {
         if (options.quick && n > 10000) break;
@@ -64,13 +67,11 @@ void run(const lab::DriverOptions& options) {
         std::printf("%8d  %12.3e  %14.3e\n", n, e, std::sqrt(mc::kLectureVariance / n));
     }
     const double nMax = measured.x.back();
-    mc::LogLogPlot plot{
-        "Lab 1: plain Monte Carlo converges as N^-1/2",
-        "samples N",
-        "RMSE",
-        {measured,
-         mc::guideLine("sigma N^-1/2 (theory)", std::sqrt(mc::kLectureVariance), -0.5, 1, nMax),
-         mc::guideLine("N^-3/2 (for comparison)", 1.1612, -1.5, 1, nMax, "#d62728")}};
+    mc::LogLogPlot plot{"Lab 1: plain Monte Carlo converges as N^-1/2",
+                        "samples N",
+                        "RMSE",
+                        {measured, mc::guideLine("sigma N^-1/2 (theory)",
+                                                 std::sqrt(mc::kLectureVariance), -0.5, 1, nMax)}};
     lab::writeOutputFile(options.outDir, "convergence.svg", mc::toSvg(plot));
 
     lab::writeSection(

@@ -68,7 +68,7 @@ void run(const lab::DriverOptions& options) {
     lab::writeOutputFile(options.outDir, "table.txt", table);
 
     const int runs = options.quick ? 40 : 400;
-    mc::PlotSeries measured{"your integrateStratified(N), RMSE over " + std::to_string(runs) +
+    mc::PlotSeries measured{"jittered, integrateStratified(N): RMSE over " + std::to_string(runs) +
                                 " seeds",
                             {},
                             {},
