@@ -1,4 +1,4 @@
-// The tests of each lab, registered by lab name in core/lab_test.cpp's labTests().
+// The tests of each lab, registered by lab name in core/registry.cpp's labTests().
 #pragma once
 
 #include "core/lab_test.h"

@@ -6,10 +6,9 @@
 // all its k tests: α_test = 1 − (1 − α_family)^(1/k).
 //
 // Conventions shared by every test below:
-// - A test returns a HypothesisTest whose p-value is the probability, under the null hypothesis, of
-// a
-//   statistic at least as extreme as the one observed. The grader fails the check when p < α
-//   (see judge()).
+// - A test returns a HypothesisTest whose p-value is the probability, under the null hypothesis,
+//   of a statistic at least as extreme as the one observed. The grader fails the check when
+//   p < α (see judge()).
 // - Every p-value comes from a Boost.Math distribution; upper tails use complement(), so a p-value
 //   of 1e-300 is 1e-300 and not 1 − 1 = 0. A p-value may underflow to exactly 0 only when the
 //   true value is below ~1e-308, which fails every α anyway.

@@ -82,7 +82,8 @@ mc::Vec3 directLight(const mc::SurfacePoint& x, const mc::Vec3& albedo, int ligh
             const double g = (cosR / r2) * (cosLightR / r2);
             // Finite unless x lies within ~1e-154 of y; such a sample is skipped, not Inf.
             if (!std::isfinite(g)) continue;
-            if (!tracer.unoccluded(mc::Ray{x.p + 1e-3 * x.n, y - (x.p + 1e-3 * x.n), 1.0 - 1e-7})) continue;
+            if (!tracer.unoccluded(mc::Ray{x.p + 1e-3 * x.n, y - (x.p + 1e-3 * x.n), 1.0 - 1e-7}))
+                continue;
             sum += g;
         }
         mc::Vec3 contribution = light.radiance * (sum * shape.area / double(k * k));

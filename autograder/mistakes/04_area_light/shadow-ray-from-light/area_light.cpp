@@ -1,4 +1,5 @@
-// Lab 4 catalogue: the shadow ray leaves the light point toward x and ends exactly at x: it hits x's own surface about half the time (acne).
+// Lab 4 catalogue: the shadow ray leaves the light point toward x and ends exactly at x: it hits
+// x's own surface about half the time (acne).
 #include "area_light.h"
 
 #include "mc/frame.h"

@@ -1,4 +1,5 @@
-// Lab 4 catalogue: the shadow ray has no end: tMax = ∞ runs into the light itself and what lies behind it.
+// Lab 4 catalogue: the shadow ray has no end: tMax = ∞ runs into the light itself and what lies
+// behind it.
 #include "area_light.h"
 
 #include "mc/frame.h"

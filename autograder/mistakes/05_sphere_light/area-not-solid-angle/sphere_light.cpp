@@ -45,7 +45,7 @@ double areaEstimate(const mc::SurfacePoint& x, const mc::Sphere& sphere, int sam
         const double cosR = glm::dot(x.n, d), cosLightR = -glm::dot(ny, d);
         if (!(cosR > 0.0) || !(cosLightR > 0.0)) continue;
         const double g = cosR / std::sqrt(r2); // cos θ alone: cos θ′/r² is missing
-        if (!std::isfinite(g)) continue; // y within ~1e-154 of x
+        if (!std::isfinite(g)) continue;       // y within ~1e-154 of x
         if (!tracer.unoccluded(mc::spawnRayTo(x.p, x.pError, x.n, y))) continue;
         sum += g;
     }
