@@ -1,6 +1,6 @@
 # The lab programs. Each lab is built twice when solutions/ is present: `labNN_name` from the
 # student's file in labs/, and `labNN_name_solution` from solutions/ (what the demo shows).
-add_library(lab_driver STATIC common/driver.cpp)
+add_library(lab_driver STATIC common/driver.cpp common/slide_render.cpp)
 target_link_libraries(lab_driver PUBLIC mc PRIVATE mclab_warnings)
 
 function(mclab_lab number name studentFile)

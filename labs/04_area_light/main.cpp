@@ -18,6 +18,7 @@
 //   lab04_area_light_solution --check-course-references ROOT [--quick]   (compares with them)
 
 #include "../common/driver.h"
+#include "../common/slide_render.h"
 #include "integrators.h"
 #include "mc/compare_figure.h"
 #include "mc/cpu_time.h"
@@ -314,6 +315,20 @@ void run(const lab::DriverOptions& options) {
     equalTime.file = equalTime.series.front().file;
     section.figures.push_back(equalCount);
     section.figures.push_back(equalTime);
+
+    // The lecture's slide of the area light: the quad scene at 16:9, 1 to 256 light samples.
+    std::printf("lab4_quad: for the slides\n");
+    const std::string quadFile = std::string(MCLAB_SOURCE_DIR) + "/scenes/lab4_quad.json";
+    section.figures.push_back(
+        lab::renderForSlides(options, mc::loadScene(quadFile), quadFile,
+                             {"lab4_quad",
+                              960,
+                              0.0,
+                              {1, 16, 256},
+                              "lab4_quad for the slides",
+                              "light sample",
+                              quad.render.exposure},
+                             [](int n) { return lab4::makeIntegrator(Strategy::LightArea, n); }));
 
     const std::string table = tableText(driver.runs());
     std::printf("\n%s", table.c_str());

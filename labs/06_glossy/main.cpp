@@ -19,6 +19,7 @@
 //   lab06_glossy_solution --check-course-references ROOT [--quick]   (compares with them)
 
 #include "../common/driver.h"
+#include "../common/slide_render.h"
 #include "area_light.h"
 #include "glossy.h"
 #include "integrators.h"
@@ -285,6 +286,20 @@ void run(const lab::DriverOptions& options) {
     }
     series.file = series.series.front().file;
 
+    // The lecture's slide: the five spheres at 16:9, every one in view, 1 to 256 samples.
+    std::printf("%s: for the slides\n", kScene);
+    const std::string sceneFile = std::string(MCLAB_SOURCE_DIR) + "/scenes/" + kScene + ".json";
+    const mc::DemoFigure slides =
+        lab::renderForSlides(options, mc::loadScene(sceneFile), sceneFile,
+                             {kScene,
+                              960,
+                              36.0,
+                              {1, 16, 256},
+                              std::string(kScene) + " for the slides",
+                              "sample",
+                              scene.render.exposure},
+                             [](int n) { return lab6::makeIntegrator(n); });
+
     // Without a course reference: an independent render at 4 times the most samples, whose own
     // relMSE is a quarter of the most-sampled image's.
     const Reference ref = reference(options, scene, 4 * counts.back(), &nonFinite);
@@ -348,7 +363,8 @@ void run(const lab::DriverOptions& options) {
           "camera, whose mirror direction meets the light; relMSE of the luminance over many "
           "runs against CPU seconds per estimate, for exponents 1 to 1000. Solid: lobe "
           "sampling; dashed: cosine-weighted hemisphere sampling. The higher the exponent, the "
-          "more the lobe's samples win."}}};
+          "more the lobe's samples win."},
+         slides}};
     lab::writeSection(options.outDir, section);
     if (nonFinite)
         std::printf("warning: %llu NaN/Inf samples in all; a correct glossyReflection() has "

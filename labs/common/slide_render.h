@@ -1,0 +1,40 @@
+// The lecture's larger renders of a lab scene (docs/lecture.md), beside the 320 × 240 ones the lab
+// and its grading use.
+//
+// A slide render keeps the scene's camera position and target and renders it at 16:9, the
+// vertical field of view widened where the slide should show more of the scene. Each render is
+// kept in OUT/render-cache/, keyed by the program that renders it (its executable's content),
+// the scene file, the size, the field of view, the sample count and the seed, so a second
+// ./mclab demo with nothing changed reads the image back instead of rendering it, and says so.
+#pragma once
+
+#include "driver.h"
+#include "mc/demo_section.h"
+#include "mc/render.h"
+#include "mc/scene.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace lab {
+
+struct SlideRenders {
+    std::string stem;        ///< the scene file's stem, "lab4_quad"
+    int width = 960;         ///< pixels; the height follows at 16:9
+    double fovY = 0.0;       ///< degrees; 0 keeps the scene's
+    std::vector<int> counts; ///< the sample counts of the series, e.g. {1, 16, 256}
+    std::string title;       ///< the figure's title, "lab4_quad for the slides"
+    std::string countLabel;  ///< "light sample" (pluralised by count)
+    double exposure = 0.0;
+};
+
+/// Renders (or reads back from the cache) one image of `scene` per count, one camera ray per
+/// pixel with `integratorFor(count)`, writes slide_<stem>_n<NNNN>.png into options.outDir, and
+/// returns the series as a figure for the section. --quick renders a quarter of the width and
+/// only the first and last counts. Prints what it rendered and what it reused.
+mc::DemoFigure renderForSlides(const DriverOptions& options, const mc::Scene& scene,
+                               const std::string& sceneFile, const SlideRenders& what,
+                               const std::function<mc::Integrator(int)>& integratorFor);
+
+} // namespace lab
