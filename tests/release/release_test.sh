@@ -117,4 +117,20 @@ grep -qi "not implemented" "$WORK/grade.log" || { tail -n 40 "$WORK/grade.log"; 
   fail "the skeleton's results.json is not a complete 0"
 if grep -q '"visibility": "hidden"' "$WORK/results.json"; then fail "results.json lists a hidden test"; fi
 
+step "grading labs 2 and 4 with a lab 2 that does not compile"
+# Lab 4 uses the student's own lab 2 in a release: it cannot build either, and its report points
+# to lab 2's errors instead of printing them again.
+mkdir -p "$WORK/broken/02_stratify" "$WORK/broken/04_area_light"
+cp "$TREE/labs/02_stratify/stratify.cpp" "$WORK/broken/02_stratify/stratify.cpp"
+cp "$TREE/labs/04_area_light/area_light.cpp" "$WORK/broken/04_area_light/area_light.cpp"
+echo "this line does not compile" >>"$WORK/broken/02_stratify/stratify.cpp"
+rc=0
+(cd "$WORK" && bash "$TREE/mclab" grade --submission broken --lab 2 4 --no-color --trust-submission) \
+  >"$WORK/broken.log" 2>&1 || rc=$?
+[ "$rc" -eq 0 ] || { tail -n 40 "$WORK/broken.log"; fail "./mclab grade exited $rc with a broken lab 2"; }
+errors=$(grep -c "this line does not compile" "$WORK/broken.log" || true)
+[ "$errors" -eq 1 ] || { cat "$WORK/broken.log"; fail "the compiler's error is printed $errors times, not once"; }
+grep -q "this lab uses .*02_stratify/stratify.cpp, which does not compile" "$WORK/broken.log" ||
+  { cat "$WORK/broken.log"; fail "lab 4's report does not point to lab 2's errors"; }
+
 step "passed"
