@@ -12,4 +12,5 @@ if(MCLAB_BUILD_TESTS)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/demo_lists_every_lab.sh $<TARGET_FILE:mclab-demo>
                    ${CMAKE_CURRENT_BINARY_DIR}/demo_lists_every_lab ${PROJECT_SOURCE_DIR}/labs
                    $<TARGET_FILE:lab01_integrate> $<TARGET_FILE:lab06_glossy>)
+  set_tests_properties(demo/lists_every_lab PROPERTIES LABELS program)
 endif()

@@ -74,18 +74,18 @@ if(MCLAB_BUILD_TESTS)
                labs/05_sphere_light/test_exact.cpp
                labs/06_glossy/test_lobe_math.cpp)
   target_link_libraries(mcgrade_judge_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
-  catch_discover_tests(mcgrade_judge_tests)
+  catch_discover_tests(mcgrade_judge_tests PROPERTIES LABELS unit)
   # The numbers of a check line: digits that show the distance to the bound, NaN and p < α never
   # on an ok line.
   add_executable(mcgrade_check_line_tests report/catch_main.cpp core/test_check_lines.cpp)
   target_link_libraries(mcgrade_check_line_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
-  catch_discover_tests(mcgrade_check_line_tests TEST_PREFIX "check_lines/")
+  catch_discover_tests(mcgrade_check_line_tests TEST_PREFIX "check_lines/" PROPERTIES LABELS unit)
   add_executable(mcgrade_core_tests report/catch_main.cpp core/test_object_cache.cpp
                  core/test_job_runner.cpp core/test_probe_flags.cpp core/test_diagnosis_rule.cpp)
   target_link_libraries(mcgrade_core_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
   target_include_directories(mcgrade_core_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
   target_compile_definitions(mcgrade_core_tests PRIVATE MCLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  catch_discover_tests(mcgrade_core_tests)
+  catch_discover_tests(mcgrade_core_tests PROPERTIES LABELS unit)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mistakes/CMakeLists.txt) # not in a student release
     add_subdirectory(mistakes)
   endif()
@@ -95,6 +95,7 @@ if(MCLAB_BUILD_TESTS)
     add_test(NAME grade/solutions_full_marks
              COMMAND mclab-grade --submission ${PROJECT_SOURCE_DIR}/solutions --repeat 2 --strict
                      --trust-submission)
+    set_tests_properties(grade/solutions_full_marks PROPERTIES LABELS slow)
     # Batch grading: a temporary folder holding the solutions, the skeleton, a compile error, an
     # empty folder and a stray file.
     add_executable(mcgrade_batch_tests report/catch_main.cpp batch/test_batch.cpp)

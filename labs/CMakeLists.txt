@@ -228,3 +228,9 @@ if(MCLAB_BUILD_TESTS)
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()
 endif()
+
+# Every test of the lab programs is labelled `program` (ctest -L program).
+get_property(lab_program_tests DIRECTORY PROPERTY TESTS)
+if(lab_program_tests)
+  set_tests_properties(${lab_program_tests} PROPERTIES LABELS program)
+endif()

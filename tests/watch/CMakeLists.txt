@@ -6,4 +6,4 @@ endif()
 add_test(NAME mclab/watch_grades_again_after_a_save
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/watch_test.sh ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE:mclab-grade> ${CMAKE_CURRENT_BINARY_DIR}/work)
-set_tests_properties(mclab/watch_grades_again_after_a_save PROPERTIES TIMEOUT 300)
+set_tests_properties(mclab/watch_grades_again_after_a_save PROPERTIES TIMEOUT 300 LABELS slow)
