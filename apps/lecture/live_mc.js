@@ -90,6 +90,16 @@
     parent.appendChild(b);
     return b;
   }
+  // "auto": calls step() every `ms` until it returns true or the button is pressed again.
+  function autoButton(parent, ms, step) {
+    var timer = null;
+    return button(parent, 'auto', function (b) {
+      var stop = function () { clearInterval(timer); timer = null; b.setAttribute('aria-pressed', 'false'); };
+      if (timer) { stop(); return; }
+      b.setAttribute('aria-pressed', 'true');
+      timer = setInterval(function () { if (step()) stop(); }, ms);
+    });
+  }
   function label(g, text, x, y, colour, size) {
     g.fillStyle = colour;
     g.font = size + 'px system-ui, sans-serif';
@@ -142,7 +152,7 @@
   }
 
   function integrateDemo(root) {
-    var u = rng(1), n = 0, sum = 0, sum2 = 0, history = [], timer = null;
+    var u = rng(1), n = 0, sum = 0, sum2 = 0, history = [];
     var panels = document.createElement('div'); panels.className = 'panels'; root.appendChild(panels);
     var panel = document.createElement('div'); panel.className = 'panel'; panels.appendChild(panel);
     var c = canvasIn(panel);
@@ -169,11 +179,7 @@
     var controls = document.createElement('div'); controls.className = 'controls'; root.appendChild(controls);
     button(controls, 'draw 10', function () { add(10); });
     button(controls, 'draw 1000', function () { add(1000); });
-    button(controls, 'auto', function (b) {
-      if (timer) { clearInterval(timer); timer = null; b.setAttribute('aria-pressed', 'false'); return; }
-      b.setAttribute('aria-pressed', 'true');
-      timer = setInterval(function () { add(Math.max(1, Math.floor(n / 20))); if (n > 1e6) { clearInterval(timer); timer = null; b.setAttribute('aria-pressed', 'false'); } }, 50);
-    });
+    autoButton(controls, 50, function () { add(Math.max(1, Math.floor(n / 20))); return n > 1e6; });
     button(controls, 'reset', reset);
     window.addEventListener('resize', show);
     add(100); // the slide opens on a run under way
@@ -247,7 +253,7 @@
       { name: 'polar, r = u (wrong)', pts: [] },
       { name: 'polar, r = √u', pts: [] },
       { name: 'concentric', pts: [] }];
-    var u = rng(3), accepted = 0, draws = 0, timer = null;
+    var u = rng(3), accepted = 0, draws = 0;
     kinds.forEach(function (k) {
       var panel = document.createElement('div'); panel.className = 'panel'; panels.appendChild(panel);
       k.c = canvasIn(panel);
@@ -286,11 +292,7 @@
     var controls = document.createElement('div'); controls.className = 'controls'; root.appendChild(controls);
     button(controls, 'draw 1', function () { add(1); });
     button(controls, 'draw 100', function () { add(100); });
-    button(controls, 'auto', function (b) {
-      if (timer) { clearInterval(timer); timer = null; b.setAttribute('aria-pressed', 'false'); return; }
-      b.setAttribute('aria-pressed', 'true');
-      timer = setInterval(function () { add(5); if (accepted >= 3000) { clearInterval(timer); timer = null; b.setAttribute('aria-pressed', 'false'); } }, 30);
-    });
+    autoButton(controls, 30, function () { add(5); return accepted >= 3000; });
     button(controls, 'reset', function () { u = rng(3); accepted = 0; draws = 0; kinds.forEach(function (k) { k.pts = []; if (k.rejected) k.rejected = []; }); show(); });
     window.addEventListener('resize', show);
     add(300); // the slide opens with 300 points of each
