@@ -50,12 +50,19 @@ if(MCLAB_BUILD_TESTS)
   if(Catch2_FOUND)
     add_library(mclab_catch2 INTERFACE)
     target_include_directories(mclab_catch2 INTERFACE ${PROJECT_SOURCE_DIR}/tests/catch)
+    target_compile_definitions(mclab_catch2 INTERFACE MCLAB_CATCH2_MAJOR=${Catch2_VERSION_MAJOR})
+    # One main() for every test program: Catch2 3's own, or Catch2 2's compiled once
+    # (tests/catch/catch_main.cpp); the linker takes it from the archive, as nothing else
+    # defines main().
     if(Catch2_VERSION VERSION_GREATER_EQUAL 3)
       target_link_libraries(mclab_catch2 INTERFACE Catch2::Catch2WithMain)
     else()
-      target_link_libraries(mclab_catch2 INTERFACE Catch2::Catch2)
+      add_library(mclab_catch2_main STATIC ${PROJECT_SOURCE_DIR}/tests/catch/catch_main.cpp)
+      target_include_directories(mclab_catch2_main PRIVATE ${PROJECT_SOURCE_DIR}/tests/catch)
+      target_compile_definitions(mclab_catch2_main PRIVATE MCLAB_CATCH2_MAJOR=${Catch2_VERSION_MAJOR})
+      target_link_libraries(mclab_catch2_main PUBLIC Catch2::Catch2)
+      target_link_libraries(mclab_catch2 INTERFACE mclab_catch2_main Catch2::Catch2)
     endif()
-    target_compile_definitions(mclab_catch2 INTERFACE MCLAB_CATCH2_MAJOR=${Catch2_VERSION_MAJOR})
     # g++ 13 and newer: -Wdangling-reference misfires on a reference bound to an entry of a static
     # table that is looked up with a temporary key (named() in
     # autograder/labs/05_sphere_light/test_exact.cpp); off for the tests alone.

@@ -70,17 +70,17 @@ endif()
 
 if(MCLAB_BUILD_TESTS)
   # The judges' own exact answers, checked against independent computations.
-  add_executable(mcgrade_judge_tests report/catch_main.cpp labs/04_area_light/test_irradiance.cpp
+  add_executable(mcgrade_judge_tests labs/04_area_light/test_irradiance.cpp
                labs/05_sphere_light/test_exact.cpp
                labs/06_glossy/test_lobe_math.cpp)
   target_link_libraries(mcgrade_judge_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
   catch_discover_tests(mcgrade_judge_tests PROPERTIES LABELS unit)
   # The numbers of a check line: digits that show the distance to the bound, NaN and p < α never
   # on an ok line.
-  add_executable(mcgrade_check_line_tests report/catch_main.cpp core/test_check_lines.cpp)
+  add_executable(mcgrade_check_line_tests core/test_check_lines.cpp)
   target_link_libraries(mcgrade_check_line_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
   catch_discover_tests(mcgrade_check_line_tests TEST_PREFIX "check_lines/" PROPERTIES LABELS unit)
-  add_executable(mcgrade_core_tests report/catch_main.cpp core/test_object_cache.cpp
+  add_executable(mcgrade_core_tests core/test_object_cache.cpp
                  core/test_job_runner.cpp core/test_probe_flags.cpp core/test_diagnosis_rule.cpp)
   target_link_libraries(mcgrade_core_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
   target_include_directories(mcgrade_core_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -98,7 +98,7 @@ if(MCLAB_BUILD_TESTS)
     set_tests_properties(grade/solutions_full_marks PROPERTIES LABELS slow)
     # Batch grading: a temporary folder holding the solutions, the skeleton, a compile error, an
     # empty folder and a stray file.
-    add_executable(mcgrade_batch_tests report/catch_main.cpp batch/test_batch.cpp)
+    add_executable(mcgrade_batch_tests batch/test_batch.cpp)
     target_link_libraries(mcgrade_batch_tests PRIVATE mcgrade_batch mclab_catch2 mclab_warnings)
     target_compile_definitions(mcgrade_batch_tests PRIVATE
                                MCLAB_GRADER="$<TARGET_FILE:mclab-grade>"

@@ -16,7 +16,7 @@ if(MCLAB_BUILD_TESTS)
   target_link_libraries(test_image_probe PRIVATE mcgrade_runner mc mclab_warnings)
   target_include_directories(test_image_probe PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
-  add_executable(mcgrade_image_tests tests/catch_main.cpp tests/test_image_compare.cpp
+  add_executable(mcgrade_image_tests tests/test_image_compare.cpp
                                      tests/test_reference_store.cpp tests/test_image_test.cpp)
   target_link_libraries(mcgrade_image_tests PRIVATE mcgrade_image mclab_catch2 mclab_warnings)
   target_compile_definitions(mcgrade_image_tests PRIVATE

@@ -9,7 +9,7 @@ target_link_libraries(mcgrade_report PUBLIC mcgrade_core mc nlohmann_json::nlohm
                       PRIVATE mclab_warnings)
 
 if(MCLAB_BUILD_TESTS)
-  add_executable(mcgrade_report_tests catch_main.cpp test_report.cpp)
+  add_executable(mcgrade_report_tests test_report.cpp)
   target_link_libraries(mcgrade_report_tests PRIVATE mcgrade_report mclab_catch2 mclab_warnings)
   include(Catch)
   catch_discover_tests(mcgrade_report_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS unit)

@@ -19,7 +19,7 @@ if(MCLAB_BUILD_TESTS)
     list(APPEND RUNNER_TEST_CHILD_TARGETS child_${name})
   endforeach()
 
-  add_executable(mcgrade_runner_tests test_main.cpp test_runner.cpp test_channel.cpp
+  add_executable(mcgrade_runner_tests test_runner.cpp test_channel.cpp
                                     test_sandbox.cpp)
   target_link_libraries(mcgrade_runner_tests PRIVATE mcgrade_runner mclab_catch2 mclab_warnings
                                                      Threads::Threads)
