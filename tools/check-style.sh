@@ -2,8 +2,8 @@
 # The tree's style, as CI checks it: every tracked C++ file formatted by .clang-format (with
 # clang-format 14, Debian 12's: other versions format some constructs differently, so with
 # another version the format check is skipped, saying so), and every shell script clean under
-# shellcheck. Exit 0 when both pass, 1 when either finds something (listed), 2 when a tool is
-# missing.
+# the shellcheck linter. Exit 0 when both pass, 1 when either finds something (listed), 2 when a
+# tool is missing.
 #
 #   tools/check-style.sh
 set -eu
