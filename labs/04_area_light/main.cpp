@@ -316,19 +316,17 @@ void run(const lab::DriverOptions& options) {
     section.figures.push_back(equalCount);
     section.figures.push_back(equalTime);
 
-    // The lecture's slide of the area light: the quad scene at 16:9, 1 to 256 light samples.
-    std::printf("lab4_quad: for the slides\n");
-    const std::string quadFile = std::string(MCLAB_SOURCE_DIR) + "/scenes/lab4_quad.json";
-    section.figures.push_back(
-        lab::renderForSlides(options, mc::loadScene(quadFile), quadFile,
-                             {"lab4_quad",
-                              960,
-                              0.0,
-                              {1, 16, 256},
-                              "lab4_quad for the slides",
-                              "light sample",
-                              quad.render.exposure},
-                             [](int n) { return lab4::makeIntegrator(Strategy::LightArea, n); }));
+    // The lecture's slides: each scene at 16:9, 1 to 256 light samples.
+    for (const char* stem : kScenes) {
+        std::printf("%s: for the slides\n", stem);
+        const std::string file = std::string(MCLAB_SOURCE_DIR) + "/scenes/" + stem + ".json";
+        const mc::Scene full = mc::loadScene(file);
+        section.figures.push_back(lab::renderForSlides(
+            options, full, file,
+            {stem, 960, 0.0, std::string(stem) + " for the slides", full.render.exposure},
+            lab::countFrames({1, 16, 256}, "light sample",
+                             [](int n) { return lab4::makeIntegrator(Strategy::LightArea, n); })));
+    }
 
     const std::string table = tableText(driver.runs());
     std::printf("\n%s", table.c_str());

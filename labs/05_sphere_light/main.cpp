@@ -19,6 +19,7 @@
 // log-log) and section.json.
 
 #include "../common/driver.h"
+#include "../common/slide_render.h"
 #include "integrators.h"
 #include "mc/compare_figure.h"
 #include "mc/cpu_time.h"
@@ -333,6 +334,20 @@ void run(const lab::DriverOptions& options) {
              "relMSE against CPU seconds for 1 to " + std::to_string(counts.back()) +
                  " samples per camera hit, log-log: a lower line is a better strategy at "
                  "every budget."});
+
+        // The lecture's slide: naive, area and cone at the same sample count, at 16:9.
+        std::printf("%s: for the slides\n", stem);
+        const std::string file = std::string(MCLAB_SOURCE_DIR) + "/scenes/" + stem + ".json";
+        const mc::Scene full = mc::loadScene(file);
+        std::vector<lab::SlideFrame> frames;
+        for (Strategy strategy : kStrategies)
+            frames.push_back(
+                {lab5::strategyTag(strategy),
+                 std::string(lab5::strategyName(strategy)) + ", " + samplesLabel(kBudgetSamples),
+                 lab5::makeIntegrator(strategy, kBudgetSamples)});
+        section.figures.push_back(lab::renderForSlides(
+            options, full, file,
+            {stem, 960, 0.0, std::string(stem) + " for the slides", full.render.exposure}, frames));
     }
 
     const std::string table = tableText(driver.runs());

@@ -289,16 +289,10 @@ void run(const lab::DriverOptions& options) {
     // The lecture's slide: the five spheres at 16:9, every one in view, 1 to 256 samples.
     std::printf("%s: for the slides\n", kScene);
     const std::string sceneFile = std::string(MCLAB_SOURCE_DIR) + "/scenes/" + kScene + ".json";
-    const mc::DemoFigure slides =
-        lab::renderForSlides(options, mc::loadScene(sceneFile), sceneFile,
-                             {kScene,
-                              960,
-                              36.0,
-                              {1, 16, 256},
-                              std::string(kScene) + " for the slides",
-                              "sample",
-                              scene.render.exposure},
-                             [](int n) { return lab6::makeIntegrator(n); });
+    const mc::DemoFigure slides = lab::renderForSlides(
+        options, mc::loadScene(sceneFile), sceneFile,
+        {kScene, 960, 36.0, std::string(kScene) + " for the slides", scene.render.exposure},
+        lab::countFrames({1, 16, 256}, "sample", [](int n) { return lab6::makeIntegrator(n); }));
 
     // Without a course reference: an independent render at 4 times the most samples, whose own
     // relMSE is a quarter of the most-sampled image's.

@@ -53,35 +53,45 @@ std::string fourDigits(int n) {
 
 } // namespace
 
+std::vector<SlideFrame> countFrames(const std::vector<int>& counts, const std::string& countLabel,
+                                    const std::function<mc::Integrator(int)>& integratorFor) {
+    std::vector<SlideFrame> frames;
+    for (int n : counts)
+        frames.push_back({"n" + fourDigits(n),
+                          std::to_string(n) + " " + countLabel + (n == 1 ? "" : "s"),
+                          integratorFor(n)});
+    return frames;
+}
+
 mc::DemoFigure renderForSlides(const DriverOptions& options, const mc::Scene& original,
                                const std::string& sceneFile, const SlideRenders& what,
-                               const std::function<mc::Integrator(int)>& integratorFor) {
+                               std::vector<SlideFrame> frames) {
     const int width = options.quick ? what.width / 4 : what.width, height = width * 9 / 16;
     const mc::Camera& c = original.camera;
     mc::Scene scene = original;
     scene.camera = mc::Camera(c.eye(), c.lookAt(), c.up(), what.fovY > 0 ? what.fovY : c.fovY(),
                               width, height);
-    std::vector<int> counts = what.counts;
-    if (options.quick && counts.size() > 2) counts = {counts.front(), counts.back()};
+    if (options.quick && frames.size() > 2) frames = {frames.front(), frames.back()};
 
     const fs::path cache = fs::path(options.outDir).parent_path() / "render-cache";
     const std::string program = programKey();
     std::error_code ec;
     if (!program.empty()) fs::create_directories(cache, ec);
+    const std::string sceneText = readAll(sceneFile);
 
     mc::DemoFigure figure;
     figure.title = what.title;
     figure.caption = std::to_string(width) + " × " + std::to_string(height) +
                      ", one camera ray per pixel, for the lecture's slides";
     int reused = 0, rendered = 0;
-    for (int n : counts) {
-        const std::string name = "slide_" + what.stem + "_n" + fourDigits(n);
+    for (const SlideFrame& frame : frames) {
+        const std::string name = "slide_" + what.stem + "_" + frame.tag;
         char key[17];
         std::snprintf(key, sizeof key, "%016llx",
-                      static_cast<unsigned long long>(fnv(
-                          program + "|" + readAll(sceneFile) + "|" + std::to_string(width) + "x" +
-                          std::to_string(height) + "|" + std::to_string(scene.camera.fovY()) + "|" +
-                          std::to_string(n) + "|" + std::to_string(options.seed))));
+                      static_cast<unsigned long long>(
+                          fnv(program + "|" + sceneText + "|" + std::to_string(width) + "x" +
+                              std::to_string(height) + "|" + std::to_string(scene.camera.fovY()) +
+                              "|" + frame.tag + "|" + std::to_string(options.seed))));
         const std::string cached = (cache / (what.stem + "-" + key + ".pfm")).string();
         mc::Image image;
         std::string error;
@@ -93,8 +103,7 @@ mc::DemoFigure renderForSlides(const DriverOptions& options, const mc::Scene& or
             ro.samplesPerPixel = 1;
             ro.seed = options.seed;
             ro.progress = mc::RenderOptions::Progress::Never;
-            const mc::RenderResult r = mc::render(scene, integratorFor(n), ro);
-            image = r.mean;
+            image = mc::render(scene, frame.integrator, ro).mean;
             ++rendered;
             if (!program.empty() && !mc::writePfm(cached, image, &error))
                 std::printf("note: the render cache %s cannot be written (%s); rendering again "
@@ -103,8 +112,7 @@ mc::DemoFigure renderForSlides(const DriverOptions& options, const mc::Scene& or
         }
         if (!mc::writePng(options.outDir + "/" + name + ".png", image, what.exposure, &error))
             throw std::runtime_error(error);
-        figure.series.push_back(
-            {name + ".png", std::to_string(n) + " " + what.countLabel + (n == 1 ? "" : "s")});
+        figure.series.push_back({name + ".png", frame.label});
     }
     figure.file = figure.series.front().file;
     std::printf("  %s for the slides (%dx%d): %d rendered, %d reused from %s\n", what.stem.c_str(),

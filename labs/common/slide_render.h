@@ -20,21 +20,30 @@
 namespace lab {
 
 struct SlideRenders {
-    std::string stem;        ///< the scene file's stem, "lab4_quad"
-    int width = 960;         ///< pixels; the height follows at 16:9
-    double fovY = 0.0;       ///< degrees; 0 keeps the scene's
-    std::vector<int> counts; ///< the sample counts of the series, e.g. {1, 16, 256}
-    std::string title;       ///< the figure's title, "lab4_quad for the slides"
-    std::string countLabel;  ///< "light sample" (pluralised by count)
+    std::string stem;  ///< the scene file's stem, "lab4_quad"
+    int width = 960;   ///< pixels; the height follows at 16:9
+    double fovY = 0.0; ///< degrees; 0 keeps the scene's
+    std::string title; ///< the figure's title, "lab4_quad for the slides"
     double exposure = 0.0;
 };
 
-/// Renders (or reads back from the cache) one image of `scene` per count, one camera ray per
-/// pixel with `integratorFor(count)`, writes slide_<stem>_n<NNNN>.png into options.outDir, and
-/// returns the series as a figure for the section. --quick renders a quarter of the width and
-/// only the first and last counts. Prints what it rendered and what it reused.
+/// One image of a slide's series: `tag` names its file (slide_<stem>_<tag>.png) and its cache
+/// entry, `label` is what the slide's stepper shows.
+struct SlideFrame {
+    std::string tag, label;
+    mc::Integrator integrator;
+};
+
+/// The frames of a series over sample counts: tag n0016, label "16 light samples".
+std::vector<SlideFrame> countFrames(const std::vector<int>& counts, const std::string& countLabel,
+                                    const std::function<mc::Integrator(int)>& integratorFor);
+
+/// Renders (or reads back from the cache) one image of `scene` per frame, one camera ray per
+/// pixel, writes slide_<stem>_<tag>.png into options.outDir, and returns the series as a figure
+/// for the section. --quick renders a quarter of the width and only the first and last frames.
+/// Prints what it rendered and what it reused.
 mc::DemoFigure renderForSlides(const DriverOptions& options, const mc::Scene& scene,
                                const std::string& sceneFile, const SlideRenders& what,
-                               const std::function<mc::Integrator(int)>& integratorFor);
+                               std::vector<SlideFrame> frames);
 
 } // namespace lab
