@@ -18,6 +18,21 @@ namespace {
 // The lecture's single drand48 runs, for comparison: N = 1 … 100000.
 const double kLectureTable[] = {2.75039, 1.9893, 1.79139, 1.75146, 1.77313, 1.77862};
 
+// The lecture's own runs on the convergence plot: the error of each single run (one run
+// scatters about the RMSE line).
+mc::PlotSeries lectureErrors(double nMax) {
+    mc::PlotSeries s{"the lecture's single runs, |error|", {}, {}, "#9467bd"};
+    double n = 1;
+    for (double value : kLectureTable) {
+        if (n <= nMax) {
+            s.x.push_back(n);
+            s.y.push_back(std::fabs(value - mc::kLectureIntegral));
+        }
+        n *= 10;
+    }
+    return s;
+}
+
 std::string lectureTable(std::uint64_t seed) {
     std::string text;
     char line[160];
@@ -67,11 +82,13 @@ void run(const lab::DriverOptions& options) {
         std::printf("%8d  %12.3e  %14.3e\n", n, e, std::sqrt(mc::kLectureVariance / n));
     }
     const double nMax = measured.x.back();
-    mc::LogLogPlot plot{"Lab 1: plain Monte Carlo converges as N^-1/2",
-                        "samples N",
-                        "RMSE",
-                        {measured, mc::guideLine("sigma N^-1/2 (theory)",
-                                                 std::sqrt(mc::kLectureVariance), -0.5, 1, nMax)}};
+    mc::LogLogPlot plot{
+        "Lab 1: plain Monte Carlo converges as N^-1/2",
+        "samples N",
+        "RMSE",
+        {measured,
+         mc::guideLine("sigma N^-1/2 (theory)", std::sqrt(mc::kLectureVariance), -0.5, 1, nMax),
+         lectureErrors(nMax)}};
     lab::writeOutputFile(options.outDir, "convergence.svg", mc::toSvg(plot));
 
     lab::writeSection(

@@ -18,6 +18,23 @@ namespace {
 // The lecture's single drand48 runs: N = 1 … 100000.
 const double kLectureTable[] = {2.70457, 1.72858, 1.77925, 1.77606, 1.77610, 1.77610};
 
+// The lecture's own runs on the convergence plot: the error of each single run, where it is
+// larger than the 5 decimals the lecture printed can resolve (its 1.77610 at N = 10^4 and 10^5
+// is exact to them).
+mc::PlotSeries lectureErrors(double nMax) {
+    mc::PlotSeries s{"the lecture's single runs, |error|", {}, {}, "#9467bd"};
+    double n = 1;
+    for (double value : kLectureTable) {
+        const double error = std::fabs(value - mc::kLectureIntegral);
+        if (n <= nMax && error > 5e-6) {
+            s.x.push_back(n);
+            s.y.push_back(error);
+        }
+        n *= 10;
+    }
+    return s;
+}
+
 std::string lectureTable(std::uint64_t seed) {
     std::string text;
     char line[160];
@@ -86,7 +103,8 @@ void run(const lab::DriverOptions& options) {
         {measured,
          mc::guideLine("sigma N^-1/2 (plain Monte Carlo)", std::sqrt(mc::kLectureVariance), -0.5, 1,
                        nMax),
-         mc::guideLine("1.1612 N^-3/2 (jittered, theory)", 1.1612, -1.5, 1, nMax, "#d62728")}};
+         mc::guideLine("1.1612 N^-3/2 (jittered, theory)", 1.1612, -1.5, 1, nMax, "#d62728"),
+         lectureErrors(nMax)}};
     lab::writeOutputFile(options.outDir, "convergence.svg", mc::toSvg(plot));
     lab::writeOutputFile(options.outDir, "jittered_8x5.svg", jitteredPicture(8, 5, options.seed));
 
