@@ -20,21 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The file of a compiler log's first error ("path:line:col: error: ..."), or "".
-std::string firstErrorFile(const std::string& log) {
-    const std::size_t at = log.find(": error:");
-    if (at == std::string::npos) return "";
-    const std::size_t begin =
-        log.rfind('\n', at) == std::string::npos ? 0 : log.rfind('\n', at) + 1;
-    std::string where = log.substr(begin, at - begin); // path:line:col
-    for (int field = 0; field < 2; ++field) {
-        const std::size_t colon = where.rfind(':');
-        if (colon == std::string::npos) return "";
-        where.resize(colon);
-    }
-    return where;
-}
-
 const TestDefinition& definition(const std::string& lab, const std::string& id) {
     const auto& tests = labTests(lab);
     auto it = std::find_if(tests.begin(), tests.end(),
@@ -204,17 +189,14 @@ GradeReport Grader::run(std::uint64_t seed,
         summary.buildLog = lab.build.ok ? "" : lab.build.log;
         // A lab that fails only because an earlier lab's file it uses does not compile (a
         // student's lab 2, used by lab 4) points there instead of printing the errors again.
-        if (!lab.build.ok)
-            for (const LabSummary& earlier : report.labs)
-                if (!earlier.built) {
-                    const std::string file = firstErrorFile(earlier.buildLog);
-                    if (!file.empty() && firstErrorFile(summary.buildLog) == file) {
-                        summary.buildLog = "this lab uses " + file +
-                                           ", which does not compile: its errors are under " +
-                                           earlier.lab + " above";
-                        break;
-                    }
-                }
+        const std::string& failed = lab.build.failedSource;
+        for (const Lab* earlier = labs_.data(); !failed.empty() && earlier != &lab; ++earlier)
+            if (earlier->build.failedSource == failed) {
+                summary.buildLog = "this lab uses " + failed +
+                                   ", which does not compile: its errors are under " +
+                                   earlier->spec.lab + " above";
+                break;
+            }
         summary.notes = lab.build.notes;
         // A lab's diagnoses are checked against all its tests' outcomes before any is reported.
         std::vector<TestResult*> labResults;

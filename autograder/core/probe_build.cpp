@@ -444,6 +444,9 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
         argv.insert(argv.end(), {"-c", source, "-o", object});
         build.ok = build.ok &&
                    compile(argv, object, studentUser, compileSandbox, compileSeconds, log, stopped);
+        if (!build.ok && build.failedSource.empty())
+            for (const auto& [copy, original] : copies)
+                if (copy == source) build.failedSource = original;
         // The object is the student's file: the grader takes a copy it owns, never a link.
         if (build.ok) {
             const fs::path copy = objectsDir / fs::path(object).filename();

@@ -21,6 +21,8 @@ struct ProbeBuild {
     std::string binary;  ///< the probe's path when ok
     std::string log;     ///< the compiler's output (its first errors when !ok)
     std::string missing; ///< a student file that was not found, if that is why it failed
+    /// The student file (its path in the submission) whose compile failed, if that is why.
+    std::string failedSource;
     /// One line per earlier lab's file linked in (LabSpec::uses), saying whose copy it was.
     std::vector<std::string> reliedOn;
     /// Lines for LabSummary::notes: a student file that runs code before main (a constructor
