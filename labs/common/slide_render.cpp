@@ -92,7 +92,10 @@ mc::DemoFigure renderForSlides(const DriverOptions& options, const mc::Scene& or
                           fnv(program + "|" + sceneText + "|" + std::to_string(width) + "x" +
                               std::to_string(height) + "|" + std::to_string(scene.camera.fovY()) +
                               "|" + frame.tag + "|" + std::to_string(options.seed))));
-        const std::string cached = (cache / (what.stem + "-" + key + ".pfm")).string();
+        // One entry per frame: stem-tag-key.pfm, the older keys of the same frame removed when a
+        // new one is written, so the cache does not grow with every rebuild.
+        const std::string prefix = what.stem + "-" + frame.tag + "-";
+        const std::string cached = (cache / (prefix + key + ".pfm")).string();
         mc::Image image;
         std::string error;
         if (!program.empty() && fs::is_regular_file(cached, ec) &&
@@ -105,6 +108,9 @@ mc::DemoFigure renderForSlides(const DriverOptions& options, const mc::Scene& or
             ro.progress = mc::RenderOptions::Progress::Never;
             image = mc::render(scene, frame.integrator, ro).mean;
             ++rendered;
+            for (const auto& entry : fs::directory_iterator(cache, ec))
+                if (entry.path().filename().string().rfind(prefix, 0) == 0)
+                    fs::remove(entry.path(), ec);
             if (!program.empty() && !mc::writePfm(cached, image, &error))
                 std::printf("note: the render cache %s cannot be written (%s); rendering again "
                             "next time\n",
