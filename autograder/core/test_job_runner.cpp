@@ -1,10 +1,12 @@
 // The grader's job runner: every job runs once, the caller sees them finish in order, jobs run
 // side by side, and one marked to run alone never shares the time with another.
 #include "core/job_runner.h"
+#include "core/lab_test.h"
 #include "mclab_catch.h"
 
 #include <atomic>
 #include <chrono>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -81,4 +83,36 @@ TEST_CASE("job runner: one worker, no jobs, more workers than jobs", "[job_runne
             2, 16, [](std::size_t) { return false; }, [&](std::size_t i) { two.run(i, false); });
     }
     CHECK(two.runs == std::vector<int>{1, 1});
+}
+
+// TestContext::forEachCase: cases run several at once, but what is recorded is what the loop
+// `work(i); judge(i);` records: judged in order, up to the first case that threw, which is then
+// rethrown; no case starts once an earlier one has thrown.
+TEST_CASE("forEachCase judges in order and stops at the first failing case", "[job_runner]") {
+    mc::grade::LabSpec lab;
+    mc::grade::TestSpec test;
+    mc::grade::TestContext ctx(lab, test, "", 1, 0.01, {});
+    ctx.setParallelRuns(2);
+    std::vector<int> done(20, 0);
+    std::vector<std::size_t> judged;
+    std::atomic<int> started{0};
+    auto work = [&](mc::grade::TestContext&, std::size_t i) {
+        ++started;
+        if (i == 5) throw std::runtime_error("case 5 failed");
+        // The others take a while, so the failure is recorded long before a worker takes its
+        // next case.
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        done[i] = 1;
+    };
+    CHECK_THROWS_WITH(ctx.forEachCase(20, work, [&](std::size_t i) { judged.push_back(i); }),
+                      "case 5 failed");
+    CHECK(judged == std::vector<std::size_t>{0, 1, 2, 3, 4});
+    // Two workers: after case 5 throws, at most the one case already taken by the other runs.
+    CHECK(started.load() <= 7);
+
+    judged.clear();
+    ctx.forEachCase(
+        8, [](mc::grade::TestContext&, std::size_t) {},
+        [&](std::size_t i) { judged.push_back(i); });
+    CHECK(judged == std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7});
 }
