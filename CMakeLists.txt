@@ -81,6 +81,8 @@ if(MCLAB_BUILD_TESTS)
 endif()
 set(MCLAB_TESTS_BUILT ${MCLAB_BUILD_TESTS} CACHE INTERNAL "whether this configure found Catch2 and built the tests")
 
+include(cmake/lab_manifest.cmake)
+
 add_subdirectory(common)
 add_subdirectory(apps)
 add_subdirectory(labs)

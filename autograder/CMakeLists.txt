@@ -42,20 +42,28 @@ add_library(mcgrade_core STATIC
   core/probe_build.cpp
   core/quadrature.cpp
   core/estimator_checks.cpp core/heatmap_svg.cpp core/registry.cpp core/grading.cpp
-  core/diagnosis_rule.cpp
-  labs/01_integrate/judge.cpp labs/02_stratify/judge.cpp
-  labs/03_sampling/judge.cpp labs/03_sampling/catalogue.cpp
-  labs/04_area_light/judge.cpp labs/04_area_light/cases.cpp labs/04_area_light/irradiance.cpp
-  labs/04_area_light/mistakes.cpp
-  labs/05_sphere_light/judge.cpp labs/05_sphere_light/cases.cpp labs/05_sphere_light/exact.cpp
-  labs/06_glossy/judge.cpp)
+  core/diagnosis_rule.cpp)
 target_include_directories(mcgrade_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(mcgrade_core PUBLIC mcgrade_stats mcgrade_runner mc nlohmann_json::nlohmann_json
                       PRIVATE mclab_warnings)
-# The judges of labs 4-6 call the image tests, which are built on mcgrade_core: a cycle of two
-# static libraries, which CMake links by repeating them.
-target_link_libraries(mcgrade_core PUBLIC mcgrade_image)
+
+# Each lab's judge, from its manifest's "judge" (sources in autograder/labs/<lab>/) and the
+# judges' own tests from "judge_tests". An OBJECT library: every judge's MCLAB_REGISTER_LAB is
+# linked into whatever grades (core/lab_registry.h).
+set(judgeSources "")
+set(judgeTestSources "")
+foreach(manifest ${MCLAB_LAB_MANIFESTS})
+  get_filename_component(judgeDir ${manifest} DIRECTORY)
+  mclab_manifest_list(sources ${manifest} judge)
+  mclab_manifest_list(tests ${manifest} judge_tests)
+  list(TRANSFORM sources PREPEND ${judgeDir}/)
+  list(TRANSFORM tests PREPEND ${judgeDir}/)
+  list(APPEND judgeSources ${sources})
+  list(APPEND judgeTestSources ${tests})
+endforeach()
+add_library(mcgrade_judges OBJECT ${judgeSources})
+target_link_libraries(mcgrade_judges PUBLIC mcgrade_core mcgrade_image PRIVATE mclab_warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.cpp)
   add_subdirectory(report)
@@ -65,15 +73,15 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.cpp)
   target_link_libraries(mcgrade_batch PUBLIC mcgrade_core mcgrade_report mcgrade_runner
                         PRIVATE mclab_warnings Threads::Threads)
   add_executable(mclab-grade grade_main.cpp)
-  target_link_libraries(mclab-grade PRIVATE mcgrade_core mcgrade_report mcgrade_batch mclab_warnings)
+  target_link_libraries(mclab-grade PRIVATE mcgrade_judges mcgrade_core mcgrade_report mcgrade_batch
+                                            mclab_warnings)
 endif()
 
 if(MCLAB_BUILD_TESTS)
   # The judges' own exact answers, checked against independent computations.
-  add_executable(mcgrade_judge_tests labs/04_area_light/test_irradiance.cpp
-               labs/05_sphere_light/test_exact.cpp
-               labs/06_glossy/test_lobe_math.cpp)
-  target_link_libraries(mcgrade_judge_tests PRIVATE mcgrade_core mclab_catch2 mclab_warnings)
+  add_executable(mcgrade_judge_tests core/test_lab_registry.cpp ${judgeTestSources})
+  target_link_libraries(mcgrade_judge_tests PRIVATE mcgrade_judges mclab_catch2 mclab_warnings)
+  target_compile_definitions(mcgrade_judge_tests PRIVATE MCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(mcgrade_judge_tests PROPERTIES LABELS unit)
   # The numbers of a check line: digits that show the distance to the bound, NaN and p < α never
   # on an ok line.

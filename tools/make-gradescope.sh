@@ -88,7 +88,7 @@ count=0
 while IFS= read -r rel; do
   case $rel in
   autograder/mistakes/* | autograder/gradescope/*) continue ;;
-  CMakeLists.txt | CMakePresets.json | mclab | common/* | apps/* | labs/* | autograder/* | tools/* | scenes/* | solutions/* | third_party/*) ;;
+  CMakeLists.txt | CMakePresets.json | mclab | cmake/* | common/* | apps/* | labs/* | autograder/* | tools/* | scenes/* | solutions/* | third_party/*) ;;
   *) continue ;;
   esac
   [ -f "$ROOT/$rel" ] || continue

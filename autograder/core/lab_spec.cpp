@@ -38,6 +38,21 @@ Visibility parseVisibility(const std::string& path, const std::string& where,
          "visibility '" + v + "' is not one of visible, hidden, after_due_date, after_published");
 }
 
+// A list of plain file names (no folder, no "..") at `where`, e.g. the lab's given sources.
+std::vector<std::string> fileNames(const std::string& path, const std::string& where,
+                                   const json& list) {
+    if (!list.is_array()) fail(path, where, "expected a list of file names");
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string name = list[i].is_string() ? list[i].get<std::string>() : "";
+        if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
+            fail(path, where + "/" + std::to_string(i),
+                 "a file name in the lab's own folder, such as \"integrators.cpp\"");
+        names.push_back(name);
+    }
+    return names;
+}
+
 } // namespace
 
 LabSpec loadLabSpec(const std::string& path) {
@@ -51,7 +66,8 @@ LabSpec loadLabSpec(const std::string& path) {
     }
     if (!j.is_object()) fail(path, "/", "expected a JSON object");
     onlyKeys(path, "", j,
-             {"lab", "title", "student_files", "uses", "probe_sources", "limits", "tests"});
+             {"lab", "title", "given", "program", "judge", "judge_tests", "student_files", "uses",
+              "probe_sources", "limits", "tests"});
 
     LabSpec spec;
     try {
@@ -60,6 +76,16 @@ LabSpec loadLabSpec(const std::string& path) {
         spec.studentFiles = j.at("student_files").get<std::vector<std::string>>();
         spec.number = std::stoi(spec.lab.substr(0, 2));
         spec.uses = j.value("uses", std::vector<std::string>{});
+        spec.given = fileNames(path, "/given", j.value("given", json::array()));
+        fileNames(path, "/judge", j.value("judge", json::array()));
+        fileNames(path, "/judge_tests", j.value("judge_tests", json::array()));
+        if (j.contains("program")) {
+            const json& program = j["program"];
+            onlyKeys(path, "/program", program, {"outputs", "course_references"});
+            fileNames(path, "/program/outputs", program.value("outputs", json::array()));
+            fileNames(path, "/program/course_references",
+                      program.value("course_references", json::array()));
+        }
         spec.probeSources = j.value("probe_sources", std::vector<std::string>{});
         for (std::size_t i = 0; i < spec.probeSources.size(); ++i)
             if (spec.probeSources[i].empty() || spec.probeSources[i][0] == '/' ||

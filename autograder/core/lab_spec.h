@@ -1,6 +1,7 @@
 // A lab's grading data: which file the student edits, and each test's points, visibility and
-// parameters (sample counts, thresholds). Read from autograder/labs/<lab>/lab.json, which an
-// instructor edits without recompiling anything.
+// parameters (sample counts, thresholds). Read from the lab's manifest,
+// autograder/labs/<lab>/lab.json: its tests an instructor edits without recompiling anything; its
+// program and judge keys CMake reads as well (docs/adding-a-lab.md).
 #pragma once
 
 #include "result.h"
@@ -32,9 +33,11 @@ struct LabSpec {
     /// "03_sampling/sampling.cpp"). The probe links the reference solution's copy when the
     /// suite has one, so a bug in an earlier lab costs no points here (see buildProbe).
     std::vector<std::string> uses;
+    /// The lab's given sources in labs/<lab>/ beside main.cpp (its integrators), compiled into
+    /// the lab's program and into its probe.
+    std::vector<std::string> given;
     /// Further sources compiled into the probe beside probe.cpp, as paths from the suite's root:
-    /// data the probe and the judge share (the probe cases), the lab's given code (its
-    /// integrators).
+    /// data the probe and the judge share (the probe cases).
     std::vector<std::string> probeSources;
     double seconds = 30.0;     ///< wall-clock limit of one probe run
     double memoryMiB = 1024.0; ///< address-space limit of one probe run

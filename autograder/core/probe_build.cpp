@@ -380,6 +380,8 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
         build.reliedOn.push_back(labName + ": " + usedLab + "/" + file + " (" + whose + ")");
     }
     gradersSources.push_back((root / "autograder" / "labs" / spec.lab / "probe.cpp").string());
+    for (const std::string& given : spec.given)
+        gradersSources.push_back((root / "labs" / spec.lab / given).string());
     for (const std::string& extra : spec.probeSources)
         gradersSources.push_back((root / extra).string());
 

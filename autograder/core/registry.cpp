@@ -1,23 +1,59 @@
-#include "core/lab_test.h"
-#include "labs/judges.h"
+#include "core/lab_registry.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <mutex>
 
 namespace mc::grade {
 
+namespace {
+
+struct Registry {
+    std::mutex mutex;
+    std::map<std::string, LabTestsFactory> factories;
+    std::map<std::string, std::vector<TestDefinition>> made; ///< each lab's tests, made once
+};
+
+// Constructed on first use, so registrations from any translation unit find it ready.
+Registry& registry() {
+    static Registry r;
+    return r;
+}
+
+} // namespace
+
+bool registerLabTests(const char* lab, LabTestsFactory factory) {
+    Registry& r = registry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    if (!r.factories.emplace(lab, factory).second) {
+        std::fprintf(stderr,
+                     "mclab: two judges register the tests of lab %s; each lab's "
+                     "MCLAB_REGISTER_LAB must appear once, in its own judge\n",
+                     lab);
+        std::abort();
+    }
+    return true;
+}
+
+std::vector<std::string> registeredLabs() {
+    Registry& r = registry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    std::vector<std::string> labs;
+    for (const auto& entry : r.factories)
+        labs.push_back(entry.first);
+    return labs;
+}
+
 const std::vector<TestDefinition>& labTests(const std::string& lab) {
     static const std::vector<TestDefinition> none;
-    static const std::vector<TestDefinition> lab01 = lab01Tests();
-    static const std::vector<TestDefinition> lab02 = lab02Tests();
-    static const std::vector<TestDefinition> lab03 = lab03Tests();
-    if (lab == "01_integrate") return lab01;
-    if (lab == "02_stratify") return lab02;
-    if (lab == "03_sampling") return lab03;
-    static const std::vector<TestDefinition> lab04 = lab04Tests();
-    if (lab == "04_area_light") return lab04;
-    static const std::vector<TestDefinition> lab05 = lab05Tests();
-    if (lab == "05_sphere_light") return lab05;
-    static const std::vector<TestDefinition> lab06 = lab06Tests();
-    if (lab == "06_glossy") return lab06;
-    return none;
+    Registry& r = registry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    auto made = r.made.find(lab);
+    if (made != r.made.end()) return made->second;
+    auto factory = r.factories.find(lab);
+    if (factory == r.factories.end()) return none;
+    return r.made.emplace(lab, factory->second()).first->second;
 }
 
 } // namespace mc::grade

@@ -9,8 +9,8 @@
 // the generator it was given fail (docs/autograder.md, "What the grader verifies itself").
 
 #include "core/estimator_checks.h"
+#include "core/lab_registry.h"
 #include "core/quadrature.h"
-#include "labs/judges.h"
 #include "mc/integrand.h"
 #include "mc/rng.h"
 
@@ -413,7 +413,7 @@ void efficiency(TestContext& ctx, TestResult& r) {
 
 } // namespace
 
-std::vector<TestDefinition> lab01Tests() {
+static std::vector<TestDefinition> lab01Tests() {
     return {
         {"integrate_unbiased", checksPerEntry("n"), unbiased},
         {"integrate_variance", fixedChecks(1), variance},
@@ -423,5 +423,7 @@ std::vector<TestDefinition> lab01Tests() {
         {"efficiency", fixedChecks(0), efficiency, true},
     };
 }
+
+MCLAB_REGISTER_LAB("01_integrate", lab01Tests);
 
 } // namespace mc::grade

@@ -7,8 +7,8 @@
 // functions from that generator fail (docs/autograder.md, "What the grader verifies itself").
 
 #include "core/estimator_checks.h"
+#include "core/lab_registry.h"
 #include "core/quadrature.h"
-#include "labs/judges.h"
 #include "mc/integrand.h"
 #include "mc/rng.h"
 
@@ -454,7 +454,7 @@ void withinCells(TestContext& ctx, TestResult& r) {
 
 } // namespace
 
-std::vector<TestDefinition> lab02Tests() {
+static std::vector<TestDefinition> lab02Tests() {
     return {
         {"stratified_unbiased", checksPerEntry("n"), unbiased},
         {"stratified_jittered", checksPerEntry("n"), jittered},
@@ -463,5 +463,7 @@ std::vector<TestDefinition> lab02Tests() {
         {"jittered2d_uniform", fixedChecks(1), withinCells},
     };
 }
+
+MCLAB_REGISTER_LAB("02_stratify", lab02Tests);
 
 } // namespace mc::grade

@@ -8,8 +8,8 @@
 
 #include "core/estimator_checks.h"
 #include "core/heatmap_svg.h"
+#include "core/lab_registry.h"
 #include "labs/03_sampling/catalogue.h"
-#include "labs/judges.h"
 
 #include <algorithm>
 #include <climits>
@@ -829,7 +829,7 @@ void pointPdf(TestContext& ctx, TestResult& r) {
 
 } // namespace
 
-std::vector<TestDefinition> lab03Tests() {
+static std::vector<TestDefinition> lab03Tests() {
     using S = Sampler;
     return {
         {"disc_rejection_uniform", fixedChecks(1),
@@ -859,5 +859,7 @@ std::vector<TestDefinition> lab03Tests() {
         {"triangle_point_stress", fixedChecks(0), pointStress},
     };
 }
+
+MCLAB_REGISTER_LAB("03_sampling", lab03Tests);
 
 } // namespace mc::grade

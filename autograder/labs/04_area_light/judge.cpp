@@ -3,9 +3,9 @@
 // estimator's exact variance, and stress cases.
 
 #include "core/estimator_checks.h"
+#include "core/lab_registry.h"
 #include "image/image_test.h"
 #include "irradiance.h"
-#include "labs/judges.h"
 #include "mistakes.h"
 
 #include <algorithm>
@@ -275,7 +275,7 @@ void efficiency(TestContext& ctx, TestResult& r) {
 
 } // namespace
 
-std::vector<TestDefinition> lab04Tests() {
+static std::vector<TestDefinition> lab04Tests() {
     return {
         {"quad_light", threePerCase(),
          cases("the direct light from quad lights matches Lambert's formula",
@@ -303,5 +303,7 @@ std::vector<TestDefinition> lab04Tests() {
                "wrong or not finite at an extreme")},
     };
 }
+
+MCLAB_REGISTER_LAB("04_area_light", lab04Tests);
 
 } // namespace mc::grade

@@ -4,9 +4,9 @@
 // stress grid.
 
 #include "core/estimator_checks.h"
+#include "core/lab_registry.h"
 #include "exact.h"
 #include "image/image_test.h"
-#include "labs/judges.h"
 
 #include <algorithm>
 #include <cmath>
@@ -531,7 +531,7 @@ void cosThetaMaxTest(TestContext& ctx, TestResult& r) {
 
 } // namespace
 
-std::vector<TestDefinition> lab05Tests() {
+static std::vector<TestDefinition> lab05Tests() {
     return {
         {"closed_form", casesChecks(),
          cases("all three estimators match π·Lₑ·sin²θmax·cos θc",
@@ -556,5 +556,7 @@ std::vector<TestDefinition> lab05Tests() {
                "wrong or not finite at an extreme")},
     };
 }
+
+MCLAB_REGISTER_LAB("05_sphere_light", lab05Tests);
 
 } // namespace mc::grade

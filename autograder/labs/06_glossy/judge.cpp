@@ -5,9 +5,9 @@
 // reference solution's outputs, so another correct warp (cos θ = u^(1/(n+1))) passes.
 
 #include "core/estimator_checks.h"
+#include "core/lab_registry.h"
 #include "image/image_test.h"
 #include "labs/06_glossy/lobe_math.h"
-#include "labs/judges.h"
 
 #include <algorithm>
 #include <climits>
@@ -763,7 +763,7 @@ CheckCount perExponent(int perOne) {
 
 } // namespace
 
-std::vector<TestDefinition> lab06Tests() {
+static std::vector<TestDefinition> lab06Tests() {
     return {
         {"lobe_distribution", perExponent(1), lobeDistribution},
         {"lobe_jacobian", perExponent(1), lobeJacobian},
@@ -777,5 +777,7 @@ std::vector<TestDefinition> lab06Tests() {
         {"images", imageChecks(), gradeImages},
     };
 }
+
+MCLAB_REGISTER_LAB("06_glossy", lab06Tests);
 
 } // namespace mc::grade
