@@ -116,6 +116,21 @@ std::vector<ProbeCase> makeCases() {
          {ceilingQuad({0, 0, 1}, 1.0, 0.5, {4, 4, 4})},
          {}});
 
+    // The same from behind a triangle light and a disc light: controls the judge's diagnosis
+    // runs beside a failed test, to tell a light whose sides are swapped (no test lists them).
+    add({"behind_triangle",
+         Vec3(0.1, 0, 2),
+         -up,
+         {0.5, 0.5, 0.5},
+         {triangleLight({-0.5, -0.4, 1}, {0.1, 0.5, 1}, {0.6, -0.3, 1}, {5, 5, 5})},
+         {}});
+    add({"behind_disc",
+         Vec3(0, 0, 2),
+         -up,
+         {0.5, 0.5, 0.5},
+         {discLight({0, 0, 1}, {0, 0, -1}, 0.4, {4, 4, 4})},
+         {}});
+
     // Several lights of different sizes and colours: their contributions add up.
     add({"two_lights",
          Vec3(0, 0, 0),

@@ -30,21 +30,25 @@ struct CaseRun {
     Vec3 exact;
     Summary channel[3];
     double minimum = 0.0, maximum = 0.0; ///< over all channels and runs
+    double mostShadowRays = 0.0;         ///< the most shadow rays one call traced
     std::string nonFinite;
 };
 
 CaseRun runCase(TestContext& ctx, const std::string& name, int samples, int reps,
-                std::uint64_t seed) {
+                std::uint64_t seed, bool replay = true) {
     CaseRun run;
     const int index = caseIndex(name);
     run.c = &allCases()[std::size_t(index)];
     run.exact = exactRadiance(*run.c);
     ctx.run(directArgs(index, samples, reps, seed));
-    const std::vector<double>& e = ctx.values("estimates", 3 * std::size_t(reps));
+    const std::vector<double> e = ctx.values("estimates", 3 * std::size_t(reps));
+    const std::vector<double>& rays = ctx.values("shadow_rays", std::size_t(reps));
+    run.mostShadowRays = *std::max_element(rays.begin(), rays.end());
     // The contract leaves the draw order free: a fresh process must give the same answers for
     // a few of the same replicates (docs/autograder.md, "What the grader verifies itself").
-    ctx.replayInFreshChild(directArgs(index, samples, reps, seed), {{"estimates", 3}},
-                           std::size_t(reps));
+    if (replay)
+        ctx.replayInFreshChild(directArgs(index, samples, reps, seed), {{"estimates", 3}},
+                               std::size_t(reps));
     run.nonFinite = describeNonFinite(e, "estimates");
     std::vector<double> channel[3];
     for (std::size_t i = 0; i < e.size(); ++i)
@@ -74,8 +78,46 @@ bool fits(const CaseRun& run, const Vec3& predicted) {
     return true;
 }
 
-// The catalogued mistake that fits every unoccluded case run, or "".
-std::string diagnose(const std::vector<CaseRun>& runs) {
+const mc::ShapeKind kKinds[3] = {mc::ShapeKind::Quad, mc::ShapeKind::Triangle, mc::ShapeKind::Disc};
+
+const char* kindName(mc::ShapeKind kind) {
+    return kind == mc::ShapeKind::Disc       ? "disc"
+           : kind == mc::ShapeKind::Triangle ? "triangle"
+                                             : "quad";
+}
+
+bool hasKind(const ProbeCase& c, mc::ShapeKind kind) {
+    for (const LightSpec& l : c.lights)
+        if (l.kind == kind) return true;
+    return false;
+}
+
+// Runs beside a failed test's own, for its diagnosis only (they are not checks): one light of
+// each kind seen from its front side, unoccluded, and from behind, where it is exactly 0. They let
+// a diagnosis tell a fault of one kind of light, or of which side emits, from a fault of all.
+struct Controls {
+    std::vector<CaseRun> front, back; ///< in the order of kKinds
+};
+
+Controls runControls(TestContext& ctx, int samples, std::uint64_t seed) {
+    const char* front[3] = {"quad_overhead", "triangle_overhead", "disc_overhead"};
+    const char* back[3] = {"behind_light", "behind_triangle", "behind_disc"};
+    Controls c;
+    for (int k = 0; k < 3; ++k) {
+        c.front.push_back(runCase(ctx, front[k], samples, 2000, seed + 2 * k, false));
+        c.back.push_back(runCase(ctx, back[k], samples, 2000, seed + 2 * k + 1, false));
+    }
+    return c;
+}
+
+bool dark(const CaseRun& r) {
+    return r.nonFinite.empty() && r.minimum == 0.0 && r.maximum == 0.0;
+}
+
+// A diagnosis of a failed test from its own runs and the controls: a catalogued mistake only when
+// its predicted means fit every unoccluded run and the exact answer does not; otherwise where the
+// evidence points (a kind of light, its sides, shadow rays), or "".
+std::string diagnose(TestContext& ctx, const std::vector<CaseRun>& runs, int samples) {
     std::vector<const CaseRun*> usable, lit;
     for (const CaseRun& r : runs) {
         if (!r.c->exactKnown || !r.nonFinite.empty()) continue;
@@ -85,12 +127,49 @@ std::string diagnose(const std::vector<CaseRun>& runs) {
         if (r.c->blockers.empty()) usable.push_back(&r);
         if (r.exact.x > 0.0) lit.push_back(&r);
     }
-    bool allDark = !lit.empty();
+    const Controls controls = runControls(ctx, samples, ctx.seed() + 1000);
+    // A kind of light dark from the front and lit from behind: its sides are swapped.
+    std::string swapped;
+    for (int k = 0; k < 3; ++k)
+        if (dark(controls.front[k]) && controls.back[k].nonFinite.empty() &&
+            controls.back[k].maximum > 0.0)
+            swapped += std::string(swapped.empty() ? "" : ", ") + kindName(kKinds[k]);
+    if (!swapped.empty())
+        return "lights emit from their back side only (" + swapped +
+               " lights: 0 seen from the front, lit from behind): cos θ′ = n_y·(−ω′) has the "
+               "wrong sign, or the light's normal is reversed (the front side is along quad "
+               "e₁ × e₂, triangle (p1 − p0) × (p2 − p0), the disc's normal)";
+    bool allDark = !lit.empty(), controlsDark = true;
     for (const CaseRun* r : lit)
-        allDark = allDark && means(*r) == Vec3(0.0);
-    if (allDark)
-        return "every shadow ray is blocked: it runs past the light point (tMax = ∞ hits the "
-               "light itself, or what lies behind it) or starts below x's surface";
+        allDark = allDark && dark(*r);
+    for (const CaseRun& r : controls.front)
+        controlsDark = controlsDark && dark(r);
+    if (allDark && controlsDark)
+        return "every shadow ray is blocked, or no sample is counted: every estimate is exactly 0, "
+               "even of an unoccluded light seen from its front side (tMax = ∞ hits the light "
+               "itself or what lies behind it; a ray starting below x's surface hits it)";
+    // Shadows ignored: every occluded case gives the light it would get with nothing in the way.
+    std::size_t occluded = 0, unshadowed = 0;
+    bool shadowShows = false;
+    for (const CaseRun& r : runs) {
+        if (r.c->blockers.empty() || !r.c->exactKnown || !r.nonFinite.empty()) continue;
+        ProbeCase open = *r.c;
+        open.blockers.clear();
+        ++occluded;
+        unshadowed += fits(r, exactRadiance(open));
+        shadowShows = shadowShows || !fits(r, r.exact);
+    }
+    if (occluded > 0 && unshadowed == occluded && shadowShows)
+        return "shadows ignored: every case with a blocker gets the light it would get with "
+               "nothing in the way (the umbra is lit); trace the shadow ray and use its answer";
+    // The controls join the evidence, each case once.
+    auto alreadyRun = [&](const CaseRun& control) {
+        return std::any_of(runs.begin(), runs.end(),
+                           [&](const CaseRun& r) { return r.c == control.c; });
+    };
+    for (const std::vector<CaseRun>* side : {&controls.front, &controls.back})
+        for (const CaseRun& r : *side)
+            if (!alreadyRun(r)) usable.push_back(&r);
     for (const lab4cases::MeanMistake& m : meanMistakes()) {
         bool all = !usable.empty(), distinguishes = false;
         for (const CaseRun* r : usable) {
@@ -100,32 +179,33 @@ std::string diagnose(const std::vector<CaseRun>& runs) {
         }
         if (all && distinguishes) return m.description;
     }
-    // A name only on evidence: when only the cases with one kind of light are off, and every
-    // case without it is right, the fault is in sampling that kind (acne would show at every
+    // When the simplest case of one kind of light (its front control) is off, and every case
+    // without that kind is right, the fault is in sampling that kind (acne would show at every
     // light): say so, in numbers, rather than name a mistake.
-    for (const mc::ShapeKind kind :
-         {mc::ShapeKind::Disc, mc::ShapeKind::Triangle, mc::ShapeKind::Quad}) {
-        std::size_t withOff = 0, with = 0, without = 0, withoutOff = 0;
+    for (int k = 0; k < 3; ++k) {
+        const mc::ShapeKind kind = kKinds[k];
+        if (fits(controls.front[k], controls.front[k].exact)) continue;
+        std::size_t withOff = 0, with = 0, without = 0, withoutOff = 0, withDark = 0;
         std::string first;
         for (const CaseRun* r : usable) {
-            bool has = false;
-            for (const LightSpec& l : r->c->lights)
-                has = has || l.kind == kind;
-            const bool off = !fits(*r, r->exact);
+            if (!(r->exact.x > 0.0)) continue;
+            const bool has = hasKind(*r->c, kind), off = !fits(*r, r->exact);
             (has ? with : without) += 1;
             if (has && off && withOff++ == 0)
                 first = r->c->name + ": mean/exact " + num(r->channel[0].mean / r->exact.x);
+            if (has && off && dark(*r)) ++withDark;
             if (!has && off) ++withoutOff;
         }
-        if (withOff > 0 && without > 0 && withoutOff == 0) {
-            const char* k = kind == mc::ShapeKind::Disc       ? "disc"
-                            : kind == mc::ShapeKind::Triangle ? "triangle"
-                                                              : "quad";
-            return std::string("wrong only where a ") + k +
-                   " light is sampled: " + std::to_string(withOff) + " of " + std::to_string(with) +
-                   " cases with one are off (" + first + "), all " + std::to_string(without) +
-                   " without one are right; look at the points sampled on the " + k +
-                   " (the map of u, or the frame about its normal)";
+        if (without > 0 && withoutOff == 0) {
+            const std::string name = kindName(kind);
+            const bool allDarkHere = withDark == withOff;
+            return "wrong only where a " + name + " light is sampled: " + std::to_string(withOff) +
+                   " of " + std::to_string(with) + " cases with one are off (" + first +
+                   (allDarkHere ? "; every one exactly 0" : "") + "), all " +
+                   std::to_string(without) +
+                   " without one are right; look at the points sampled on the " + name +
+                   " (the map of u, or the frame about its normal)" +
+                   (allDarkHere ? " and at which side of it emits" : "");
         }
     }
     // Light lost at random, never gained: shadow rays that sometimes hit the surface they leave
@@ -196,7 +276,7 @@ void casesTest(TestContext& ctx, TestResult& r, const std::string& passed,
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
     r.summary = v.passed ? passed : failed;
-    if (!v.passed) r.diagnosis = diagnose(runs);
+    if (!v.passed) r.diagnosis = diagnose(ctx, runs, samples);
     if (!v.passed && r.diagnosis.empty() && onlyScaledFail)
         r.diagnosis = "right at ordinary scale, wrong in a scene a million times smaller or "
                       "larger: a fixed offset or epsilon (such as 1e-3) where the offset must "
@@ -224,6 +304,7 @@ void efficiency(TestContext& ctx, TestResult& r) {
     std::size_t k = 0;
     std::vector<CaseRun> runs;
     bool biased = false;
+    double overBudget = 0.0; ///< the most shadow rays of a call over the contract's budget
     for (const std::string& name : names) {
         for (int samples : counts) {
             const int side = int(std::lround(std::sqrt(double(samples))));
@@ -237,6 +318,14 @@ void efficiency(TestContext& ctx, TestResult& r) {
                 continue;
             }
             const ProbeCase& c = *run.c;
+            // Variances compare at equal cost only: at most one shadow ray per light sample.
+            const double budget = double(samples) * double(c.lights.size());
+            v.check(run.mostShadowRays <= budget,
+                    where + "at most " + num(budget) + " shadow rays a call (" +
+                        std::to_string(samples) + " a light): traced up to " +
+                        num(run.mostShadowRays),
+                    r.details);
+            overBudget = std::max(overBudget, run.mostShadowRays / budget);
             const double reference = jitteredVariance(c, side, 0);
             const double independent = jitteredVariance(c, 1, 0) / samples;
             const Summary& s = run.channel[0];
@@ -258,11 +347,16 @@ void efficiency(TestContext& ctx, TestResult& r) {
     r.summary = v.passed ? "as little noise as k x k jittered samples of the light's area"
                          : "correct but noisy: up to " + num(worst) +
                                "x the variance of the reference estimator";
-    if (!v.passed && biased) {
+    if (!v.passed && overBudget > 1.0) {
+        r.summary = "more light samples than asked: up to " + num(overBudget) +
+                    "x the shadow rays the contract allows";
+        r.diagnosis = "lightSamples is k², the number of points on each light (a k × k jittered "
+                      "set, k = √lightSamples), each with at most one shadow ray";
+    } else if (!v.passed && biased) {
         // Noise is only worth comparing for a correct estimate; say what is wrong instead.
         r.summary = "up to " + num(worst) +
                     "x the reference's variance, and biased: see the tests of the mean";
-        r.diagnosis = diagnose(runs);
+        r.diagnosis = diagnose(ctx, runs, counts.front());
     } else if (!v.passed) {
         if (std::fabs(worstIndependent - 1.0) < 0.3)
             r.diagnosis = "not stratified: the light samples are independent uniform points "

@@ -1,7 +1,8 @@
 // Lab 4 probe: runs the student's directLight() at the probe cases of cases.h and hands the
 // estimates over the data channel. It judges nothing; the grader does.
 //
-//   probe direct case=C samples=N reps=R seed=S  -> "estimates" (R × RGB)
+//   probe direct case=C samples=N reps=R seed=S  -> "estimates" (R × RGB), "shadow_rays" (R: the
+//       shadow rays each call traced through the tracer it was given)
 //   probe render scene=NAME light_samples=N width=W spp=S seed=X
 //       -> the image of scenes/NAME.json at W pixels wide (its aspect kept), through the lab's
 //          given integrator (labs/04_area_light/integrators.h), for image_test.h
@@ -77,14 +78,17 @@ int main(int argc, char** argv) {
         // The receiving point as the renderer would hand it over: its error bound is that of a
         // computed hit point.
         const mc::SurfacePoint x{c.x, mc::gamma(7) * mc::absVec(c.x), c.n};
-        std::vector<double> estimates;
+        std::vector<double> estimates, shadowRays;
         estimates.reserve(3 * reps);
         mc::Tracer tracer(scene);
         for (std::uint64_t r : probePicks(args, reps)) {
             mc::Rng rng(seed, r);
+            const std::uint64_t before = tracer.stats().shadowRays;
             mc::Vec3 e = lab4::directLight(x, c.albedo, samples, tracer, rng);
             estimates.insert(estimates.end(), {e.x, e.y, e.z});
+            shadowRays.push_back(double(tracer.stats().shadowRays - before));
         }
         out.put("estimates", estimates);
+        out.put("shadow_rays", shadowRays);
     });
 }
