@@ -391,8 +391,9 @@ void varianceTest(TestContext& ctx, TestResult& r) {
         r.details.push_back("      " + ordering);
     }
     r.status = v.passed ? Status::Passed : Status::Failed;
-    r.summary = v.passed
-                    ? "each strategy is as noisy as it should be: naive > area > cone"
+    r.summary = v.passed ? "each strategy is as noisy as it should be: naive > area > cone"
+                : worst.empty()
+                    ? "the variances are not as they should be (see the checks)"
                     : worst + " is up to " + num(worstRatio) + "x noisier than its bound allows";
     if (!v.passed) {
         r.diagnosis = diagnose(runs);
@@ -400,10 +401,60 @@ void varianceTest(TestContext& ctx, TestResult& r) {
     }
 }
 
+// Which of the cone's two laws is off, from its cells (bins × phiBins inside, one outside): cos θ
+// (uniform on [cos θmax, 1]) and φ (uniform on [0, 2π)), each by its own chi-square test at α,
+// with where its density is off the most. "" when neither marginal alone is off.
+std::string offMarginals(const std::vector<double>& cells, int bins, int phiBins, double cosMax,
+                         TestContext& ctx) {
+    std::vector<double> cosCells(std::size_t(bins), 0.0), phiCells(std::size_t(phiBins), 0.0);
+    double inside = 0.0;
+    for (int a = 0; a < bins; ++a)
+        for (int b = 0; b < phiBins; ++b) {
+            const double o = cells[std::size_t(a * phiBins + b)];
+            cosCells[std::size_t(a)] += o;
+            phiCells[std::size_t(b)] += o;
+            inside += o;
+        }
+    auto worst = [](const std::vector<double>& o, double each, int& at) {
+        double ratio = 1.0;
+        for (std::size_t k = 0; k < o.size(); ++k)
+            if (std::fabs(o[k] / each - 1.0) > std::fabs(ratio - 1.0)) {
+                ratio = o[k] / each;
+                at = int(k);
+            }
+        return ratio;
+    };
+    std::string off;
+    const double cosEach = inside / bins, phiEach = inside / phiBins;
+    if (!judge(chiSquareGoodnessOfFit(cosCells, std::vector<double>(cosCells.size(), cosEach)),
+               ctx.alpha())
+             .pass) {
+        int at = 0;
+        const double ratio = worst(cosCells, cosEach, at);
+        const double lo = 1.0 - (1.0 - cosMax) * (at + 1) / bins,
+                     hi = 1.0 - (1.0 - cosMax) * at / bins;
+        off = "cos θ is not uniform on [cos θmax, 1]: density " + num(ratio) +
+              "x the uniform one for cos θ in [" + num(lo) + ", " + num(hi) +
+              "] (cos θ = 1 − u.x·(1 − cos θmax))";
+    }
+    if (!judge(chiSquareGoodnessOfFit(phiCells, std::vector<double>(phiCells.size(), phiEach)),
+               ctx.alpha())
+             .pass) {
+        int at = 0;
+        const double ratio = worst(phiCells, phiEach, at);
+        off += std::string(off.empty() ? "" : "; ") + "φ is not uniform on [0, 2π): density " +
+               num(ratio) + "x the uniform one for φ in [" + num(kTwoPi * at / phiBins) + ", " +
+               num(kTwoPi * (at + 1) / phiBins) + "] (φ = 2π·u.y)";
+    }
+    return off;
+}
+
 // squareToCone: χ² of (cos θ, φ) cells against the uniform density in the cone, per cone.
 void coneDistribution(TestContext& ctx, TestResult& r) {
     const int n = ctx.param("n"), bins = ctx.param("cos_bins"), phiBins = ctx.param("phi_bins");
     Verdicts v;
+    double longest = 0.0;  ///< the largest | |w| − 1 | of any cone
+    std::string marginals; ///< which marginal law is off, at the first cone whose cells are
     for (std::size_t i = 0; i < coneCosines().size(); ++i) {
         const double cm = coneCosines()[i];
         const std::vector<std::string> args{
@@ -440,8 +491,11 @@ void coneDistribution(TestContext& ctx, TestResult& r) {
         }
         v.check(worstLength <= 1e-9,
                 where + "largest | |w| - 1 | = " + atMostText(worstLength, 1e-9), r.details);
+        longest = std::fmax(longest, worstLength);
         const ChiSquareResult chi = chiSquareGoodnessOfFit(observed, expected);
         Verdict t = judge(chi, ctx.alpha());
+        if (!t.pass && marginals.empty())
+            marginals = offMarginals(observed, bins, phiBins, cm, ctx);
         v.check(t.pass,
                 where + std::to_string(n) + " directions in " + std::to_string(bins) + " cos θ x " +
                     std::to_string(phiBins) + " φ cells, " + num(observed.back()) +
@@ -452,9 +506,12 @@ void coneDistribution(TestContext& ctx, TestResult& r) {
     r.summary = v.passed ? "squareToCone is uniform in the cone"
                          : "squareToCone is not uniform "
                            "in the cone";
-    if (!v.passed)
-        r.diagnosis = "cos θ must be uniform on [cos θmax, 1] (cos θ = 1 − u.x·(1 − cos θmax)) "
-                      "and φ = 2π·u.y";
+    if (v.passed) return;
+    if (longest > 1e-9)
+        r.diagnosis = "squareToCone's directions are not unit length (| |w| - 1 | up to " +
+                      num(longest) + "): sin θ = √(1 − cos²θ)";
+    else if (!marginals.empty())
+        r.diagnosis = marginals;
 }
 
 // conePdf integrates to 1 over its cone: conePdf(c)·2π(1 − c) = 1.

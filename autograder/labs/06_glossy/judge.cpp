@@ -344,7 +344,9 @@ void lobeStress(TestContext& ctx, TestResult& r) {
     const std::vector<double>& brdf = ctx.values("brdf", 3 * sc.size());
     const std::vector<double>& est = ctx.values("estimates", 3 * sc.size() * kSingularReps);
     std::size_t badCases = 0;
-    bool estimatorBad = false, reflectBad = false, controlBad = false;
+    bool estimatorBad = false, estimatorNotFinite = false, reflectBad = false, controlBad = false;
+    std::string firstBiased; ///< the first singular case whose mean alone is off
+    std::vector<bool> caseOk;
     for (std::size_t i = 0; i < sc.size(); ++i) {
         const SingularCase& c = sc[i];
         const Vec3 m = at(mirror, i), want = 2.0 * glm::dot(c.normal, c.wo) * c.normal - c.wo;
@@ -382,9 +384,15 @@ void lobeStress(TestContext& ctx, TestResult& r) {
         const Verdict meanVerdict = judge(h, ctx.alpha());
         const bool ok = mirrorOk && brdfOk && nonFinite == 0 && negative == 0 && meanVerdict.pass;
         const bool control = i + 1 == sc.size();
+        caseOk.push_back(ok);
         if (control) controlBad = !ok;
         reflectBad = reflectBad || !mirrorOk;
-        if (!control) estimatorBad = estimatorBad || nonFinite || negative || !meanVerdict.pass;
+        if (!control) {
+            estimatorBad = estimatorBad || nonFinite || negative || !meanVerdict.pass;
+            estimatorNotFinite = estimatorNotFinite || nonFinite || negative;
+            if (!meanVerdict.pass && nonFinite == 0 && firstBiased.empty())
+                firstBiased = c.name + ": " + h.label;
+        }
         if (ok) continue;
         ++badCases;
         v.check(false,
@@ -408,12 +416,27 @@ void lobeStress(TestContext& ctx, TestResult& r) {
     if (estimatorBad && controlBad && r.diagnosis.empty())
         r.details.push_back("diagnosis: glossyReflection is off at the generic control too: not "
                             "a singular frame (see glossy_furnace)");
-    if (estimatorBad && !reflectBad && !controlBad && r.diagnosis.empty()) {
+    // A degenerate frame shows as NaN, Inf or negative values on an axis, or as a case exactly on
+    // an axis that fails while the same case 1e-12 from it passes (singularCases() lists each
+    // axis as: exactly on it, within 1e-12 of it, oblique). A mean off elsewhere points to
+    // another function, so it is described, not named.
+    bool onlyExactlyOnAxis = false;
+    for (std::size_t i = 0; i + 1 < sc.size(); ++i)
+        if (sc[i].name.rfind("mirror and normal exactly", 0) == 0 && !caseOk[i] && caseOk[i + 1])
+            onlyExactlyOnAxis = true;
+    if ((estimatorNotFinite || onlyExactlyOnAxis) && !reflectBad && !controlBad &&
+        r.diagnosis.empty()) {
         r.diagnosis = "glossyReflection breaks where the mirror direction lies on or next to a "
                       "coordinate axis (reflect is right there): the frame about it degenerates, "
                       "e.g. a cross product with a fixed up vector; mc::Frame(axis) handles every "
                       "axis";
         r.details.push_back("diagnosis: " + r.diagnosis);
+    } else if (estimatorBad && !controlBad && r.diagnosis.empty()) {
+        r.details.push_back("diagnosis: glossyReflection is finite at every singular configuration "
+                            "but its mean is off at some (" +
+                            firstBiased +
+                            "), right at the generic control: see brdf and "
+                            "glossy_furnace");
     }
     finish(r, v,
            "finite, unit length and in the lobe at every extreme, and finite at the "
