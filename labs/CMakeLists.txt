@@ -139,9 +139,22 @@ endif()
 # the student's own cone estimator: built with the catalogue's conePdf missing its 2π, it must
 # report the cone's relMSE as large and the correct area estimator's as small; the solution's
 # program, both as small. The mistake's program also has the reference commands, so that
-# --check-course-references is seen to fail on a wrong estimator.
-set(lab5Mistake ${PROJECT_SOURCE_DIR}/autograder/mistakes/05_sphere_light/cone-pdf-no-2pi/sphere_light.cpp)
-if(MCLAB_BUILD_TESTS AND TARGET lab05_sphere_light_solution AND EXISTS ${lab5Mistake})
+# --check-course-references is seen to fail on a wrong estimator. The mistake's file is the
+# catalogue entry's patch of its base, written by check_submission into the build tree.
+set(lab5MistakeEntry ${PROJECT_SOURCE_DIR}/autograder/mistakes/05_sphere_light/cone-pdf-no-2pi)
+if(MCLAB_BUILD_TESTS AND TARGET lab05_sphere_light_solution AND EXISTS ${lab5MistakeEntry}/expect.json)
+  file(READ ${lab5MistakeEntry}/expect.json lab5MistakeExpect)
+  string(JSON lab5MistakeBase GET "${lab5MistakeExpect}" base)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${lab5MistakeEntry}/expect.json)
+  set(lab5MistakeDir ${CMAKE_CURRENT_BINARY_DIR}/cone-pdf-no-2pi)
+  set(lab5Mistake ${lab5MistakeDir}/sphere_light.cpp)
+  add_custom_command(OUTPUT ${lab5Mistake}
+                     COMMAND ${CMAKE_COMMAND} -E make_directory ${lab5MistakeDir}
+                     COMMAND check_submission --root ${PROJECT_SOURCE_DIR} --case ${lab5MistakeEntry}
+                             --write-submission ${lab5MistakeDir}
+                     DEPENDS check_submission ${lab5MistakeEntry}/expect.json
+                             ${PROJECT_SOURCE_DIR}/${lab5MistakeBase}
+                     COMMENT "Patching ${lab5MistakeBase} into the catalogue's cone-pdf-no-2pi")
   set(dir ${CMAKE_CURRENT_SOURCE_DIR}/05_sphere_light)
   add_executable(lab05_sphere_light_cone_pdf_no_2pi ${dir}/main.cpp ${dir}/integrators.cpp
                                                     ${lab5Mistake})

@@ -1,8 +1,20 @@
 # The catalogue of common mistakes, correct alternatives and hostile submissions: one CTest test
-# per folder <lab>/<id>/ holding a student file and expect.json, checked by check_submission
-# against what mclab-grade reports.
+# per folder <lab>/<id>/ holding expect.json (and a student file, unless expect.json patches a
+# base file), checked by check_submission against what mclab-grade reports.
+add_library(catalogue_patch STATIC patched_submission.cpp)
+target_include_directories(catalogue_patch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(catalogue_patch PUBLIC nlohmann_json::nlohmann_json PRIVATE mclab_warnings)
 add_executable(check_submission check_submission.cpp)
-target_link_libraries(check_submission PRIVATE nlohmann_json::nlohmann_json mclab_warnings)
+target_link_libraries(check_submission PRIVATE catalogue_patch nlohmann_json::nlohmann_json
+                      mclab_warnings)
+
+# A patch that does not apply fails naming the entry, the pair and the fix.
+add_executable(catalogue_patch_tests test_patched_submission.cpp)
+target_link_libraries(catalogue_patch_tests PRIVATE catalogue_patch mclab_catch2 mclab_warnings)
+target_compile_definitions(catalogue_patch_tests PRIVATE
+                           CHECK_SUBMISSION="$<TARGET_FILE:check_submission>")
+add_dependencies(catalogue_patch_tests check_submission)
+catch_discover_tests(catalogue_patch_tests TEST_PREFIX "catalogue_patch/" PROPERTIES LABELS unit)
 
 if(TARGET mclab-grade)
   file(GLOB catalogue_expectations CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*/expect.json)

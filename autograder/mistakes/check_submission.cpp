@@ -3,8 +3,24 @@
 // for a usage error or a broken catalogue folder.
 //
 //   check_submission --grader PATH --root SRC --case DIR [--seed S] [--run-as USER]
+//   check_submission --root SRC --case DIR --write-submission OUT
 //
 // --run-as USER grades as Gradescope does (the grader as root, student code as USER).
+// --write-submission OUT writes the entry's patched file into the folder OUT and grades nothing
+// (the build compiles a catalogued mistake into a lab program so).
+//
+// A mistake is a patch of the file it breaks, written in its expect.json:
+//   "base": "solutions/05_sphere_light/sphere_light.cpp",
+//   "replace": [{"old": "return mc::kInv2Pi / (1.0 - cosThetaMax);",
+//                "new": "return 1.0 / (1.0 - cosThetaMax);"}]
+// "base" is relative to SRC: the lab's reference solution, or for labs 1-2 the student-style
+// file beside the lab's entries (autograder/mistakes/01_integrate/integrate.cpp). The pairs apply
+// in order, each to the text the pairs before it left; each "old" must occur there exactly once,
+// else the entry fails (exit 2) naming the entry, the pair and the fix, so a change to the base
+// that a mistake's lines no longer match is seen at once. The patched file, under the base's
+// name, is written into a fresh temporary folder, graded, and removed; the entry's folder holds
+// only expect.json. Whole files stay for what is not one change to a solution: the correct-*
+// alternatives, hostile/, skeleton/, and an entry whose "whole_file" says why.
 //
 // expect.json:
 //   "description"  what the submission does (for people)
@@ -27,6 +43,8 @@
 //                  (a compiler error is printed once, however many tests it costs)
 //   "submission"   optional: grade this folder (relative to SRC) instead of DIR, e.g. "labs" for
 //                  the untouched skeleton
+//   "base", "replace" the patch that is the submission (above)
+//   "whole_file"   for people: why the entry is a whole file rather than a patch
 //   "sandbox"      optional: true for a hostile submission that only the sandbox contains; it is
 //                  graded without --trust-submission, and skipped (exit 77) on a machine where
 //                  mclab-grade --sandbox-status says no sandbox with a cgroup can be made
@@ -41,6 +59,8 @@
 // graded lab present once, a finite score no larger than max_score, 0 for a failed test, and a
 // total that is the sum.
 
+#include "patched_submission.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -53,6 +73,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <spawn.h>
 #include <sstream>
@@ -164,7 +185,7 @@ struct TestInfo {
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string grader, caseDir, seed = "1", runAs;
+    std::string grader, caseDir, seed = "1", runAs, writeTo;
     fs::path root;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
@@ -180,12 +201,31 @@ int main(int argc, char** argv) {
             seed = argv[++i];
         else if (a == "--run-as")
             runAs = argv[++i];
+        else if (a == "--write-submission")
+            writeTo = argv[++i];
         else
             die("unknown option '" + a + "'");
     }
-    if (grader.empty() || root.empty() || caseDir.empty())
+    if ((grader.empty() && writeTo.empty()) || root.empty() || caseDir.empty())
         die("usage: check_submission --grader PATH --root SRC --case DIR [--seed S]");
     const json expect = readJson(fs::path(caseDir) / "expect.json");
+    const bool patch = catalogue::isPatch(expect);
+    if (!patch && catalogue::isMistakeEntry(catalogue::entryName(caseDir)) &&
+        !expect.contains("whole_file"))
+        die(catalogue::entryName(caseDir) +
+            "/expect.json: a mistake is a patch of the file it breaks (\"base\", \"replace\"); "
+            "a whole file needs \"whole_file\": why it is not one");
+    if (!writeTo.empty()) {
+        if (!patch) die(caseDir + "/expect.json: no \"base\" and \"replace\": nothing to write");
+        try {
+            const fs::path written =
+                catalogue::writeInto(catalogue::patchedSubmission(expect, root, caseDir), writeTo);
+            std::printf("%s\n", written.c_str());
+        } catch (const catalogue::PatchError& e) {
+            die(e.what());
+        }
+        return 0;
+    }
     if (!expect.contains("fails") || !expect["fails"].is_array())
         die(caseDir + "/expect.json: needs \"fails\": [test ids] ([] when every test must pass)");
 
@@ -196,12 +236,23 @@ int main(int argc, char** argv) {
     std::map<std::string, TestInfo> byName; // results.json names tests by their lab.json name
     std::map<std::string, std::string> nameOf;
     std::map<std::string, std::vector<std::string>> examinedBy; // "<lab>/<function>": its tests
-    const std::string submission =
+    if (patch && expect.contains("submission"))
+        die(caseDir + "/expect.json: \"submission\" and a patch (\"base\", \"replace\") "
+                      "name two submissions: keep one");
+    // A patch that does not apply stops the entry here, before anything is graded.
+    std::optional<catalogue::PatchedFile> patched;
+    if (patch) {
+        try {
+            patched = catalogue::patchedSubmission(expect, root, caseDir);
+        } catch (const catalogue::PatchError& e) {
+            die(e.what());
+        }
+    }
+    std::string submission =
         expect.contains("submission")
             ? (fs::path(root) / expect["submission"].get<std::string>()).string()
             : caseDir;
-    std::vector<std::string> gradeArgs{grader,   "--submission", submission,
-                                       "--seed", seed,           "--no-color"};
+    std::vector<std::string> gradeArgs{grader, "--seed", seed, "--no-color"};
     // Every test of the graded labs runs, so that each diagnosis can be checked against the
     // outcomes of the other tests (below: no blame for a function whose own tests all passed).
     for (std::string& lab : labs) {
@@ -254,6 +305,20 @@ int main(int argc, char** argv) {
         die("cannot create " + workPath);
     gradeArgs.push_back("--work-dir");
     gradeArgs.push_back(workPath + "/probes");
+    // The patched file is graded from this run's own folder, removed with it below.
+    if (patched) {
+        const std::string patchedDir = workPath + "/submission";
+        if (mkdir(patchedDir.c_str(), 0755) != 0) die("cannot create " + patchedDir);
+        try {
+            catalogue::writeInto(*patched, patchedDir);
+        } catch (const catalogue::PatchError& e) {
+            fs::remove_all(workPath);
+            die(e.what());
+        }
+        submission = patchedDir;
+    }
+    gradeArgs.push_back("--submission");
+    gradeArgs.push_back(submission);
     std::string command;
     for (const std::string& a : gradeArgs)
         command += a + " ";

@@ -1,4 +1,5 @@
-// Lab 1: write the two functions below. Their contracts are in integrate.h.
+// Lab 1 written as a student would, and correct: the base that the catalogue's lab 1 mistakes
+// patch (their expect.json "base"), so that each differs from it by its mistake alone.
 #include "integrate.h"
 
 #include <cmath>
@@ -8,7 +9,7 @@ namespace lab1 {
 double integrate(int n, mc::Rng& rng) {
     double sum = 0.0;
     for (int i = 0; i < n; ++i) {
-        double x = double(i) / n;
+        double x = rng.uniform();
         sum += mc::lectureIntegrand(x);
     }
     return sum / n;

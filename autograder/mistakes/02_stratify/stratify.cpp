@@ -1,4 +1,5 @@
-// Lab 2: write the two functions below. Their contracts are in stratify.h.
+// Lab 2 written as a student would, and correct: the base that the catalogue's lab 2 mistakes
+// patch (their expect.json "base"), so that each differs from it by its mistake alone.
 #include "stratify.h"
 
 namespace lab2 {
@@ -6,7 +7,7 @@ namespace lab2 {
 double integrateStratified(int n, mc::Rng& rng) {
     double sum = 0.0;
     for (int i = 0; i < n; ++i) {
-        double x = (i + 0.5) / n;
+        double x = (i + rng.uniform()) / n;
         sum += mc::lectureIntegrand(x);
     }
     return sum / n;
