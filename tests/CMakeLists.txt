@@ -9,3 +9,8 @@ add_subdirectory(browser)
 add_subdirectory(release)
 add_subdirectory(gradescope)
 add_subdirectory(watch)
+# Labs and the autograder include the BVH's API alone, never its internals.
+add_test(NAME mc/bvh_detail_includes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bvh_detail_includes.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/bvh_detail_includes)
+set_tests_properties(mc/bvh_detail_includes PROPERTIES LABELS unit)

@@ -1,12 +1,14 @@
 // The BVH against brute force: every query must give exactly what a loop over all primitives
 // gives, on random, degenerate and tiny scenes, for rays from inside and outside the scene.
-#include "mc/bvh.h"
+#include "mc/bvh_detail.h"
 #include "mc/rng.h"
 #include "mc/scene.h"
+#include "mc/scene_file.h"
 #include "mclab_catch.h"
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 using namespace mc;
@@ -260,7 +262,7 @@ void checkStructure(const Bvh& bvh, const std::vector<Bounds3>& bounds) {
         return;
     }
 
-    const auto& nodes = bvh.nodes();
+    const auto& nodes = bvh_detail::Internals::nodes(bvh);
     CHECK(nodes.size() <= 2 * bounds.size() - 1);
     auto contains = [](const BvhNode& n, const Bounds3& b) {
         for (int a = 0; a < 3; ++a)
@@ -283,7 +285,7 @@ void checkStructure(const Bvh& bvh, const std::vector<Bounds3>& bounds) {
         maxDepth = std::max(maxDepth, e.depth);
         const BvhNode& n = nodes[e.node];
         if (n.count > 0) {
-            CHECK(n.count <= Bvh::kMaxLeafItems);
+            CHECK(n.count <= bvh_detail::kMaxLeafItems);
             REQUIRE(n.offset + n.count <= bvh.items().size());
             for (std::uint32_t i = n.offset; i < n.offset + n.count; ++i)
                 CHECK(contains(n, bounds[bvh.items()[i]]));
@@ -302,7 +304,7 @@ void checkStructure(const Bvh& bvh, const std::vector<Bounds3>& bounds) {
     CHECK(visited == nodes.size());
     CHECK(leafItems == bounds.size());
     CHECK(maxDepth == bvh.depth());
-    CHECK(bvh.depth() <= Bvh::kMaxDepth);
+    CHECK(bvh.depth() <= bvh_detail::kMaxDepth);
 }
 
 /// How many items whose boxes `ray` enters (by the exact slab test, Bounds3::hit) the BVH's
@@ -530,7 +532,7 @@ TEST_CASE("BVH any-hit stops at the first blocker", "[bvh]") {
         item);
     CHECK(item == 0);
     CHECK(t == 1.0);
-    CHECK(calls <= int(Bvh::kMaxLeafItems) * 2);
+    CHECK(calls <= int(bvh_detail::kMaxLeafItems) * 2);
 }
 
 TEST_CASE("BVH records node count and depth", "[bvh]") {
@@ -540,7 +542,7 @@ TEST_CASE("BVH records node count and depth", "[bvh]") {
     Bvh bvh;
     bvh.build(bounds);
     checkStructure(bvh, bounds);
-    CHECK(bvh.nodeCount() >= 2 * 4096 / Bvh::kMaxLeafItems - 1);
+    CHECK(bvh.nodeCount() >= 2 * 4096 / bvh_detail::kMaxLeafItems - 1);
     CHECK(bvh.depth() >= 10); // at least log2(4096 / 8) + 1
     CHECK(bvh.depth() <= 24); // uniform boxes: close to balanced
     // The binary tree, its 4-wide copy and the item order at least; with AVX2 the 8-wide copy
@@ -737,4 +739,19 @@ TEST_CASE("Scene rebuilt after more shapes are added queries the new shapes", "[
     CHECK(scene.occluded(Ray{ray.o, ray.d, 25.0}));
     CHECK_FALSE(scene.occluded(Ray{ray.o, ray.d, 18.0}));
     checkAgainstBruteForce(scene, 500, 902);
+}
+
+TEST_CASE("Every scene file has 5 to 12 primitives and takes the Flat layout", "[bvh]") {
+    // As bvh.h says: the lab scenes never walk a tree.
+    int files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(MCLAB_SOURCE_DIR "/scenes")) {
+        if (entry.path().extension() != ".json") continue;
+        ++files;
+        const Scene scene = loadScene(entry.path().string());
+        INFO(entry.path().filename().string() << ": " << scene.primitives.size() << " shapes");
+        CHECK(scene.primitives.size() >= 5);
+        CHECK(scene.primitives.size() <= 12);
+        CHECK(scene.bvh().layout() == BvhLayout::Flat);
+    }
+    CHECK(files > 0); // the folder was found
 }

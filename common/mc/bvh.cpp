@@ -1,4 +1,4 @@
-#include "mc/bvh.h"
+#include "mc/bvh_detail.h"
 
 #include <algorithm>
 #include <array>
@@ -61,10 +61,10 @@ public:
         if (n == 1) return makeLeaf(nodeIndex, begin, n);
 
         // Near the depth bound, median splits only: they finish within 32 more levels.
-        const bool sahAllowed = depth < Bvh::kMaxDepth - 32;
+        const bool sahAllowed = depth < bvh_detail::kMaxDepth - 32;
         Split split = sahAllowed ? findSahSplit(begin, end, box, centroids) : Split{};
         const double leafCost = kItemCost * double(n) * box.surfaceArea();
-        if (n <= Bvh::kMaxLeafItems && (split.axis < 0 || leafCost <= split.cost))
+        if (n <= bvh_detail::kMaxLeafItems && (split.axis < 0 || leafCost <= split.cost))
             return makeLeaf(nodeIndex, begin, n);
 
         std::uint32_t mid;
@@ -192,6 +192,27 @@ const char* bvhIsaName(BvhIsa isa) {
     return "?";
 }
 
+Bvh::Bvh() = default;
+Bvh::Bvh(const Bvh&) = default;
+Bvh::Bvh(Bvh&&) noexcept = default;
+Bvh& Bvh::operator=(const Bvh&) = default;
+Bvh& Bvh::operator=(Bvh&&) noexcept = default;
+Bvh::~Bvh() = default;
+
+std::uint32_t Bvh::nodeCount() const {
+    return std::uint32_t(nodes_.size());
+}
+
+int Bvh::depth() const {
+    return depth_;
+}
+
+std::size_t Bvh::memoryBytes() const {
+    return nodes_.size() * sizeof(BvhNode) + wide4_.size() * sizeof(Bvh4Node) +
+           wide8_.size() * sizeof(Bvh8Node) + flat_.size() * sizeof(BvhFlatGroup) +
+           items_.size() * sizeof(std::uint32_t);
+}
+
 void Bvh::build(const std::vector<Bounds3>& bounds, BvhLayout layout, BvhIsa isa) {
     const std::size_t n = bounds.size();
     if (layout == BvhLayout::Flat && n > kFlatCapacity)
@@ -209,15 +230,16 @@ void Bvh::build(const std::vector<Bounds3>& bounds, BvhLayout layout, BvhIsa isa
     layout_ = layout;
     isa_ = isa;
     nodes_.clear();
-    wide_.clear();
+    wide4_.clear();
     wide8_.clear();
     flat_.clear();
+    rootLeafItems_ = 0;
     depth_ = 0;
     items_.resize(n);
     for (std::uint32_t i = 0; i < n; ++i)
         items_[i] = i;
-    if (layout == BvhLayout::Flat) buildFlat(bounds);
-    if (layout == BvhLayout::Tree) buildTree(bounds);
+    if (layout == BvhLayout::Flat) bvh_detail::Internals::buildFlat(*this, bounds);
+    if (layout == BvhLayout::Tree) bvh_detail::Internals::buildTree(*this, bounds);
 }
 
 #if MC_BVH_AVX2
@@ -233,7 +255,8 @@ constexpr std::array<std::array<std::uint8_t, 8>, 256> makePushLanes() {
     return table;
 }
 } // namespace
-alignas(64) const std::array<std::array<std::uint8_t, 8>, 256> Bvh::kPushLanes = makePushLanes();
+alignas(64) const std::array<std::array<std::uint8_t, 8>, 256> bvh_detail::kPushLanes =
+    makePushLanes();
 #endif
 
 bool Bvh::avx2Supported() {
@@ -246,18 +269,18 @@ bool Bvh::avx2Supported() {
 #endif
 }
 
-void Bvh::buildTree(const std::vector<Bounds3>& bounds) {
+void bvh_detail::Internals::buildTree(Bvh& bvh, const std::vector<Bounds3>& bounds) {
     std::vector<BuildItem> work(bounds.size());
     for (std::uint32_t i = 0; i < work.size(); ++i)
         work[i] = {bounds[i], bounds[i].centroid(), i};
-    nodes_.reserve(2 * work.size());
-    Builder builder(work, nodes_);
+    bvh.nodes_.reserve(2 * work.size());
+    Builder builder(work, bvh.nodes_);
     builder.build(0, std::uint32_t(work.size()), 1);
-    depth_ = builder.maxDepth();
-    nodes_.shrink_to_fit();
+    bvh.depth_ = builder.maxDepth();
+    bvh.nodes_.shrink_to_fit();
     for (std::uint32_t i = 0; i < work.size(); ++i)
-        items_[i] = work[i].index;
-    buildWide();
+        bvh.items_[i] = work[i].index;
+    buildWide(bvh);
 }
 
 namespace {
@@ -323,25 +346,29 @@ std::uint32_t collapse(const std::vector<BvhNode>& nodes, std::uint32_t binaryNo
 
 } // namespace
 
-void Bvh::buildWide() {
-    wide_.reserve(nodes_.size() / 2 + 1);
-    rootNode_ = emptyWideNode<4>();
-    const BvhNode& root = nodes_[0];
-    std::uint32_t child = root.count == 0 ? collapse(nodes_, 0, wide_) : root.offset;
-    setLane(rootNode_, 0, nodes_[0], child, nodes_[0].count);
-    rootStart_ = {child, nodes_[0].count};
-    wide_.shrink_to_fit();
-    if (isa_ == BvhIsa::Avx2 && root.count == 0) {
-        collapse(nodes_, 0, wide8_);
-        wide8_.shrink_to_fit();
+void bvh_detail::Internals::buildWide(Bvh& bvh) {
+    const BvhNode& root = bvh.nodes_[0];
+    if (root.count != 0) {
+        // A leaf root: its own box in lane 0 of the only 4-wide node, for enterRoot.
+        bvh.wide4_.assign(1, emptyWideNode<4>());
+        setLane(bvh.wide4_[0], 0, root, root.offset, root.count);
+        bvh.rootLeafItems_ = root.count;
+        return;
+    }
+    bvh.wide4_.reserve(bvh.nodes_.size() / 2 + 1);
+    collapse(bvh.nodes_, 0, bvh.wide4_);
+    bvh.wide4_.shrink_to_fit();
+    if (bvh.isa_ == BvhIsa::Avx2) {
+        collapse(bvh.nodes_, 0, bvh.wide8_);
+        bvh.wide8_.shrink_to_fit();
     }
 }
 
-void Bvh::buildFlat(const std::vector<Bounds3>& bounds) {
+void bvh_detail::Internals::buildFlat(Bvh& bvh, const std::vector<Bounds3>& bounds) {
     constexpr double inf = std::numeric_limits<double>::infinity();
-    flat_.assign((bounds.size() + 3) / 4, FlatGroup{});
-    for (std::size_t i = 0; i < 4 * flat_.size(); ++i) {
-        FlatGroup& group = flat_[i / 4];
+    bvh.flat_.assign((bounds.size() + 3) / 4, BvhFlatGroup{});
+    for (std::size_t i = 0; i < 4 * bvh.flat_.size(); ++i) {
+        BvhFlatGroup& group = bvh.flat_[i / 4];
         const int lane = int(i % 4);
         if (i >= bounds.size()) { // the unused lanes of the last group
             for (int a = 0; a < 3; ++a) {
@@ -351,7 +378,8 @@ void Bvh::buildFlat(const std::vector<Bounds3>& bounds) {
             continue;
         }
         const Bounds3& b = bounds[i];
-        const double pad = kFlatBoxPad * maxComponent(glm::max(absVec(b.lo), absVec(b.hi)));
+        const double pad =
+            bvh_detail::kFlatBoxPad * maxComponent(glm::max(absVec(b.lo), absVec(b.hi)));
         for (int a = 0; a < 3; ++a) {
             group.box[a][0][lane] = b.lo[a] - pad;
             group.box[a][1][lane] = b.hi[a] + pad;

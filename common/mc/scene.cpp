@@ -1,5 +1,7 @@
 #include "mc/scene.h"
 
+#include "mc/bvh_detail.h"
+
 #include <optional>
 
 namespace mc {
