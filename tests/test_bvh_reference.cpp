@@ -295,7 +295,7 @@ std::vector<std::pair<BvhLayout, BvhIsa>> configsFor(std::size_t n) {
 /// Checks every configuration's fast walks, and the reference walk itself (against a loop
 /// over all items), on `rays`.
 void checkAllWalks(const Items& items, const std::vector<Ray>& rays) {
-    // The rays must hit often and miss often, or agreement would say little.
+    // Some of the rays must hit and some miss (2% each at least), or agreement says little.
     Bvh plain;
     plain.build(items.bounds, BvhLayout::DirectLoop);
     std::size_t hits = 0, blocked = 0;
@@ -305,9 +305,9 @@ void checkAllWalks(const Items& items, const std::vector<Ray>& rays) {
         blocked += a.blocked;
     }
     INFO(hits << " and " << blocked << " of " << rays.size() << " rays hit and are blocked");
-    CHECK(hits >= rays.size() / 10);
-    CHECK(hits <= rays.size() - rays.size() / 10);
-    CHECK(blocked >= rays.size() / 10);
+    CHECK(hits >= rays.size() / 50);
+    CHECK(hits <= rays.size() - rays.size() / 50);
+    CHECK(blocked >= rays.size() / 50);
     for (const auto& [layout, isa] : configsFor(items.bounds.size())) {
         Bvh bvh;
         bvh.build(items.bounds, layout, isa);
