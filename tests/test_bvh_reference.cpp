@@ -424,3 +424,34 @@ TEST_CASE("The comparison with the reference walk fails a wrong answer", "[bvh]"
     CHECK(disagreements(bvh, items, rays, fastWalk, report) == 0);
     CHECK(disagreements(bvh, items, rays, skipsChild, report) > 50);
 }
+
+TEST_CASE("A copied BVH answers as its original did, after the original is rebuilt", "[bvh]") {
+    // bvh.h: a copy is deep and independent (Scene holds its Bvh by value and is copied).
+    const Scene scene = randomScene(100, 1.0, 5); // few enough for every layout
+    const Items items = sceneItems(scene);
+    Rng rng(6);
+    const std::vector<Ray> rays = randomRays(scene, items, 500, rng);
+    for (const auto& [layout, isa] : configsFor(items.bounds.size())) {
+        INFO(bvhLayoutName(layout) << ", " << bvhIsaName(isa));
+        Bvh original;
+        original.build(items.bounds, layout, isa);
+        std::vector<Answer> before;
+        for (const Ray& ray : rays)
+            before.push_back(fastWalk(original, items, ray));
+        Bvh copy(original), assigned;
+        assigned = original;
+        original.build({}); // frees the arrays the copies must not share
+        Bvh moved(std::move(assigned));
+        int differences = 0;
+        for (std::size_t r = 0; r < rays.size(); ++r)
+            for (const Bvh* bvh : {&copy, &moved}) {
+                const Answer a = fastWalk(*bvh, items, rays[r]);
+                differences += a.t != before[r].t || a.item != before[r].item ||
+                               a.blocked != before[r].blocked;
+            }
+        CHECK(differences == 0);
+        CHECK(copy.layout() == layout);
+        CHECK(copy.memoryBytes() == moved.memoryBytes());
+        CHECK(original.itemCount() == 0);
+    }
+}
