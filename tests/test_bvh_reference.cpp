@@ -1,7 +1,7 @@
 // Every fast BVH walk against the reference walk (bvh_reference.h): closest hit and any-hit of
 // each layout and instruction set must give the reference's answers on random rays over random
-// scenes of 1, 5 to 9 (the Flat layout of the lab scenes) and thousands of items, at scales 1e-6
-// to 1e6: axis-aligned rays, rays from a surface, grazing rays, degenerate boxes.
+// scenes of 1, 5 to 9 (the Flat layout, which every lab scene gets) and thousands of items,
+// at scales 1e-6 to 1e6: axis-aligned rays, rays from a surface, grazing rays, degenerate boxes.
 #include "mc/bvh_reference.h"
 #include "mc/rng.h"
 #include "mc/scene.h"
