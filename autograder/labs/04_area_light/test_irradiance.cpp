@@ -21,8 +21,8 @@ TEST_CASE("Lambert's formula agrees with quadrature over the light at every unoc
 TEST_CASE("Every case's lights face the point, except the cases made to see none", "[lab4]") {
     for (const ProbeCase& c : allCases()) {
         INFO(c.name);
-        bool dark = c.name == "behind_light" || c.name == "umbra" || c.name == "in_light_plane" ||
-                    c.name == "edge_on";
+        bool dark = c.name.rfind("behind_", 0) == 0 || c.name == "umbra" ||
+                    c.name == "in_light_plane" || c.name == "edge_on";
         CHECK((exactRadiance(c).x > 0.0) == !dark);
         // Each light on its own lights the point too (none is accidentally back-facing).
         if (dark || !c.blockers.empty()) continue;
