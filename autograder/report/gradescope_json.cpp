@@ -13,15 +13,17 @@ namespace {
 constexpr std::size_t kLineBytes = 2000;
 constexpr std::size_t kBuildLogLines = 40;
 
+// The verdict, the diagnosis and what the test relied on first, then the check lines: output
+// past Gradescope's limit is cut from the end, and a long list of checks must not cut the rest.
 std::string testOutput(const TestResult& t) {
     std::string out;
     if (!t.summary.empty()) out += oneLine(t.summary, kLineBytes) + "\n";
     if (t.status == Status::NotImplemented) out += "Not implemented yet.\n";
-    for (const std::string& d : t.details)
-        out += "  " + oneLine(d, kLineBytes) + "\n";
     if (!t.diagnosis.empty()) out += "Looks like: " + oneLine(t.diagnosis, kLineBytes) + "\n";
     for (const std::string& r : t.reliedOn)
         out += "Relied on: " + oneLine(r, kLineBytes) + "\n";
+    for (const std::string& d : t.details)
+        out += "  " + oneLine(d, kLineBytes) + "\n";
     const std::string student = cleanText(t.studentOutput);
     if (!student.empty()) out += "\nYour program printed:\n" + student;
     return truncateText(out, kGradescopeTestOutputBytes);

@@ -853,3 +853,18 @@ TEST_CASE("HTML report shows an image test's three pictures side by side, click 
     CHECK(contains(html, ".zoom:target"));
     CHECK_FALSE(contains(lower(html), "<script"));
 }
+
+TEST_CASE("Gradescope output: the diagnosis survives a long list of checks", "[report]") {
+    GradeReport r = sampleReport();
+    TestResult t = makeTest("04_area_light", "stress", "stress", Status::Failed, 0.0, 2.0);
+    t.summary = "wrong or not finite at an extreme";
+    t.diagnosis = "lights emit from their back side only";
+    for (int i = 0; i < 400; ++i)
+        t.details.push_back("FAIL  case " + std::to_string(i) + ": R mean 0 vs 0.2");
+    r.tests = {t};
+    const nlohmann::json j = nlohmann::json::parse(gradescopeJson(r));
+    const std::string out = j.at("tests").at(0).at("output");
+    CHECK(contains(out, "more bytes left off")); // the checks were cut
+    CHECK(contains(out, "Looks like: lights emit from their back side only"));
+    CHECK(out.find("Looks like") < out.find("FAIL  case 0"));
+}
