@@ -9,7 +9,7 @@
 #include "lecture_page.h"
 #include "mc/render.h"
 #include "mc/scene_file.h"
-#include "preview_shading.h"
+#include "scene_preview.h"
 
 #include <algorithm>
 #include <cctype>
@@ -136,6 +136,8 @@ int main(int argc, char** argv) {
                              {},
                              {}};
     int failures = 0;
+    // Shared with the lab programs, which write their renders into OUT/render-cache too.
+    mc::RenderCache cache((fs::path(options.outDir) / "render-cache").string());
     for (const fs::path& file : sceneFiles(options.scenesDir)) {
         mc::Scene scene;
         try {
@@ -150,9 +152,10 @@ int main(int argc, char** argv) {
         if (options.threads) ro.threads = options.threads;
 
         const std::string stem = file.stem().string();
-        std::fprintf(stderr, "rendering %s (%dx%d, %d spp)\n", file.filename().c_str(),
-                     scene.camera.width(), scene.camera.height(), ro.samplesPerPixel);
-        mc::RenderResult r = mc::render(scene, mc::previewShade, ro);
+        const ScenePreview r = previewScene(cache, file.string(), scene, ro);
+        std::fprintf(stderr, "%s %s (%dx%d, %d spp)\n", r.reused ? "reused" : "rendered",
+                     file.filename().c_str(), scene.camera.width(), scene.camera.height(),
+                     ro.samplesPerPixel);
         if (r.nonFiniteSamples)
             std::fprintf(
                 stderr,
@@ -161,18 +164,21 @@ int main(int argc, char** argv) {
 
         std::string error;
         const std::string png = stem + ".png";
-        if (!mc::writePng((sceneOut / png).string(), r.mean, scene.render.exposure, &error) ||
-            !mc::writePfm((sceneOut / (stem + ".pfm")).string(), r.mean, &error)) {
+        if (!mc::writePng((sceneOut / png).string(), r.image, scene.render.exposure, &error) ||
+            !mc::writePfm((sceneOut / (stem + ".pfm")).string(), r.image, &error)) {
             std::fprintf(stderr, "mclab-demo: %s\n", error.c_str());
             ++failures;
             continue;
         }
-        std::fprintf(stderr, "  %s\n", r.stats.summary().c_str());
+        // The time in the summary is a measurement: say when an earlier run made it.
+        const std::string summary =
+            r.summary + (r.reused ? " (an earlier run's render, reused from the cache)" : "");
+        std::fprintf(stderr, "  %s\n", summary.c_str());
         previews.figures.push_back({png, scene.name.empty() ? stem : scene.name,
                                     file.filename().string() + ", " +
-                                        std::to_string(ro.samplesPerPixel) + " spp. " +
-                                        r.stats.summary()});
+                                        std::to_string(ro.samplesPerPixel) + " spp. " + summary});
     }
+    std::fprintf(stderr, "%s\n", cache.summary().c_str());
 
     // The labs' sections, in lab order, then the tracer's previews. Every lab of labs/ is listed:
     // a lab whose program stopped at a function not written yet left a section saying so, and a

@@ -16,12 +16,16 @@
 #include "mc/demo_section.h"
 #include "mc/plot.h"
 #include "mc/render.h"
+#include "mc/render_cache.h"
 #include "mc/scene_file.h"
 #include "mc/text_file.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -39,16 +43,49 @@ struct Point {
     double seconds, relMse;
 };
 
-mc::RenderResult renderWith(const mc::Scene& scene, Strategy strategy, int samples,
-                            double* seconds) {
+// One render and its CPU time; `reused` when the render cache held it, timed by an earlier run.
+struct Timed {
+    mc::Image image;
+    double seconds = 0.0;
+    bool reused = false;
+};
+
+// A render, read back from `cache` when this program, the scene file's text and the render's
+// size, strategy and samples are those of an earlier run (mc/render_cache.h).
+Timed renderWith(mc::RenderCache& cache, const std::string& sceneText, const mc::Scene& scene,
+                 Strategy strategy, int samples) {
+    // The entry's name: a file stem, so the strategy's words are joined by '_'.
+    std::string stem = std::string("bench_area_light_") + lab4::strategyName(strategy) + "_n" +
+                       std::to_string(samples);
+    for (char& c : stem)
+        if (c == ' ' || c == '-') c = '_';
+    const std::string key = cache.key(
+        {sceneText,
+         std::to_string(scene.camera.width()) + "x" + std::to_string(scene.camera.height()),
+         "seed 7"});
+    mc::CacheEntry entry;
+    Timed t;
+    if (cache.load(stem, key, entry) && entry.values.count("cpuSeconds") && !entry.image.empty()) {
+        t.image = std::move(entry.image);
+        t.seconds = std::strtod(entry.values["cpuSeconds"].c_str(), nullptr);
+        t.reused = true;
+        return t;
+    }
     mc::RenderOptions options;
     options.samplesPerPixel = 1;
     options.seed = 7;
     options.progress = mc::RenderOptions::Progress::Never;
     const double start = mc::processCpuSeconds();
-    mc::RenderResult r = mc::render(scene, lab4::makeIntegrator(strategy, samples), options);
-    *seconds = mc::processCpuSeconds() - start;
-    return r;
+    t.image = mc::render(scene, lab4::makeIntegrator(strategy, samples), options).mean;
+    t.seconds = mc::processCpuSeconds() - start;
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.17g", t.seconds);
+    entry.image = t.image;
+    entry.values = {{"cpuSeconds", seconds}};
+    std::string error;
+    if (!cache.store(stem, key, entry, &error))
+        std::printf("note: %s is not cached (%s)\n", stem.c_str(), error.c_str());
+    return t;
 }
 
 void write(const std::string& dir, const std::string& name, const std::string& contents) {
@@ -75,6 +112,14 @@ int main(int argc, char** argv) {
     }
     mc::Scene scene;
     const std::string path = std::string(MCLAB_SOURCE_DIR) + "/scenes/lab4_quad.json";
+    std::ifstream sceneIn(path, std::ios::binary);
+    const std::string sceneText{std::istreambuf_iterator<char>(sceneIn),
+                                std::istreambuf_iterator<char>()};
+    // Beside the lab programs' renders (OUT/render-cache): the demo runs this with --out OUT/NN_...
+    mc::RenderCache cache(
+        (std::filesystem::absolute(settings.outDir).lexically_normal().parent_path() /
+         "render-cache")
+            .string());
     try {
         scene = mc::loadScene(path);
     } catch (const std::exception& e) {
@@ -85,12 +130,11 @@ int main(int argc, char** argv) {
     const mc::Camera& c = scene.camera;
     scene.camera = mc::Camera(c.eye(), c.lookAt(), c.up(), c.fovY(), width, width * 3 / 4);
 
-    double seconds = 0.0;
     const int referenceSamples = settings.quick ? 2048 : 4096;
-    const mc::Image reference =
-        renderWith(scene, Strategy::LightArea, referenceSamples, &seconds).mean;
-    std::printf("reference: light area, %d stratified samples, %.1f cpu s\n", referenceSamples,
-                seconds);
+    const Timed reference =
+        renderWith(cache, sceneText, scene, Strategy::LightArea, referenceSamples);
+    std::printf("reference: light area, %d stratified samples, %.1f cpu s%s\n", referenceSamples,
+                reference.seconds, reference.reused ? " [reused: timed by an earlier run]" : "");
 
     const std::vector<int> counts =
         settings.quick ? std::vector<int>{1, 4, 16, 64} : std::vector<int>{1, 4, 16, 64, 256};
@@ -99,21 +143,24 @@ int main(int argc, char** argv) {
     const char* colours[] = {"#d62728", "#ff7f0e", "#1f77b4", "#2ca02c"};
     std::string table;
     char line[200];
-    std::snprintf(line, sizeof line, "%-26s %8s %10s %12s %14s\n", "strategy", "samples", "cpu s",
-                  "relMSE", "relMSE x time");
+    std::snprintf(line, sizeof line, "%-26s %8s %10s %12s %14s  %s\n", "strategy", "samples",
+                  "cpu s", "relMSE", "relMSE x time", "measured");
     table += line;
     mc::LogLogPlot plot{"Lab 4: relMSE against CPU time (quad light, " + std::to_string(width) +
                             "x" + std::to_string(width * 3 / 4) + ")",
                         "CPU seconds",
                         "relMSE",
                         {}};
+    bool anyReused = false;
     for (std::size_t s = 0; s < 4; ++s) {
         mc::PlotSeries series{lab4::strategyName(strategies[s]), {}, {}, colours[s]};
         for (int n : counts) {
-            mc::RenderResult r = renderWith(scene, strategies[s], n, &seconds);
-            const double error = mc::relativeMse(r.mean, reference);
-            std::snprintf(line, sizeof line, "%-26s %8d %10.3f %12.3e %14.3e\n",
-                          lab4::strategyName(strategies[s]), n, seconds, error, error * seconds);
+            const Timed r = renderWith(cache, sceneText, scene, strategies[s], n);
+            const double error = mc::relativeMse(r.image, reference.image), seconds = r.seconds;
+            anyReused = anyReused || r.reused;
+            std::snprintf(line, sizeof line, "%-26s %8d %10.3f %12.3e %14.3e  %s\n",
+                          lab4::strategyName(strategies[s]), n, seconds, error, error * seconds,
+                          r.reused ? "earlier" : "now");
             table += line;
             std::fputs(line, stdout);
             series.x.push_back(seconds);
@@ -122,6 +169,9 @@ int main(int argc, char** argv) {
         plot.series.push_back(series);
     }
 
+    std::printf("%s\n", cache.summary().c_str());
+    // A measurement: say when its times are an earlier run's (column "measured" says which).
+    const std::string earlier = anyReused ? " (timed by an earlier run, reused)" : "";
     std::error_code ec;
     std::filesystem::create_directories(settings.outDir, ec);
     write(settings.outDir, "table.txt", table);
@@ -134,8 +184,8 @@ int main(int argc, char** argv) {
              "against CPU time. Sampling the light beats sampling directions by orders of "
              "magnitude at equal time, and stratified light samples beat independent ones more "
              "the more samples there are.",
-             {{"relMSE against time (one camera ray per pixel)", table}},
-             {{"relmse_vs_time.svg", "relMSE against CPU time",
+             {{"relMSE against time (one camera ray per pixel)" + earlier, table}},
+             {{"relmse_vs_time.svg", "relMSE against CPU time" + earlier,
                "Lower left is better: less error for less time."}}},
             &error)) {
         std::fprintf(stderr, "mclab-bench-area-light: %s\n", error.c_str());

@@ -1,6 +1,6 @@
 # The lab programs. Each lab is built twice when solutions/ is present: `labNN_name` from the
 # student's file in labs/, and `labNN_name_solution` from solutions/ (what the demo shows).
-add_library(lab_driver STATIC common/driver.cpp common/slide_render.cpp)
+add_library(lab_driver STATIC common/driver.cpp common/slide_render.cpp common/timed_render.cpp)
 target_link_libraries(lab_driver PUBLIC mc PRIVATE mclab_warnings)
 
 function(mclab_lab number name studentFile)
@@ -227,6 +227,15 @@ if(MCLAB_BUILD_TESTS)
              COMMAND sh -c "rm -rf out_06_fallback && $<TARGET_FILE:lab06_glossy_solution> --quick --seed 7 --out out_06_fallback | grep -F 'reference: your own high-sample render (no course reference for this scene)'"
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()
+endif()
+
+# The render cache end to end (labs/common/timed_render.h): a second run reuses every render, a
+# changed scene or program re-renders exactly its own entries, a damaged entry is rendered again.
+if(MCLAB_BUILD_TESTS AND TARGET lab04_area_light_solution AND TARGET lab05_sphere_light_solution)
+  add_test(NAME render_cache/lab_renders_reused
+           COMMAND sh ${PROJECT_SOURCE_DIR}/tests/render_cache/lab_renders_reused_test.sh
+                   $<TARGET_FILE:lab04_area_light_solution> $<TARGET_FILE:lab05_sphere_light_solution>
+                   ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/render_cache_test)
 endif()
 
 # Every test of the lab programs is labelled `program` (ctest -L program).

@@ -19,6 +19,7 @@
 
 #include "../common/driver.h"
 #include "../common/slide_render.h"
+#include "../common/timed_render.h"
 #include "integrators.h"
 #include "mc/compare_figure.h"
 #include "mc/cpu_time.h"
@@ -51,6 +52,7 @@ struct Run {
     int samples = 0;
     double cpuSeconds = 0.0, wallSeconds = 0.0, relMse = 0.0;
     std::string png;
+    bool reused = false; ///< read back from the render cache: timed by an earlier run
 };
 
 using Reference = mc::LabReference;
@@ -59,9 +61,12 @@ class Lab4Driver {
 public:
     explicit Lab4Driver(const lab::DriverOptions& options) : options_(options) {}
 
+    std::string sceneFile(const std::string& stem) const {
+        return lab::sceneFile(options_, MCLAB_SOURCE_DIR "/scenes", stem);
+    }
+
     mc::Scene load(const std::string& stem) const {
-        mc::Scene scene =
-            mc::loadScene(std::string(MCLAB_SOURCE_DIR) + "/scenes/" + stem + ".json");
+        mc::Scene scene = mc::loadScene(sceneFile(stem));
         if (options_.quick) { // a quarter of the pixels
             const mc::Camera& c = scene.camera;
             scene.camera = mc::Camera(c.eye(), c.lookAt(), c.up(), c.fovY(),
@@ -70,9 +75,8 @@ public:
         return scene;
     }
 
-    // Render with one camera ray per pixel; warn about any NaN/Inf sample.
-    mc::RenderResult render(const mc::Scene& scene, const mc::Integrator& integrator,
-                            const std::string& what, double* cpuSeconds) {
+    // Render with one camera ray per pixel.
+    lab::TimedRender render(const mc::Scene& scene, const mc::Integrator& integrator) const {
         mc::RenderOptions ro;
         ro.samplesPerPixel = 1;
         ro.seed = options_.seed;
@@ -80,14 +84,28 @@ public:
         const double start = mc::processCpuSeconds();
         // A TODO's mc::NotImplemented on a render thread is rethrown here, for runDriver.
         mc::RenderResult r = mc::render(scene, integrator, ro);
-        *cpuSeconds = mc::processCpuSeconds() - start;
-        if (r.nonFiniteSamples) {
-            nonFinite_ += r.nonFiniteSamples;
-            std::printf("warning: %s: %llu NaN/Inf samples, the first at pixel (%d, %d); counted "
-                        "as black\n",
-                        what.c_str(), (unsigned long long)r.nonFiniteSamples, r.firstNonFinite.x,
-                        r.firstNonFinite.y);
-        }
+        const double cpu = mc::processCpuSeconds() - start;
+        return {r.mean, cpu, r.stats.seconds, r.nonFiniteSamples, r.firstNonFinite, false};
+    }
+
+    // Warn about any NaN/Inf sample of a render, fresh or reused.
+    void countNonFinite(const lab::TimedRender& r, const std::string& what) {
+        if (!r.nonFiniteSamples) return;
+        nonFinite_ += r.nonFiniteSamples;
+        std::printf("warning: %s: %llu NaN/Inf samples, the first at pixel (%d, %d); counted as "
+                    "black\n",
+                    what.c_str(), (unsigned long long)r.nonFiniteSamples, r.firstNonFinite.x,
+                    r.firstNonFinite.y);
+    }
+
+    // The render `name` of scene `stem`, read back from the render cache when nothing it depends
+    // on changed since it was stored.
+    lab::TimedRender cachedRender(const mc::Scene& scene, const std::string& stem,
+                                  const std::string& name, const mc::Integrator& integrator) {
+        lab::TimedRender r =
+            lab::cachedRender(options_, name, lab::renderKeyParts(options_, sceneFile(stem), scene),
+                              [&] { return render(scene, integrator); });
+        countNonFinite(r, name);
         return r;
     }
 
@@ -99,16 +117,19 @@ public:
         run.strategy = lab4::strategyName(strategy);
         run.samples = samples;
         const std::string name = stem + "_" + tag(strategy) + "_n" + fourDigits(samples);
-        mc::RenderResult r =
-            render(scene, lab4::makeIntegrator(strategy, samples), name, &run.cpuSeconds);
-        run.wallSeconds = r.stats.seconds;
-        run.relMse = mc::relativeMse(r.mean, reference);
+        lab::TimedRender r =
+            cachedRender(scene, stem, name, lab4::makeIntegrator(strategy, samples));
+        run.cpuSeconds = r.cpuSeconds;
+        run.wallSeconds = r.wallSeconds;
+        run.reused = r.reused;
+        run.relMse = mc::relativeMse(r.image, reference);
         run.png = name + ".png";
-        write(r.mean, name, scene.render.exposure);
-        if (image) *image = r.mean;
+        write(r.image, name, scene.render.exposure);
+        if (image) *image = r.image;
         runs_.push_back(run);
-        std::printf("  %-14s %-18s %5d samples  %7.3f cpu s  relMSE %.3e\n", stem.c_str(),
-                    run.strategy.c_str(), samples, run.cpuSeconds, run.relMse);
+        std::printf("  %-14s %-18s %5d samples  %7.3f cpu s  relMSE %.3e%s\n", stem.c_str(),
+                    run.strategy.c_str(), samples, run.cpuSeconds, run.relMse,
+                    lab::reusedNote(r).c_str());
         std::fflush(stdout);
         return run;
     }
@@ -117,11 +138,11 @@ public:
     // theirs.
     mc::Image lightReference(const mc::Scene& scene, const std::string& stem, int samples,
                              double* cpu) {
-        return render(
-                   scene,
-                   mc::withIndependentSamples(lab4::makeIntegrator(Strategy::LightArea, samples)),
-                   stem + " reference", cpu)
-            .mean;
+        const lab::TimedRender r = render(
+            scene, mc::withIndependentSamples(lab4::makeIntegrator(Strategy::LightArea, samples)));
+        countNonFinite(r, stem + " reference");
+        *cpu = r.cpuSeconds;
+        return r.image;
     }
 
     // The course's reference for this scene, resolution and seed when there is one, else a
@@ -129,7 +150,14 @@ public:
     Reference reference(const mc::Scene& scene, const std::string& stem, int ownSamples) {
         Reference ref = mc::courseOrOwnReference(
             MCLAB_SOURCE_DIR, kLab, stem, scene, options_.seed, "  ", "light ", ownSamples,
-            [&](double* cpu) { return lightReference(scene, stem, ownSamples, cpu); });
+            [&](double* cpu) {
+                const lab::TimedRender r =
+                    cachedRender(scene, stem, stem + "_own_reference_n" + fourDigits(ownSamples),
+                                 mc::withIndependentSamples(
+                                     lab4::makeIntegrator(Strategy::LightArea, ownSamples)));
+                *cpu = r.cpuSeconds;
+                return r.image;
+            });
         write(ref.image, stem + "_reference", scene.render.exposure);
         return ref;
     }
@@ -205,13 +233,13 @@ int equalTimeSamples(const Run& one, const Run& many, double budget) {
 std::string tableText(const std::vector<Run>& runs) {
     std::string text;
     char line[200];
-    std::snprintf(line, sizeof line, "%-14s  %-18s  %7s  %8s  %8s  %10s\n", "scene", "strategy",
-                  "samples", "cpu s", "wall s", "relMSE");
+    std::snprintf(line, sizeof line, "%-14s  %-18s  %7s  %8s  %8s  %10s  %s\n", "scene", "strategy",
+                  "samples", "cpu s", "wall s", "relMSE", "measured");
     text += line;
     for (const Run& r : runs) {
-        std::snprintf(line, sizeof line, "%-14s  %-18s  %7d  %8.3f  %8.3f  %10.3e\n",
+        std::snprintf(line, sizeof line, "%-14s  %-18s  %7d  %8.3f  %8.3f  %10.3e  %s\n",
                       r.scene.c_str(), r.strategy.c_str(), r.samples, r.cpuSeconds, r.wallSeconds,
-                      r.relMse);
+                      r.relMse, lab::measuredWhen(r.reused));
         text += line;
     }
     return text;
@@ -291,6 +319,7 @@ void run(const lab::DriverOptions& options) {
         {light.png, "light area, " + samplesLabel(light.samples, "sample")});
     equalTime.series.push_back({light.png, "light area, " + samplesLabel(light.samples, "sample")});
     std::vector<std::string> equalTimeCounts;
+    bool timedEarlier = light.reused;
     for (Strategy s : {Strategy::UniformHemisphere, Strategy::CosineHemisphere}) {
         Run one = driver.renderRun(quad, "lab4_quad", s, 1, quadReference);
         Run same = driver.renderRun(quad, "lab4_quad", s, kBudgetSamples, quadReference);
@@ -302,15 +331,20 @@ void run(const lab::DriverOptions& options) {
         equalTime.series.push_back(
             {timed.png, std::string(lab4::strategyName(s)) + ", " + samplesLabel(n, "sample")});
         equalTimeCounts.push_back(std::to_string(n) + " " + lab4::strategyName(s));
+        timedEarlier = timedEarlier || one.reused || same.reused || timed.reused;
     }
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, "%.2f", light.cpuSeconds);
-    equalTime.title = std::string("Equal time: ") + seconds + " cpu s";
-    equalTime.caption = "lab4_quad in the CPU time of the " + std::to_string(light.samples) +
-                        "-sample light-area render: the hemisphere strategies get the sample "
-                        "count a timed run says fits (" +
-                        equalTimeCounts[0] + ", " + equalTimeCounts[1] +
-                        " directions). The relMSE table gives the measured times.";
+    // A lecturer shows this as a measurement: say when its times come from an earlier run.
+    equalTime.title = std::string("Equal time: ") + seconds + " cpu s" +
+                      (timedEarlier ? " (timed by an earlier run, reused)" : "");
+    equalTime.caption =
+        "lab4_quad in the CPU time of the " + std::to_string(light.samples) +
+        "-sample light-area render: the hemisphere strategies get the sample "
+        "count a timed run says fits (" +
+        equalTimeCounts[0] + ", " + equalTimeCounts[1] +
+        " directions). The relMSE table gives the measured times, and which of them an earlier "
+        "run measured (column \"measured\").";
     equalCount.file = equalCount.series.front().file;
     equalTime.file = equalTime.series.front().file;
     section.figures.push_back(equalCount);
@@ -319,7 +353,7 @@ void run(const lab::DriverOptions& options) {
     // The lecture's slides: each scene at 16:9, 1 to 256 light samples.
     for (const char* stem : kScenes) {
         std::printf("%s: for the slides\n", stem);
-        const std::string file = std::string(MCLAB_SOURCE_DIR) + "/scenes/" + stem + ".json";
+        const std::string file = driver.sceneFile(stem);
         const mc::Scene full = mc::loadScene(file);
         section.figures.push_back(lab::renderForSlides(
             options, full, file,

@@ -20,6 +20,7 @@
 
 #include "../common/driver.h"
 #include "../common/slide_render.h"
+#include "../common/timed_render.h"
 #include "integrators.h"
 #include "mc/compare_figure.h"
 #include "mc/cpu_time.h"
@@ -58,6 +59,7 @@ struct Run {
     int samples = 0;
     double cpuSeconds = 0.0, wallSeconds = 0.0, relMse = 0.0;
     std::string png;
+    bool reused = false; ///< read back from the render cache: timed by an earlier run
 };
 
 using Reference = mc::LabReference;
@@ -70,9 +72,12 @@ class Lab5Driver {
 public:
     explicit Lab5Driver(const lab::DriverOptions& options) : options_(options) {}
 
+    std::string sceneFile(const std::string& stem) const {
+        return lab::sceneFile(options_, MCLAB_SOURCE_DIR "/scenes", stem);
+    }
+
     mc::Scene load(const std::string& stem) const {
-        mc::Scene scene =
-            mc::loadScene(std::string(MCLAB_SOURCE_DIR) + "/scenes/" + stem + ".json");
+        mc::Scene scene = mc::loadScene(sceneFile(stem));
         if (options_.quick) { // a quarter of the pixels
             const mc::Camera& c = scene.camera;
             scene.camera = mc::Camera(c.eye(), c.lookAt(), c.up(), c.fovY(),
@@ -81,11 +86,10 @@ public:
         return scene;
     }
 
-    // Render with one camera ray per pixel; warn about any NaN/Inf sample. CPU seconds of the
-    // whole process (all render threads): unlike wall time, it does not grow when other
-    // programs share the cores, so the equal-time comparison survives a busy machine.
-    mc::RenderResult render(const mc::Scene& scene, const mc::Integrator& integrator,
-                            const std::string& what, double* cpuSeconds) {
+    // Render with one camera ray per pixel. CPU seconds of the whole process (all render
+    // threads): unlike wall time, it does not grow when other programs share the cores, so the
+    // equal-time comparison survives a busy machine.
+    lab::TimedRender render(const mc::Scene& scene, const mc::Integrator& integrator) const {
         mc::RenderOptions ro;
         ro.samplesPerPixel = 1;
         ro.seed = options_.seed;
@@ -107,15 +111,29 @@ public:
         };
         const double start = mc::processCpuSeconds();
         mc::RenderResult r = mc::render(scene, guarded, ro);
-        *cpuSeconds = mc::processCpuSeconds() - start;
+        const double cpu = mc::processCpuSeconds() - start;
         if (first) std::rethrow_exception(first);
-        if (r.nonFiniteSamples) {
-            nonFinite_ += r.nonFiniteSamples;
-            std::printf("warning: %s: %llu NaN/Inf samples, the first at pixel (%d, %d); counted "
-                        "as black\n",
-                        what.c_str(), (unsigned long long)r.nonFiniteSamples, r.firstNonFinite.x,
-                        r.firstNonFinite.y);
-        }
+        return {r.mean, cpu, r.stats.seconds, r.nonFiniteSamples, r.firstNonFinite, false};
+    }
+
+    // Warn about any NaN/Inf sample of a render, fresh or reused.
+    void countNonFinite(const lab::TimedRender& r, const std::string& what) {
+        if (!r.nonFiniteSamples) return;
+        nonFinite_ += r.nonFiniteSamples;
+        std::printf("warning: %s: %llu NaN/Inf samples, the first at pixel (%d, %d); counted as "
+                    "black\n",
+                    what.c_str(), (unsigned long long)r.nonFiniteSamples, r.firstNonFinite.x,
+                    r.firstNonFinite.y);
+    }
+
+    // The render `name` of scene `stem`, read back from the render cache when nothing it depends
+    // on changed since it was stored.
+    lab::TimedRender cachedRender(const mc::Scene& scene, const std::string& stem,
+                                  const std::string& name, const mc::Integrator& integrator) {
+        lab::TimedRender r =
+            lab::cachedRender(options_, name, lab::renderKeyParts(options_, sceneFile(stem), scene),
+                              [&] { return render(scene, integrator); });
+        countNonFinite(r, name);
         return r;
     }
 
@@ -128,16 +146,19 @@ public:
         run.samples = samples;
         const std::string name =
             stem + "_" + lab5::strategyTag(strategy) + "_n" + fourDigits(samples);
-        mc::RenderResult r =
-            render(scene, lab5::makeIntegrator(strategy, samples), name, &run.cpuSeconds);
-        run.wallSeconds = r.stats.seconds;
-        run.relMse = mc::relativeMse(r.mean, reference);
+        lab::TimedRender r =
+            cachedRender(scene, stem, name, lab5::makeIntegrator(strategy, samples));
+        run.cpuSeconds = r.cpuSeconds;
+        run.wallSeconds = r.wallSeconds;
+        run.reused = r.reused;
+        run.relMse = mc::relativeMse(r.image, reference);
         run.png = name + ".png";
-        write(r.mean, name, scene.render.exposure);
-        if (image) *image = r.mean;
+        write(r.image, name, scene.render.exposure);
+        if (image) *image = r.image;
         runs_.push_back(run);
-        std::printf("  %-12s %-17s %5d samples  %7.3f cpu s  relMSE %.3e\n", stem.c_str(),
-                    run.strategy.c_str(), samples, run.cpuSeconds, run.relMse);
+        std::printf("  %-12s %-17s %5d samples  %7.3f cpu s  relMSE %.3e%s\n", stem.c_str(),
+                    run.strategy.c_str(), samples, run.cpuSeconds, run.relMse,
+                    lab::reusedNote(r).c_str());
         std::fflush(stdout);
         return run;
     }
@@ -145,10 +166,11 @@ public:
     // Many cone samples, with the images' camera rays and light samples independent of theirs.
     mc::Image coneReference(const mc::Scene& scene, const std::string& stem, int samples,
                             double* cpu) {
-        return render(scene,
-                      mc::withIndependentSamples(lab5::makeIntegrator(Strategy::Cone, samples)),
-                      stem + " reference", cpu)
-            .mean;
+        const lab::TimedRender r = render(
+            scene, mc::withIndependentSamples(lab5::makeIntegrator(Strategy::Cone, samples)));
+        countNonFinite(r, stem + " reference");
+        *cpu = r.cpuSeconds;
+        return r.image;
     }
 
     // The course's reference for this scene, resolution and seed when there is one, else a
@@ -156,7 +178,13 @@ public:
     Reference reference(const mc::Scene& scene, const std::string& stem, int ownSamples) {
         Reference ref = mc::courseOrOwnReference(
             MCLAB_SOURCE_DIR, kLab, stem, scene, options_.seed, "  ", "cone ", ownSamples,
-            [&](double* cpu) { return coneReference(scene, stem, ownSamples, cpu); });
+            [&](double* cpu) {
+                const lab::TimedRender r = cachedRender(
+                    scene, stem, stem + "_own_reference_n" + fourDigits(ownSamples),
+                    mc::withIndependentSamples(lab5::makeIntegrator(Strategy::Cone, ownSamples)));
+                *cpu = r.cpuSeconds;
+                return r.image;
+            });
         write(ref.image, stem + "_reference", scene.render.exposure);
         return ref;
     }
@@ -217,13 +245,13 @@ int equalTimeSamples(const Run& one, const Run& many, double budget) {
 std::string tableText(const std::vector<Run>& runs) {
     std::string text;
     char line[200];
-    std::snprintf(line, sizeof line, "%-12s  %-17s  %7s  %8s  %8s  %10s\n", "scene", "strategy",
-                  "samples", "cpu s", "wall s", "relMSE");
+    std::snprintf(line, sizeof line, "%-12s  %-17s  %7s  %8s  %8s  %10s  %s\n", "scene", "strategy",
+                  "samples", "cpu s", "wall s", "relMSE", "measured");
     text += line;
     for (const Run& r : runs) {
-        std::snprintf(line, sizeof line, "%-12s  %-17s  %7d  %8.3f  %8.3f  %10.3e\n",
+        std::snprintf(line, sizeof line, "%-12s  %-17s  %7d  %8.3f  %8.3f  %10.3e  %s\n",
                       r.scene.c_str(), r.strategy.c_str(), r.samples, r.cpuSeconds, r.wallSeconds,
-                      r.relMse);
+                      r.relMse, lab::measuredWhen(r.reused));
         text += line;
     }
     return text;
@@ -299,10 +327,12 @@ void run(const lab::DriverOptions& options) {
                                       "."};
         char seconds[32];
         std::snprintf(seconds, sizeof seconds, "%.2f", budget);
-        mc::DemoFigure equalTime{"", std::string(stem) + ": equal time, " + seconds + " cpu s",
-                                 scene.name + ".json in the CPU time of the " +
-                                     samplesLabel(kBudgetSamples) +
-                                     " cone render; the table gives each render's measured time."};
+        mc::DemoFigure equalTime{
+            "", std::string(stem) + ": equal time, " + seconds + " cpu s",
+            scene.name + ".json in the CPU time of the " + samplesLabel(kBudgetSamples) +
+                " cone render; the table gives each render's measured time (column \"measured\": "
+                "now, or by an earlier run whose render was reused)."};
+        bool timedEarlier = false;
         for (int s = 0; s < 3; ++s) {
             const std::string name = lab5::strategyName(kStrategies[s]);
             equalCount.series.push_back(
@@ -314,7 +344,10 @@ void run(const lab::DriverOptions& options) {
                     timed = driver.renderRun(scene, stem, kStrategies[s], n, ref.image);
             }
             equalTime.series.push_back({timed.png, name + ", " + samplesLabel(timed.samples)});
+            timedEarlier = timedEarlier || atOne[s].reused || atBudget[s].reused || timed.reused;
         }
+        // A lecturer shows this as a measurement: say when its times come from an earlier run.
+        if (timedEarlier) equalTime.title += " (timed by an earlier run, reused)";
         equalCount.series.push_back({std::string(stem) + "_reference.png",
                                      (ref.course ? "course reference (" : "your reference (") +
                                          std::to_string(ref.samples) + ")"});
@@ -337,7 +370,7 @@ void run(const lab::DriverOptions& options) {
 
         // The lecture's slide: naive, area and cone at the same sample count, at 16:9.
         std::printf("%s: for the slides\n", stem);
-        const std::string file = std::string(MCLAB_SOURCE_DIR) + "/scenes/" + stem + ".json";
+        const std::string file = driver.sceneFile(stem);
         const mc::Scene full = mc::loadScene(file);
         std::vector<lab::SlideFrame> frames;
         for (Strategy strategy : kStrategies)

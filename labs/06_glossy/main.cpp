@@ -20,6 +20,7 @@
 
 #include "../common/driver.h"
 #include "../common/slide_render.h"
+#include "../common/timed_render.h"
 #include "area_light.h"
 #include "glossy.h"
 #include "integrators.h"
@@ -37,6 +38,7 @@
 #include <cstdlib>
 #include <exception>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -71,8 +73,18 @@ void writeImage(const lab::DriverOptions& options, const mc::Image& image, const
         throw std::runtime_error(error);
 }
 
+// Adds `count` NaN/Inf samples to *nonFinite and says so on stdout; nothing without nonFinite.
+void warnNonFinite(int samples, std::uint64_t count, mc::PixelCoord first,
+                   std::uint64_t* nonFinite) {
+    if (!count || !nonFinite) return;
+    *nonFinite += count;
+    std::printf("warning: %d samples: %llu NaN/Inf pixel samples, the first at pixel (%d, %d); "
+                "counted as black\n",
+                samples, (unsigned long long)count, first.x, first.y);
+}
+
 // One render at one camera ray per pixel; an exception from the integrator (a TODO's
-// mc::NotImplemented) is rethrown here; NaN/Inf samples are reported.
+// mc::NotImplemented) is rethrown here; NaN/Inf samples are reported (warnNonFinite).
 // `independent`: light samples of their own (mc::withIndependentSamples), for a reference.
 mc::RenderResult render(const mc::Scene& scene, int samples, std::uint64_t seed, double* cpu,
                         std::uint64_t* nonFinite, bool independent = false) {
@@ -87,14 +99,28 @@ mc::RenderResult render(const mc::Scene& scene, int samples, std::uint64_t seed,
                                : lab6::makeIntegrator(samples),
                    ro);
     *cpu = mc::processCpuSeconds() - start;
-    if (r.nonFiniteSamples) {
-        *nonFinite += r.nonFiniteSamples;
-        std::printf("warning: %d samples: %llu NaN/Inf pixel samples, the first at pixel (%d, %d); "
-                    "counted as black\n",
-                    samples, (unsigned long long)r.nonFiniteSamples, r.firstNonFinite.x,
-                    r.firstNonFinite.y);
-    }
+    warnNonFinite(samples, r.nonFiniteSamples, r.firstNonFinite, nonFinite);
     return r;
+}
+
+std::string sceneFile(const lab::DriverOptions& options) {
+    return lab::sceneFile(options, MCLAB_SOURCE_DIR "/scenes", kScene);
+}
+
+// render() through the render cache (timed_render.h) as entry `name`: read back when nothing it
+// depends on changed since it was stored. NaN/Inf samples are reported, fresh or reused.
+lab::TimedRender cachedRender(const lab::DriverOptions& options, const mc::Scene& scene,
+                              const std::string& name, int samples, std::uint64_t* nonFinite,
+                              bool independent = false) {
+    lab::TimedRender t = lab::cachedRender(
+        options, name, lab::renderKeyParts(options, sceneFile(options), scene), [&] {
+            double cpu = 0.0;
+            mc::RenderResult r = render(scene, samples, options.seed, &cpu, nullptr, independent);
+            return lab::TimedRender{r.mean,           cpu,  r.stats.seconds, r.nonFiniteSamples,
+                                    r.firstNonFinite, false};
+        });
+    warnNonFinite(samples, t.nonFiniteSamples, t.firstNonFinite, nonFinite);
+    return t;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -192,6 +218,47 @@ std::vector<BenchRow> benchmark(const mc::Scene& scene, const lab::DriverOptions
     return rows;
 }
 
+// benchmark() through the render cache, as one entry of its rows: read back, with the times an
+// earlier run measured (*reused set), when the program, the scene file, the seed and --quick are
+// that run's. A row's value: exponent, samples, seconds per estimate, relMSE, strategy.
+std::vector<BenchRow> cachedBenchmark(const mc::Scene& scene, const lab::DriverOptions& options,
+                                      bool* reused) {
+    *reused = false;
+    if (!options.cache) return benchmark(scene, options);
+    mc::RenderCache& cache = *options.cache;
+    const std::string name = "lab6_point_benchmark";
+    const std::string key = cache.key(lab::renderKeyParts(options, sceneFile(options), scene));
+    mc::CacheEntry entry;
+    std::vector<BenchRow> rows;
+    if (cache.load(name, key, entry)) {
+        for (const auto& [row, value] : entry.values) {
+            std::istringstream in(value);
+            BenchRow r;
+            in >> r.exponent >> r.samples >> r.secondsPerEstimate >> r.relMse >> std::ws;
+            std::getline(in, r.strategy);
+            if (row.rfind("row", 0) != 0 || in.fail() || r.strategy.empty()) break;
+            rows.push_back(r);
+        }
+        *reused = !rows.empty() && rows.size() == entry.values.size();
+        if (*reused) return rows;
+    }
+    rows = benchmark(scene, options);
+    entry.values.clear();
+    char value[200], row[32];
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        std::snprintf(row, sizeof row, "row%04zu", i); // sorted as run: the map orders by name
+        std::snprintf(value, sizeof value, "%.17g %d %.17g %.17g %s", rows[i].exponent,
+                      rows[i].samples, rows[i].secondsPerEstimate, rows[i].relMse,
+                      rows[i].strategy.c_str());
+        entry.values[row] = value;
+    }
+    std::string error;
+    if (!cache.store(name, key, entry, &error))
+        std::printf("note: %s is not cached (%s); it runs again next time\n", name.c_str(),
+                    error.c_str());
+    return rows;
+}
+
 std::string benchmarkTable(const std::vector<BenchRow>& rows) {
     std::string text;
     char line[200];
@@ -236,8 +303,8 @@ mc::LogLogPlot benchmarkPlot(const std::vector<BenchRow>& rows) {
 
 // ---------------------------------------------------------------------------------------------
 
-mc::Scene loadScene(bool quick) {
-    mc::Scene scene = mc::loadScene(std::string(MCLAB_SOURCE_DIR) + "/scenes/" + kScene + ".json");
+mc::Scene loadScene(const lab::DriverOptions& options, bool quick) {
+    mc::Scene scene = mc::loadScene(sceneFile(options));
     if (quick) {
         const mc::Camera& c = scene.camera;
         scene.camera =
@@ -255,18 +322,22 @@ Reference reference(const lab::DriverOptions& options, const mc::Scene& scene, i
     Reference ref = mc::courseOrOwnReference(
         MCLAB_SOURCE_DIR, kLab, kScene, scene, options.seed, "  ", "", ownSamples,
         [&](double* cpu) {
-            return render(scene, ownSamples, options.seed, cpu, nonFinite, true).mean;
+            lab::TimedRender r = cachedRender(
+                options, scene, std::string(kScene) + "_own_reference_n" + fourDigits(ownSamples),
+                ownSamples, nonFinite, true);
+            *cpu = r.cpuSeconds;
+            return r.image;
         });
     writeImage(options, ref.image, std::string(kScene) + "_reference", scene.render.exposure);
     return ref;
 }
 
 void run(const lab::DriverOptions& options) {
-    const mc::Scene scene = loadScene(options.quick);
+    const mc::Scene scene = loadScene(options, options.quick);
     const std::vector<int> counts =
         options.quick ? std::vector<int>{1, 16} : std::vector<int>{1, 4, 16, 64, 256};
     std::uint64_t nonFinite = 0;
-    std::vector<mc::RenderResult> results;
+    std::vector<lab::TimedRender> results;
     std::vector<double> seconds;
     mc::DemoFigure series{"",
                           "The glossy spheres, 1 to " + std::to_string(counts.back()) + " samples",
@@ -275,22 +346,22 @@ void run(const lab::DriverOptions& options) {
                           "and n light samples at its hit. Step through n: the lecture's 1 "
                           "sample is noisy, its 256 samples clean."};
     for (int n : counts) {
-        double cpu = 0.0;
-        results.push_back(render(scene, n, options.seed, &cpu, &nonFinite));
-        seconds.push_back(cpu);
         const std::string name = std::string(kScene) + "_n" + fourDigits(n);
-        writeImage(options, results.back().mean, name, scene.render.exposure);
+        results.push_back(cachedRender(options, scene, name, n, &nonFinite));
+        seconds.push_back(results.back().cpuSeconds);
+        writeImage(options, results.back().image, name, scene.render.exposure);
         series.series.push_back({name + ".png", samplesLabel(n)});
-        std::printf("  %s: %d samples, %.2f cpu s\n", kScene, n, cpu);
+        std::printf("  %s: %d samples, %.2f cpu s%s\n", kScene, n, seconds.back(),
+                    lab::reusedNote(results.back()).c_str());
         std::fflush(stdout);
     }
     series.file = series.series.front().file;
 
     // The lecture's slide: the five spheres at 16:9, every one in view, 1 to 256 samples.
     std::printf("%s: for the slides\n", kScene);
-    const std::string sceneFile = std::string(MCLAB_SOURCE_DIR) + "/scenes/" + kScene + ".json";
+    const std::string file = sceneFile(options);
     const mc::DemoFigure slides = lab::renderForSlides(
-        options, mc::loadScene(sceneFile), sceneFile,
+        options, mc::loadScene(file), file,
         {kScene, 960, 36.0, std::string(kScene) + " for the slides", scene.render.exposure},
         lab::countFrames({1, 16, 256}, "sample", [](int n) { return lab6::makeIntegrator(n); }));
 
@@ -301,7 +372,7 @@ void run(const lab::DriverOptions& options) {
                              (ref.course ? "course reference (" : "your reference (") +
                                  std::to_string(ref.samples) + ")"});
     mc::ComparisonFigure f;
-    f.rows.push_back({results.back().mean, "yours", samplesLabel(counts.back())});
+    f.rows.push_back({results.back().image, "yours", samplesLabel(counts.back())});
     f.reference = ref.image;
     f.referenceTitle = ref.course ? "course reference" : "your own reference";
     f.referenceSubtitle = samplesLabel(ref.samples);
@@ -315,19 +386,24 @@ void run(const lab::DriverOptions& options) {
 
     std::string table;
     char line[160];
-    std::snprintf(line, sizeof line, "%-14s  %7s  %8s  %10s\n", "scene", "samples", "cpu s",
-                  "relMSE");
+    std::snprintf(line, sizeof line, "%-14s  %7s  %8s  %10s  %s\n", "scene", "samples", "cpu s",
+                  "relMSE", "measured");
     table += line;
     for (std::size_t i = 0; i < counts.size(); ++i) {
-        std::snprintf(line, sizeof line, "%-14s  %7d  %8.2f  %10s\n", kScene, counts[i], seconds[i],
-                      shortNumber(mc::relativeMse(results[i].mean, ref.image)).c_str());
+        std::snprintf(line, sizeof line, "%-14s  %7d  %8.2f  %10s  %s\n", kScene, counts[i],
+                      seconds[i], shortNumber(mc::relativeMse(results[i].image, ref.image)).c_str(),
+                      lab::measuredWhen(results[i].reused));
         table += line;
     }
     std::printf("\n%s", table.c_str());
     lab::writeOutputFile(options.outDir, "table.txt", table);
 
-    std::printf("benchmark: one glossy floor point, Phong lobe against cosine hemisphere\n");
-    const std::vector<BenchRow> rows = benchmark(scene, options);
+    bool benchReused = false;
+    const std::vector<BenchRow> rows = cachedBenchmark(scene, options, &benchReused);
+    // A measurement: say when it is an earlier run's.
+    const std::string earlier = benchReused ? " (timed by an earlier run, reused)" : "";
+    std::printf("benchmark: one glossy floor point, Phong lobe against cosine hemisphere%s\n",
+                benchReused ? " [reused: timed by an earlier run]" : "");
     const std::string bench = benchmarkTable(rows);
     std::printf("\n%s", bench.c_str());
     lab::writeOutputFile(options.outDir, "benchmark.txt", bench);
@@ -345,14 +421,14 @@ void run(const lab::DriverOptions& options) {
             samplesLabel(ref.samples) +
             " render with the same camera rays; cpu s is CPU time summed over threads.",
         {{"Samples, time and relMSE", table},
-         {"Phong lobe against cosine-hemisphere sampling, one glossy point", bench}},
+         {"Phong lobe against cosine-hemisphere sampling, one glossy point" + earlier, bench}},
         {series,
          {compare, "Yours against the " + refName,
           "At " + samplesLabel(counts.back()) +
               ": your image, the reference, and (your image - reference) / sqrt(reference^2 + "
               "0.01), red where yours is brighter, blue where darker. Noise shows as speckle, a "
               "wrong estimator as a colour over whole spheres."},
-         {"benchmark.svg", "Time against error: Phong lobe against cosine hemisphere",
+         {"benchmark.svg", "Time against error: Phong lobe against cosine hemisphere" + earlier,
           "The glossy reflection at one floor point made glossy (k_s = 0.8), seen from the "
           "camera, whose mirror direction meets the light; relMSE of the luminance over many "
           "runs against CPU seconds per estimate, for exponents 1 to 1000. Solid: lobe "
@@ -377,7 +453,7 @@ void courseReferences(const lab::DriverOptions& options,
     std::vector<mc::CourseReferenceTask> tasks;
     for (bool quick : {false, true}) {
         if (options.quick && !quick) continue;
-        const mc::Scene scene = loadScene(quick);
+        const mc::Scene scene = loadScene(options, quick);
         const int spp = quick ? kCourseSamplesQuick : kCourseSamples;
         const std::uint64_t seed = options.seed;
         tasks.push_back({kLab, kScene, scene.camera.width(), scene.camera.height(), seed, spp,

@@ -16,7 +16,7 @@ DriverOptions parseDriverOptions(int argc, char** argv, const std::string& progr
     DriverOptions o;
     o.outDir = defaultOut;
     auto usage = [&](const std::string& problem) {
-        std::fprintf(stderr, "%s: %s\nusage: %s [--out DIR] [--seed S] [--quick]\n",
+        std::fprintf(stderr, "%s: %s\nusage: %s [--out DIR] [--seed S] [--quick] [--scenes DIR]\n",
                      program.c_str(), problem.c_str(), program.c_str());
         std::exit(2);
     };
@@ -24,11 +24,13 @@ DriverOptions parseDriverOptions(int argc, char** argv, const std::string& progr
         std::string a = argv[i];
         if (a == "--quick") {
             o.quick = true;
-        } else if (a == "--out" || a == "--seed") {
+        } else if (a == "--out" || a == "--seed" || a == "--scenes") {
             if (i + 1 >= argc) usage(a + " needs a value");
             std::string v = argv[++i];
             if (a == "--out") {
                 o.outDir = v;
+            } else if (a == "--scenes") {
+                o.scenesDir = v;
             } else {
                 char* end = nullptr;
                 o.seed = std::strtoull(v.c_str(), &end, 10);
@@ -53,8 +55,18 @@ int runDriver(const DriverOptions& options, const std::string& studentFile,
                      ec.message().c_str());
         return 1;
     }
+    DriverOptions withCache = options;
+    withCache.cache = std::make_shared<mc::RenderCache>(
+        (std::filesystem::absolute(options.outDir).lexically_normal().parent_path() /
+         "render-cache")
+            .string());
     try {
-        body(options);
+        body(withCache);
+        // A reused render's times are measurements of an earlier run: the tables say which.
+        std::printf("%s%s\n", withCache.cache->summary().c_str(),
+                    withCache.cache->reused() ? " (their times are an earlier run's: the tables' "
+                                                "column \"measured\" says which)"
+                                              : "");
     } catch (const mc::NotImplemented& e) {
         std::fprintf(stderr, "%s: write it in %s (its contract is in the header beside it).\n",
                      e.what(), studentFile.c_str());
@@ -64,6 +76,11 @@ int runDriver(const DriverOptions& options, const std::string& studentFile,
         return 1;
     }
     return 0;
+}
+
+std::string sceneFile(const DriverOptions& options, const std::string& defaultDir,
+                      const std::string& stem) {
+    return (options.scenesDir.empty() ? defaultDir : options.scenesDir) + "/" + stem + ".json";
 }
 
 double rmseOverRuns(const std::function<double(int, mc::Rng&)>& estimate, int n, int runs,

@@ -3,10 +3,12 @@
 
 #include "mc/demo_section.h"
 #include "mc/not_implemented.h"
+#include "mc/render_cache.h"
 #include "mc/rng.h"
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
 namespace lab {
@@ -15,16 +17,26 @@ struct DriverOptions {
     std::string outDir;     ///< where tables and figures go
     std::uint64_t seed = 1; ///< the table's runs use this seed; plots use seeds from it
     bool quick = false;     ///< fewer repetitions (for tests)
+    std::string scenesDir;  ///< --scenes: where the scene files are; "" for the program's own
+    /// Set by runDriver for the body: OUT/../render-cache, shared by every lab program of one
+    /// demo (mc/render_cache.h). Null outside runDriver: nothing is cached.
+    std::shared_ptr<mc::RenderCache> cache;
 };
 
-/// Parse "--out DIR --seed S --quick". Prints usage and exits 2 on a bad flag.
+/// Parse "--out DIR --seed S --quick --scenes DIR". Prints usage and exits 2 on a bad flag.
 DriverOptions parseDriverOptions(int argc, char** argv, const std::string& program,
                                  const std::string& defaultOut);
 
-/// Run a driver's body: create the output folder; turn mc::NotImplemented into a message naming
-/// the function and the file to edit (exit 1); report other exceptions (exit 1).
+/// Run a driver's body: create the output folder; hand the body the options with their render
+/// cache (the folder render-cache beside the output folder), and print the cache's summary line
+/// after it; turn mc::NotImplemented into a message naming the function and the file to edit
+/// (exit 1); report other exceptions (exit 1).
 int runDriver(const DriverOptions& options, const std::string& studentFile,
               const std::function<void(const DriverOptions&)>& body);
+
+/// options.scenesDir/<stem>.json, or defaultDir/<stem>.json when no --scenes was given.
+std::string sceneFile(const DriverOptions& options, const std::string& defaultDir,
+                      const std::string& stem);
 
 /// Root-mean-square error against the lecture's exact integral of `estimate(n, rng)` over `runs`
 /// independent generators derived from `seed`.

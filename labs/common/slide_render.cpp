@@ -2,47 +2,18 @@
 
 #include "mc/image.h"
 
-#include <cmath>
-#include <cstdint>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
 
 namespace lab {
 
-namespace fs = std::filesystem;
-
 namespace {
 
 std::string readAll(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::uint64_t fnv(const std::string& text, std::uint64_t h = 14695981039346656037ull) {
-    for (unsigned char c : text) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    return h;
-}
-
-// The running program's own executable, hashed once: a rebuilt program (other code, the
-// student's or the suite's) is a new key. "" where it cannot be read (no cache then).
-const std::string& programKey() {
-    static const std::string key = [] {
-        std::error_code ec;
-        const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-        if (ec) return std::string();
-        const std::string bytes = readAll(self.string());
-        if (bytes.empty()) return std::string();
-        char hex[17];
-        std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv(bytes)));
-        return std::string(hex);
-    }();
-    return key;
 }
 
 std::string fourDigits(int n) {
@@ -73,10 +44,6 @@ mc::DemoFigure renderForSlides(const DriverOptions& options, const mc::Scene& or
                               width, height);
     if (options.quick && frames.size() > 2) frames = {frames.front(), frames.back()};
 
-    const fs::path cache = fs::path(options.outDir).parent_path() / "render-cache";
-    const std::string program = programKey();
-    std::error_code ec;
-    if (!program.empty()) fs::create_directories(cache, ec);
     const std::string sceneText = readAll(sceneFile);
 
     mc::DemoFigure figure;
@@ -86,43 +53,34 @@ mc::DemoFigure renderForSlides(const DriverOptions& options, const mc::Scene& or
     int reused = 0, rendered = 0;
     for (const SlideFrame& frame : frames) {
         const std::string name = "slide_" + what.stem + "_" + frame.tag;
-        char key[17];
-        std::snprintf(key, sizeof key, "%016llx",
-                      static_cast<unsigned long long>(
-                          fnv(program + "|" + sceneText + "|" + std::to_string(width) + "x" +
-                              std::to_string(height) + "|" + std::to_string(scene.camera.fovY()) +
-                              "|" + frame.tag + "|" + std::to_string(options.seed))));
-        // One entry per frame: stem-tag-key.pfm, the older keys of the same frame removed when a
-        // new one is written, so the cache does not grow with every rebuild.
-        const std::string prefix = what.stem + "-" + frame.tag + "-";
-        const std::string cached = (cache / (prefix + key + ".pfm")).string();
-        mc::Image image;
-        std::string error;
-        if (!program.empty() && fs::is_regular_file(cached, ec) &&
-            mc::readPfm(cached, image, &error)) {
+        mc::CacheEntry entry;
+        std::string key, error;
+        if (options.cache)
+            key = options.cache->key(
+                {sceneText, std::to_string(width) + "x" + std::to_string(height),
+                 std::to_string(scene.camera.fovY()), frame.tag, std::to_string(options.seed)});
+        if (options.cache && options.cache->load(name, key, entry)) {
             ++reused;
         } else {
             mc::RenderOptions ro;
             ro.samplesPerPixel = 1;
             ro.seed = options.seed;
             ro.progress = mc::RenderOptions::Progress::Never;
-            image = mc::render(scene, frame.integrator, ro).mean;
+            entry.image = mc::render(scene, frame.integrator, ro).mean;
             ++rendered;
-            for (const auto& entry : fs::directory_iterator(cache, ec))
-                if (entry.path().filename().string().rfind(prefix, 0) == 0)
-                    fs::remove(entry.path(), ec);
-            if (!program.empty() && !mc::writePfm(cached, image, &error))
-                std::printf("note: the render cache %s cannot be written (%s); rendering again "
-                            "next time\n",
-                            cached.c_str(), error.c_str());
+            if (options.cache && !options.cache->store(name, key, entry, &error))
+                std::printf("note: %s is not cached (%s); it is rendered again next time\n",
+                            name.c_str(), error.c_str());
         }
+        const mc::Image& image = entry.image;
         if (!mc::writePng(options.outDir + "/" + name + ".png", image, what.exposure, &error))
             throw std::runtime_error(error);
         figure.series.push_back({name + ".png", frame.label});
     }
     figure.file = figure.series.front().file;
     std::printf("  %s for the slides (%dx%d): %d rendered, %d reused from %s\n", what.stem.c_str(),
-                width, height, rendered, reused, cache.string().c_str());
+                width, height, rendered, reused,
+                options.cache ? options.cache->dir().c_str() : "no cache");
     return figure;
 }
 

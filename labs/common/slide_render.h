@@ -3,9 +3,10 @@
 //
 // A slide render keeps the scene's camera position and target and renders it at 16:9, the
 // vertical field of view widened where the slide should show more of the scene. Each render is
-// kept in OUT/render-cache/, keyed by the program that renders it (its executable's content),
-// the scene file, the size, the field of view, the sample count and the seed, so a second
-// ./mclab demo with nothing changed reads the image back instead of rendering it, and says so.
+// kept in options.cache (mc/render_cache.h, the folder OUT/render-cache/) as entry
+// slide_<stem>_<tag>, keyed by the program that renders it (its executable's content), the scene
+// file, the size, the field of view, the frame and the seed, so a second ./mclab demo with nothing
+// changed reads the image back instead of rendering it, and says so.
 #pragma once
 
 #include "driver.h"
@@ -41,7 +42,7 @@ std::vector<SlideFrame> countFrames(const std::vector<int>& counts, const std::s
 /// Renders (or reads back from the cache) one image of `scene` per frame, one camera ray per
 /// pixel, writes slide_<stem>_<tag>.png into options.outDir, and returns the series as a figure
 /// for the section. --quick renders a quarter of the width and only the first and last frames.
-/// Prints what it rendered and what it reused.
+/// Prints what it rendered and what it reused. Without options.cache, renders every frame.
 mc::DemoFigure renderForSlides(const DriverOptions& options, const mc::Scene& scene,
                                const std::string& sceneFile, const SlideRenders& what,
                                std::vector<SlideFrame> frames);

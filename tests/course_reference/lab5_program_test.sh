@@ -27,14 +27,14 @@ if printf '%s\n' "$log" | grep -q 'reference: your own'; then fail "a scene fell
 for scene in lab5_small lab5_medium lab5_large; do
   [ -s "$out/compare_$scene.png" ] || fail "no $out/compare_$scene.png"
 done
-# table.txt: scene, strategy (words), samples, cpu s, wall s, relMSE.
+# table.txt: scene, strategy (words), samples, cpu s, wall s, relMSE, measured (now or earlier).
 awk -v expect="$expect" '
-  NR > 1 && $(NF-3) == 16 {
+  NR > 1 && $(NF-4) == 16 {
     strategy = $2
-    e = $NF + 0
+    e = $(NF-1) + 0
     printf "%s %s relMSE %.3e\n", $1, strategy, e
-    if (strategy == "cone") { cones++; if ((expect == "correct" && !(e < 0.01)) || (expect == "cone-wrong" && !(e > 0.1))) bad = bad " " $1 ":cone=" $NF }
-    if (strategy == "sphere") { areas++; if (!(e < 0.5)) bad = bad " " $1 ":area=" $NF }
+    if (strategy == "cone") { cones++; if ((expect == "correct" && !(e < 0.01)) || (expect == "cone-wrong" && !(e > 0.1))) bad = bad " " $1 ":cone=" $(NF-1) }
+    if (strategy == "sphere") { areas++; if (!(e < 0.5)) bad = bad " " $1 ":area=" $(NF-1) }
   }
   END {
     if (cones != 3 || areas != 3) { print "FAIL: expected 3 cone and 3 area rows at 16 samples, found " cones + 0 " and " areas + 0; exit 1 }
