@@ -6,6 +6,7 @@ target_compile_definitions(mc_tests PRIVATE MCLAB_SOURCE_DIR="${PROJECT_SOURCE_D
 include(Catch)
 catch_discover_tests(mc_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS unit)
 add_subdirectory(browser)
+add_subdirectory(render_cache)
 add_subdirectory(release)
 add_subdirectory(gradescope)
 add_subdirectory(watch)
