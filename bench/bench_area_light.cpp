@@ -116,10 +116,7 @@ int main(int argc, char** argv) {
     const std::string sceneText{std::istreambuf_iterator<char>(sceneIn),
                                 std::istreambuf_iterator<char>()};
     // Beside the lab programs' renders (OUT/render-cache): the demo runs this with --out OUT/NN_...
-    mc::RenderCache cache(
-        (std::filesystem::absolute(settings.outDir).lexically_normal().parent_path() /
-         "render-cache")
-            .string());
+    mc::RenderCache cache(mc::renderCacheBeside(settings.outDir));
     try {
         scene = mc::loadScene(path);
     } catch (const std::exception& e) {

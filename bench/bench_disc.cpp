@@ -11,6 +11,7 @@
 #include "mc/demo_section.h"
 #include "mc/math.h"
 #include "mc/plot.h"
+#include "mc/render_cache.h"
 #include "mc/rng.h"
 #include "mc/text_file.h"
 #include "sampling.h"
@@ -23,6 +24,7 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -261,8 +263,36 @@ std::string tableText(const std::vector<Method>& methods,
 
 constexpr int kPlotWidth = 760, kPlotHeight = 500;
 
+// measure() through the render cache (mc/render_cache.h), one entry per method and N: read back,
+// timed by an earlier run (*reused set), when this program and the run's settings are that run's.
+Cell cachedMeasure(mc::RenderCache& cache, std::size_t m, const Method& method, int n,
+                   const Settings& settings, bool* reused) {
+    const std::string name = "bench_disc_m" + std::to_string(m) + "_n" + std::to_string(n);
+    const std::string key =
+        cache.key({method.name, std::to_string(n), settings.quick ? "quick" : "full"});
+    mc::CacheEntry entry;
+    Cell c;
+    if (cache.load(name, key, entry)) {
+        std::istringstream in(entry.values["cell"]);
+        in >> c.n >> c.points >> c.seeds >> c.rmse >> c.cpuSeconds >> c.wallSeconds;
+        if (!in.fail()) {
+            *reused = true;
+            return c;
+        }
+    }
+    c = measure(method, n, settings);
+    char value[200];
+    std::snprintf(value, sizeof value, "%d %.17g %d %.17g %.17g %.17g", c.n, c.points, c.seeds,
+                  c.rmse, c.cpuSeconds, c.wallSeconds);
+    entry.values = {{"cell", value}};
+    std::string error;
+    if (!cache.store(name, key, entry, &error))
+        std::printf("note: %s is not cached (%s)\n", name.c_str(), error.c_str());
+    return c;
+}
+
 bool writeOutputs(const std::vector<Method>& methods, const std::vector<std::vector<Cell>>& cells,
-                  const std::string& table, const Settings& settings) {
+                  const std::string& table, const Settings& settings, bool reused) {
     mc::LogLogPlot byN{"RMSE against points, integral of exp(x + y/2) over the unit disc",
                        "N (points on the disc)",
                        "RMSE",
@@ -312,6 +342,8 @@ bool writeOutputs(const std::vector<Method>& methods, const std::vector<std::vec
         }
         std::printf("wrote %s\n", path.c_str());
     }
+    // A measurement: say when its times are an earlier run's.
+    const std::string earlier = reused ? " (timed by an earlier run, reused)" : "";
     std::string error;
     char intro[800];
     std::snprintf(
@@ -328,9 +360,9 @@ bool writeOutputs(const std::vector<Method>& methods, const std::vector<std::vec
             settings.outDir,
             {"Lab 3: time against error",
              intro,
-             {{"RMSE over seeds", table}},
+             {{"RMSE over seeds" + earlier, table}},
              {{"rmse_vs_n.svg", "Error against points", "RMSE over many seeds against N."},
-              {"rmse_vs_time.svg", "Error against time",
+              {"rmse_vs_time.svg", "Error against time" + earlier,
                "The same, against the thread's CPU time per estimate."}}},
             &error)) {
         std::fprintf(stderr, "mclab-bench-disc: %s\n", error.c_str());
@@ -395,13 +427,15 @@ int main(int argc, char** argv) {
     auto start = Clock::now();
     double cpuStart = mc::threadCpuSeconds();
     std::vector<std::vector<Cell>> cells(methods.size());
+    mc::RenderCache cache(mc::renderCacheBeside(settings.outDir));
+    bool reused = false;
     for (std::size_t m = 0; m < methods.size(); ++m)
         for (int n : settings.sampleCounts)
-            cells[m].push_back(measure(methods[m], n, settings));
+            cells[m].push_back(cachedMeasure(cache, m, methods[m], n, settings, &reused));
 
     const std::string table = tableText(methods, cells);
-    std::printf("\n%s\n", table.c_str());
-    bool written = writeOutputs(methods, cells, table, settings);
+    std::printf("\n%s\n%s\n", table.c_str(), cache.summary().c_str());
+    bool written = writeOutputs(methods, cells, table, settings, reused);
     double wall = secondsSince(start), cpu = mc::threadCpuSeconds() - cpuStart;
     // Single-threaded: CPU time below wall time is time other processes had the core.
     std::printf("total %.1f s; CPU time / wall time %.2f%s\n", wall, cpu / wall,

@@ -12,6 +12,7 @@
 #include "mc/integrand.h"
 #include "mc/math.h"
 #include "mc/plot.h"
+#include "mc/render_cache.h"
 #include "mc/rng.h"
 #include "mc/text_file.h"
 #include "stratify.h"
@@ -25,7 +26,8 @@
 #include <ctime>
 #include <filesystem>
 #include <functional>
-#include <math.h>   // the lecture's loop calls the global exp and sin
+#include <math.h> // the lecture's loop calls the global exp and sin
+#include <sstream>
 #include <stdlib.h> // drand48, as the lecture's slide has it
 #include <string>
 #include <time.h> // clock_gettime (POSIX)
@@ -318,6 +320,34 @@ Cell measure(const Method& method, int n, const Settings& settings) {
 
 /// Samples per second of lab1::integrate (mc::Rng) and of the lecture's drand48 loop, measured
 /// alternately so that a change of machine load hits both.
+// measure() through the render cache (mc/render_cache.h), one entry per method and N: read back,
+// timed by an earlier run (*reused set), when this program and the run's settings are that run's.
+Cell cachedMeasure(mc::RenderCache& cache, std::size_t m, const Method& method, int n,
+                   const Settings& settings, bool* reused) {
+    const std::string name = "bench_integrate_m" + std::to_string(m) + "_n" + std::to_string(n);
+    const std::string key =
+        cache.key({method.name, std::to_string(n), settings.quick ? "quick" : "full"});
+    mc::CacheEntry entry;
+    Cell c;
+    if (cache.load(name, key, entry)) {
+        std::istringstream in(entry.values["cell"]);
+        in >> c.n >> c.seeds >> c.rmse >> c.seconds >> c.cpuSeconds;
+        if (!in.fail()) {
+            *reused = true;
+            return c;
+        }
+    }
+    c = measure(method, n, settings);
+    char value[200];
+    std::snprintf(value, sizeof value, "%d %d %.17g %.17g %.17g", c.n, c.seeds, c.rmse, c.seconds,
+                  c.cpuSeconds);
+    entry.values = {{"cell", value}};
+    std::string error;
+    if (!cache.store(name, key, entry, &error))
+        std::printf("note: %s is not cached (%s)\n", name.c_str(), error.c_str());
+    return c;
+}
+
 void compareWithLectureLoop(const Settings& settings) {
     const int n = 100000; // 2-3 ms a call: short enough to fit between other processes' turns
     srand48(2024);
@@ -425,7 +455,7 @@ void printEqualTime(const std::vector<Method>& methods,
 constexpr int kPlotWidth = 860, kPlotHeight = 560;
 
 bool writePlots(const std::vector<Method>& methods, const std::vector<std::vector<Cell>>& cells,
-                const Settings& settings) {
+                const Settings& settings, bool reused) {
     mc::LogLogPlot byN{"RMSE against samples, ∫₀¹ exp(sin 3x²) dx",
                        "N (evaluations of f)",
                        "RMSE (|error| for Gauss–Legendre)",
@@ -482,7 +512,9 @@ bool writePlots(const std::vector<Method>& methods, const std::vector<std::vecto
         }
         std::printf("wrote %s\n", path.c_str());
     }
-    // The lecture demo page shows these plots too (mclab-demo gathers section.json files).
+    // The lecture demo page shows these plots too (mclab-demo gathers section.json files). A
+    // measurement: say when its times are an earlier run's.
+    const std::string earlier = reused ? " (timed by an earlier run, reused)" : "";
     std::string error;
     if (!mc::writeDemoSection(
             settings.outDir,
@@ -494,7 +526,7 @@ bool writePlots(const std::vector<Method>& methods, const std::vector<std::vecto
              {},
              {{"rmse_vs_n.svg", "Error against samples",
                "RMSE over many seeds (|error| for Gauss-Legendre)."},
-              {"rmse_vs_time.svg", "Error against time",
+              {"rmse_vs_time.svg", "Error against time" + earlier,
                "The same, against the time per estimate."}}},
             &error)) {
         std::fprintf(stderr, "mclab-bench-integrate: %s\n", error.c_str());
@@ -570,15 +602,18 @@ int main(int argc, char** argv) {
     auto start = Clock::now();
     std::clock_t cpuStart = std::clock();
     std::vector<std::vector<Cell>> cells(methods.size());
+    mc::RenderCache cache(mc::renderCacheBeside(settings.outDir));
+    bool reused = false;
     for (std::size_t m = 0; m < methods.size(); ++m)
         for (int n : settings.sampleCounts)
-            cells[m].push_back(measure(methods[m], n, settings));
+            cells[m].push_back(cachedMeasure(cache, m, methods[m], n, settings, &reused));
 
     printTable(methods, cells);
     printEqualTime(methods, cells);
     compareWithLectureLoop(settings);
     std::printf("\n");
-    bool written = writePlots(methods, cells, settings);
+    std::printf("%s\n", cache.summary().c_str());
+    bool written = writePlots(methods, cells, settings, reused);
     double wall = secondsSince(start);
     double cpu = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     // The benchmark is single-threaded: CPU time below wall time is time other processes had.

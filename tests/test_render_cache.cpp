@@ -115,7 +115,8 @@ TEST_CASE("the key changes with the program and with every part, and parts do no
     CHECK(a.key({"ab", "c"}) != a.key({"a", "bc"}));
 }
 
-TEST_CASE("storing a new key of a name removes the old key's files, and no other name's",
+TEST_CASE("storing a new key of a name removes the old key's files and the first layout's, and "
+          "no other name's",
           "[render_cache]") {
     TempDir dir;
     mc::RenderCache cache(dir.path.string(), "0123456789abcdef");
@@ -124,7 +125,10 @@ TEST_CASE("storing a new key of a name removes the old key's files, and no other
     REQUIRE(cache.store("lab4_quad_light_n0016", oldKey, sampleEntry(), &error));
     REQUIRE(cache.store("lab4_quad_light_n0001", oldKey, sampleEntry(), &error));
     REQUIRE(cache.store("lab4_quad", oldKey, sampleEntry(), &error)); // a prefix of the others
+    const std::string firstLayout = dir.file("lab4_quad-n0016-0123456789abcdef.pfm");
+    writeBytes(firstLayout, "PF\n1 1\n-1.0\n0000");
     REQUIRE(cache.store("lab4_quad_light_n0016", newKey, sampleEntry(), &error));
+    CHECK_FALSE(fs::exists(firstLayout));
     CHECK(filesStartingWith(dir.path, "lab4_quad_light_n0016-") == 2); // .pfm and .entry
     CHECK(filesStartingWith(dir.path, "lab4_quad_light_n0016-" + newKey) == 2);
     CHECK(filesStartingWith(dir.path, "lab4_quad_light_n0001-") == 2);

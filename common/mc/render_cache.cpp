@@ -46,6 +46,14 @@ bool isKeyFile(const std::string& file, const std::string& prefix) {
     return rest.find_first_not_of("0123456789abcdef") == dot;
 }
 
+// A slide render of the cache's first layout (stem-tag-key.pfm, no record): a name never holds a
+// '-' now, so nothing stored today looks like one, and a folder from before sheds them.
+bool isFirstLayoutFile(const std::string& file) {
+    const std::size_t dash = file.find('-');
+    return dash != std::string::npos && file.find('-', dash + 1) != std::string::npos &&
+           file.size() > 4 && file.compare(file.size() - 4, 4, ".pfm") == 0;
+}
+
 // The record's text: every line but the last, which is "end <checksum of those lines>".
 std::string recordText(const std::string& key, const std::string& imageLine,
                        const std::map<std::string, std::string>& values) {
@@ -56,6 +64,10 @@ std::string recordText(const std::string& key, const std::string& imageLine,
 }
 
 } // namespace
+
+std::string renderCacheBeside(const std::string& outDir) {
+    return (fs::absolute(outDir).lexically_normal().parent_path() / "render-cache").string();
+}
 
 const std::string& runningProgramKey() {
     static const std::string key = [] {
@@ -160,7 +172,8 @@ bool RenderCache::store(const std::string& name, const std::string& key, const C
     const std::string prefix = name + "-", kept = name + "-" + key + ".";
     for (const auto& file : fs::directory_iterator(dir_, ec)) {
         const std::string filename = file.path().filename().string();
-        if (isKeyFile(filename, prefix) && filename.rfind(kept, 0) != 0)
+        if ((isKeyFile(filename, prefix) && filename.rfind(kept, 0) != 0) ||
+            isFirstLayoutFile(filename))
             fs::remove(file.path(), ec);
     }
     return true;

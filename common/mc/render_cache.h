@@ -24,6 +24,10 @@ struct CacheEntry {
     std::map<std::string, std::string> values;
 };
 
+/// The cache folder a program writing into `outDir` shares with the demo's other programs:
+/// render-cache beside it (out/04_area_light gives out/render-cache), as an absolute path.
+std::string renderCacheBeside(const std::string& outDir);
+
 /// The running program's own executable, hashed once (16 hex digits): a program rebuilt with other
 /// code is another key, an unchanged rebuild the same one. "" where it cannot be read.
 const std::string& runningProgramKey();
@@ -47,9 +51,10 @@ public:
     bool load(const std::string& name, const std::string& key, CacheEntry& entry);
 
     /// Writes entry `name` with `key` (a value holding a newline is refused), then removes every
-    /// other key's entry of `name`, so the folder keeps one entry per name. Counts it as rendered
-    /// whether or not it could be written. `name` must be a file stem without '-' or '/'. False
-    /// with `error` set when the entry could not be written (or the cache is off).
+    /// other key's entry of `name`, so the folder keeps one entry per name, and any image of the
+    /// cache's first layout (STEM-TAG-KEY.pfm, from before entries had records). Counts it as
+    /// rendered whether or not it could be written. `name` must be a file stem without '-' or '/'.
+    /// False with `error` set when the entry could not be written (or the cache is off).
     bool store(const std::string& name, const std::string& key, const CacheEntry& entry,
                std::string* error);
 

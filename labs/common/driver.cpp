@@ -56,10 +56,7 @@ int runDriver(const DriverOptions& options, const std::string& studentFile,
         return 1;
     }
     DriverOptions withCache = options;
-    withCache.cache = std::make_shared<mc::RenderCache>(
-        (std::filesystem::absolute(options.outDir).lexically_normal().parent_path() /
-         "render-cache")
-            .string());
+    withCache.cache = std::make_shared<mc::RenderCache>(mc::renderCacheBeside(options.outDir));
     try {
         body(withCache);
         // A reused render's times are measurements of an earlier run: the tables say which.
