@@ -32,9 +32,9 @@ bool fromEntry(mc::CacheEntry& entry, TimedRender& out) {
     try {
         out.cpuSeconds = toDouble(entry.values, "cpuSeconds");
         out.wallSeconds = toDouble(entry.values, "wallSeconds");
-        out.nonFiniteSamples = std::uint64_t(toDouble(entry.values, "nonFiniteSamples"));
-        out.firstNonFinite = {int(toDouble(entry.values, "firstNonFiniteX")),
-                              int(toDouble(entry.values, "firstNonFiniteY"))};
+        out.nonFiniteSamples = std::stoull(entry.values.at("nonFiniteSamples"));
+        out.firstNonFinite = {std::stoi(entry.values.at("firstNonFiniteX")),
+                              std::stoi(entry.values.at("firstNonFiniteY"))};
     } catch (const std::exception&) {
         return false;
     }
