@@ -1,7 +1,7 @@
 # The lab programs, one lab a manifest (autograder/labs/<lab>/lab.json; cmake/lab_manifest.cmake).
 # Each lab is built twice when solutions/ has its files: `labNN_name` from the student's files in
 # labs/, and `labNN_name_solution` from solutions/ (what the demo shows).
-add_library(lab_driver STATIC common/driver.cpp common/slide_render.cpp)
+add_library(lab_driver STATIC common/driver.cpp common/slide_render.cpp common/timed_render.cpp)
 target_link_libraries(lab_driver PUBLIC mc PRIVATE mclab_warnings)
 
 # The programs of the lab of `manifest`: main.cpp, the lab's given sources, the student's files
@@ -124,6 +124,15 @@ if(courseCommands)
   add_custom_target(mclab-course-references ${courseCommands}
                     COMMENT "Rendering the course references of the lab programs into autograder/references/course/"
                     VERBATIM)
+endif()
+
+# The render cache end to end (labs/common/timed_render.h): a second run reuses every render, a
+# changed scene or program re-renders exactly its own entries, a damaged entry is rendered again.
+if(MCLAB_BUILD_TESTS AND TARGET lab04_area_light_solution AND TARGET lab05_sphere_light_solution)
+  add_test(NAME render_cache/lab_renders_reused
+           COMMAND sh ${PROJECT_SOURCE_DIR}/tests/render_cache/lab_renders_reused_test.sh
+                   $<TARGET_FILE:lab04_area_light_solution> $<TARGET_FILE:lab05_sphere_light_solution>
+                   ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/render_cache_test)
 endif()
 
 # Every test of the lab programs is labelled `program` (ctest -L program).
