@@ -12,35 +12,30 @@ else()
   message(STATUS "mclab-bench-rays: Embree 3 not found, the Embree comparison is skipped")
 endif()
 
-# mclab-bench-integrate compares estimators for labs 1-2 built on the reference solutions, so a
-# student release (no solutions/) does not build it.
-set(MCLAB_INTEGRATE_SOLUTION ${PROJECT_SOURCE_DIR}/solutions/01_integrate/integrate.cpp)
-set(MCLAB_STRATIFY_SOLUTION ${PROJECT_SOURCE_DIR}/solutions/02_stratify/stratify.cpp)
-if(EXISTS ${MCLAB_INTEGRATE_SOLUTION} AND EXISTS ${MCLAB_STRATIFY_SOLUTION})
-  add_executable(mclab-bench-integrate bench_integrate.cpp ${MCLAB_INTEGRATE_SOLUTION}
-                                       ${MCLAB_STRATIFY_SOLUTION})
-  target_include_directories(mclab-bench-integrate PRIVATE ${PROJECT_SOURCE_DIR}/labs/01_integrate
-                                                           ${PROJECT_SOURCE_DIR}/labs/02_stratify)
+# The benchmarks of labs 1-4 run the reference solutions (mclab_lab_sources, from each lab's
+# manifest), so a student release (no solutions/) does not build them.
+mclab_lab_sources(integrateSources integrateIncludes 01_integrate SOLUTION)
+mclab_lab_sources(stratifySources stratifyIncludes 02_stratify SOLUTION)
+if(integrateSources AND stratifySources)
+  add_executable(mclab-bench-integrate bench_integrate.cpp ${integrateSources} ${stratifySources})
+  target_include_directories(mclab-bench-integrate PRIVATE ${integrateIncludes} ${stratifyIncludes})
   target_link_libraries(mclab-bench-integrate PRIVATE mc mclab_warnings)
 endif()
 
-# mclab-bench-disc: lab 3's disc samplers, independent and stratified, on the reference solution.
-set(MCLAB_SAMPLING_SOLUTION ${PROJECT_SOURCE_DIR}/solutions/03_sampling/sampling.cpp)
-if(EXISTS ${MCLAB_SAMPLING_SOLUTION})
-  add_executable(mclab-bench-disc bench_disc.cpp ${MCLAB_SAMPLING_SOLUTION})
-  target_include_directories(mclab-bench-disc PRIVATE ${PROJECT_SOURCE_DIR}/labs/03_sampling)
+# mclab-bench-disc: lab 3's disc samplers, independent and stratified.
+mclab_lab_sources(samplingSources samplingIncludes 03_sampling SOLUTION)
+if(samplingSources)
+  add_executable(mclab-bench-disc bench_disc.cpp ${samplingSources})
+  target_include_directories(mclab-bench-disc PRIVATE ${samplingIncludes})
   target_link_libraries(mclab-bench-disc PRIVATE mc mclab_warnings)
 endif()
 
-# mclab-bench-area-light: lab 4's strategies on the reference solutions of labs 2-4.
-set(MCLAB_AREA_LIGHT_SOLUTION ${PROJECT_SOURCE_DIR}/solutions/04_area_light/area_light.cpp)
-if(EXISTS ${MCLAB_AREA_LIGHT_SOLUTION} AND EXISTS ${MCLAB_SAMPLING_SOLUTION})
-  add_executable(mclab-bench-area-light bench_area_light.cpp ${MCLAB_AREA_LIGHT_SOLUTION}
-                 ${MCLAB_SAMPLING_SOLUTION} ${MCLAB_STRATIFY_SOLUTION}
-                 ${PROJECT_SOURCE_DIR}/labs/04_area_light/integrators.cpp)
-  target_include_directories(mclab-bench-area-light PRIVATE
-                             ${PROJECT_SOURCE_DIR}/labs/02_stratify ${PROJECT_SOURCE_DIR}/labs/03_sampling
-                             ${PROJECT_SOURCE_DIR}/labs/04_area_light)
+# mclab-bench-area-light: lab 4's strategies.
+mclab_lab_sources(areaLightSources areaLightIncludes 04_area_light SOLUTION)
+if(areaLightSources)
+  add_executable(mclab-bench-area-light bench_area_light.cpp ${areaLightSources})
+  target_include_directories(mclab-bench-area-light PRIVATE ${areaLightIncludes})
   target_compile_definitions(mclab-bench-area-light PRIVATE MCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(mclab-bench-area-light PRIVATE mc mclab_warnings)
 endif()
+

@@ -20,8 +20,9 @@ if(TARGET lab05_sphere_light_solution AND EXISTS ${lab5MistakeEntry}/expect.json
                              ${PROJECT_SOURCE_DIR}/${lab5MistakeBase}
                      COMMENT "Patching ${lab5MistakeBase} into the catalogue's cone-pdf-no-2pi")
   set(dir ${CMAKE_CURRENT_SOURCE_DIR}/05_sphere_light)
-  add_executable(lab05_sphere_light_cone_pdf_no_2pi ${dir}/main.cpp ${dir}/integrators.cpp
-                                                    ${lab5Mistake})
+  mclab_manifest_list(given ${manifest} given)
+  list(TRANSFORM given PREPEND ${dir}/)
+  add_executable(lab05_sphere_light_cone_pdf_no_2pi ${dir}/main.cpp ${given} ${lab5Mistake})
   target_include_directories(lab05_sphere_light_cone_pdf_no_2pi PRIVATE ${dir})
   target_link_libraries(lab05_sphere_light_cone_pdf_no_2pi PRIVATE lab_driver mclab_warnings)
   target_compile_definitions(lab05_sphere_light_cone_pdf_no_2pi PRIVATE
