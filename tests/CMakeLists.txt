@@ -1,10 +1,11 @@
-# One Catch2 executable; every tests/test_*.cpp is part of it, one file per concept of `mc`.
-file(GLOB MC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(mc_tests ${MC_TEST_SOURCES})
-target_link_libraries(mc_tests PRIVATE mc mclab_catch2 mclab_warnings)
-target_compile_definitions(mc_tests PRIVATE MCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The end-to-end tests: the handouts against the manifests, the demo page in a browser, the render
+# cache, a student release, Gradescope, watch. Unit tests sit beside the code they test.
+add_executable(mclab_handout_tests test_handouts.cpp)
+target_link_libraries(mclab_handout_tests PRIVATE nlohmann_json::nlohmann_json mclab_catch2
+                                                  mclab_warnings)
+target_compile_definitions(mclab_handout_tests PRIVATE MCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(Catch)
-catch_discover_tests(mc_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS unit)
+catch_discover_tests(mclab_handout_tests PROPERTIES LABELS unit)
 add_subdirectory(browser)
 add_subdirectory(render_cache)
 add_subdirectory(release)

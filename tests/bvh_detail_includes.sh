@@ -12,7 +12,7 @@ root=$1 work=$2
 offenders() {
   (cd "$1" && grep -rlE '#include "mc/bvh_(detail|reference)\.h"' --include='*.h' \
     --include='*.cpp' --exclude-dir=build --exclude-dir=out --exclude-dir=.git . || true) |
-    sed 's|^\./||' | grep -vxE 'common/mc/bvh\.cpp|common/mc/scene\.cpp|common/mc/bvh_reference\.h|tests/test_bvh[a-z_]*\.cpp|bench/[a-z_]+\.cpp' ||
+    sed 's|^\./||' | grep -vxE 'common/mc/bvh\.cpp|common/mc/scene\.cpp|common/mc/bvh_reference\.h|common/mc/test_bvh[a-z_]*\.cpp|bench/[a-z_]+\.cpp' ||
     true
 }
 

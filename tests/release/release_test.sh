@@ -87,9 +87,9 @@ cmake -S "$TREE" -B "$WORK/configure-check" -G Ninja -DCMAKE_BUILD_TYPE=Release 
   { tail -n 30 "$WORK/configure-check.log"; fail "the release does not configure"; }
 
 step "the handouts agree with the release's lab.json files (hidden tests gone)"
-cmake --build "$WORK/configure-check" --target mc_tests >"$WORK/mc_tests-build.log" 2>&1 ||
-  { tail -n 30 "$WORK/mc_tests-build.log"; fail "the release's mc_tests does not build"; }
-"$WORK/configure-check/tests/mc_tests" "[handouts]" >"$WORK/handouts.log" 2>&1 ||
+cmake --build "$WORK/configure-check" --target mclab_handout_tests >"$WORK/handout_tests-build.log" 2>&1 ||
+  { tail -n 30 "$WORK/handout_tests-build.log"; fail "the release's handout test does not build"; }
+"$WORK/configure-check/tests/mclab_handout_tests" "[handouts]" >"$WORK/handouts.log" 2>&1 ||
   { cat "$WORK/handouts.log"; fail "the handout test fails in the release"; }
 
 step "building it (grader, demo, lab programs) and writing the demo page with ./mclab demo"
