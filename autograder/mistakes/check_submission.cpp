@@ -6,8 +6,8 @@
 //   check_submission --root SRC --case DIR --write-submission OUT
 //
 // --run-as USER grades as Gradescope does (the grader as root, student code as USER).
-// --write-submission OUT writes the entry's patched file into the folder OUT and grades nothing
-// (the build compiles a catalogued mistake into a lab program so).
+// --write-submission OUT writes the entry's patched files into the folder OUT, prints their paths
+// and grades nothing (the build compiles a catalogued mistake into a lab program so).
 //
 // A mistake is a patch of the file it breaks, written in its expect.json:
 //   "base": "solutions/05_sphere_light/sphere_light.cpp",
@@ -19,8 +19,15 @@
 // else the entry fails (exit 2) naming the entry, the pair and the fix, so a change to the base
 // that a mistake's lines no longer match is seen at once. The patched file, under the base's
 // name, is written into a fresh temporary folder, graded, and removed; the entry's folder holds
-// only expect.json. Whole files stay for what is not one change to a solution: the correct-*
-// alternatives, hostile/, skeleton/, and an entry whose "whole_file" says why.
+// only expect.json. A correct alternative or a hostile submission is a patch of its base too.
+// A submission of several files (labs 1 and 2 graded together) lists a patch a file instead:
+//   "files": [{"base": "autograder/mistakes/01_integrate/integrate.cpp",
+//              "replace": [{"old": "sum += mc::lectureIntegrand(x);", "new": "..."}]},
+//             {"base": "autograder/mistakes/02_stratify/stratify.cpp"}]
+// each file is its base patched by its own "replace" (as above), or without "replace" its base as
+// it is; no two of them may share a name, and "files" goes with no top-level "base" or "replace".
+// Whole files stay for what is not a patch of a base (a hostile file written from scratch), in
+// an entry whose "whole_file" says why.
 //
 // expect.json:
 //   "description"  what the submission does (for people)
@@ -44,6 +51,7 @@
 //   "submission"   optional: grade this folder (relative to SRC) instead of DIR, e.g. "labs" for
 //                  the untouched skeleton
 //   "base", "replace" the patch that is the submission (above)
+//   "files"        the patches that are a submission of several files (above)
 //   "whole_file"   for people: why the entry is a whole file rather than a patch
 //   "sandbox"      optional: true for a hostile submission that only the sandbox contains; it is
 //                  graded without --trust-submission, and skipped (exit 77) on a machine where
@@ -213,14 +221,16 @@ int main(int argc, char** argv) {
     if (!patch && catalogue::isMistakeEntry(catalogue::entryName(caseDir)) &&
         !expect.contains("whole_file"))
         die(catalogue::entryName(caseDir) +
-            "/expect.json: a mistake is a patch of the file it breaks (\"base\", \"replace\"); "
-            "a whole file needs \"whole_file\": why it is not one");
+            "/expect.json: a submission is a patch of a base (\"base\" and \"replace\", or "
+            "\"files\"); whole files need \"whole_file\": why they are not one");
     if (!writeTo.empty()) {
-        if (!patch) die(caseDir + "/expect.json: no \"base\" and \"replace\": nothing to write");
+        if (!patch)
+            die(caseDir + "/expect.json: no \"base\" and \"replace\", nor \"files\": nothing to "
+                          "write");
         try {
-            const fs::path written =
-                catalogue::writeInto(catalogue::patchedSubmission(expect, root, caseDir), writeTo);
-            std::printf("%s\n", written.c_str());
+            for (const fs::path& written :
+                 catalogue::writeInto(catalogue::patchedSubmission(expect, root, caseDir), writeTo))
+                std::printf("%s\n", written.c_str());
         } catch (const catalogue::PatchError& e) {
             die(e.what());
         }
@@ -237,10 +247,10 @@ int main(int argc, char** argv) {
     std::map<std::string, std::string> nameOf;
     std::map<std::string, std::vector<std::string>> examinedBy; // "<lab>/<function>": its tests
     if (patch && expect.contains("submission"))
-        die(caseDir + "/expect.json: \"submission\" and a patch (\"base\", \"replace\") "
+        die(caseDir + "/expect.json: \"submission\" and a patch (\"base\", \"replace\", \"files\") "
                       "name two submissions: keep one");
     // A patch that does not apply stops the entry here, before anything is graded.
-    std::optional<catalogue::PatchedFile> patched;
+    std::optional<std::vector<catalogue::PatchedFile>> patched;
     if (patch) {
         try {
             patched = catalogue::patchedSubmission(expect, root, caseDir);
@@ -305,7 +315,7 @@ int main(int argc, char** argv) {
         die("cannot create " + workPath);
     gradeArgs.push_back("--work-dir");
     gradeArgs.push_back(workPath + "/probes");
-    // The patched file is graded from this run's own folder, removed with it below.
+    // The patched files are graded from this run's own folder, removed with it below.
     if (patched) {
         const std::string patchedDir = workPath + "/submission";
         if (mkdir(patchedDir.c_str(), 0755) != 0) die("cannot create " + patchedDir);

@@ -44,12 +44,12 @@ bool isMistakeEntry(const std::string& entry) {
 }
 
 bool isPatch(const json& expect) {
-    return expect.contains("base") || expect.contains("replace");
+    return expect.contains("base") || expect.contains("replace") || expect.contains("files");
 }
 
 std::string applyReplacements(const std::string& base, const json& replace,
-                              const std::string& entry) {
-    const std::string where = entry + "/expect.json: ";
+                              const std::string& entry, const std::string& file) {
+    const std::string where = entry + "/expect.json: " + (file.empty() ? "" : file + ": ");
     if (!replace.is_array() || replace.empty())
         throw PatchError(where + "\"replace\" must be a non-empty array of {\"old\": ..., "
                                  "\"new\": ...} pairs");
@@ -77,32 +77,74 @@ std::string applyReplacements(const std::string& base, const json& replace,
     return text;
 }
 
-PatchedFile patchedSubmission(const json& expect, const fs::path& root, const fs::path& entryDir) {
-    const std::string entry = entryName(entryDir);
-    if (!expect.contains("base") || !expect["base"].is_string())
-        throw PatchError(entry + "/expect.json: a patch needs \"base\": the file it patches, "
+namespace {
+
+// One file of the submission: `patch`'s base (relative to `root`), patched by its "replace" when
+// `replaceNeeded` or when it has one; `file` names it in messages ("files[1]", or "" for the
+// entry's only file).
+PatchedFile patchedFile(const json& patch, const fs::path& root, const fs::path& entryDir,
+                        const std::string& entry, const std::string& file, bool replaceNeeded) {
+    const std::string where = entry + "/expect.json: " + (file.empty() ? "" : file + ": ");
+    if (!patch.contains("base") || !patch["base"].is_string())
+        throw PatchError(where + "a patch needs \"base\": the file it patches, "
                                  "relative to the source root (solutions/<lab>/<file>.cpp)");
-    const fs::path basePath = expect["base"].get<std::string>();
+    const fs::path basePath = patch["base"].get<std::string>();
     if (basePath.is_absolute() || basePath.empty())
-        throw PatchError(entry + "/expect.json: \"base\" must be relative to the source root");
+        throw PatchError(where + "\"base\" must be relative to the source root");
     std::ifstream in(root / basePath, std::ios::binary);
-    if (!in) throw PatchError(entry + "/expect.json: cannot read its base " + basePath.string());
+    if (!in) throw PatchError(where + "cannot read its base " + basePath.string());
     std::stringstream base;
     base << in.rdbuf();
     const fs::path name = basePath.filename();
     if (fs::exists(entryDir / name))
         throw PatchError(entry + ": holds both a patch and a whole " + name.string() +
-                         ": delete the file (the patch is the mistake) or the patch");
-    return {name, applyReplacements(base.str(), expect.value("replace", json()), entry)};
+                         ": delete the file (the patch is the submission) or the patch");
+    if (!replaceNeeded && !patch.contains("replace")) return {name, base.str()};
+    return {name, applyReplacements(base.str(), patch.value("replace", json()), entry, file)};
 }
 
-fs::path writeInto(const PatchedFile& file, const fs::path& dir) {
-    const fs::path out = dir / file.name;
-    std::ofstream stream(out, std::ios::binary);
-    stream << file.text;
-    stream.close();
-    if (!stream) throw PatchError("cannot write " + out.string());
+} // namespace
+
+std::vector<PatchedFile> patchedSubmission(const json& expect, const fs::path& root,
+                                           const fs::path& entryDir) {
+    const std::string entry = entryName(entryDir);
+    if (!expect.contains("files")) return {patchedFile(expect, root, entryDir, entry, "", true)};
+    const json& files = expect["files"];
+    if (expect.contains("base") || expect.contains("replace"))
+        throw PatchError(entry + "/expect.json: \"files\" and a top-level \"base\" or "
+                                 "\"replace\" name two submissions: move the patch into \"files\"");
+    if (!files.is_array() || files.empty())
+        throw PatchError(entry + "/expect.json: \"files\" must be a non-empty array of "
+                                 "{\"base\": ..., \"replace\": [...]} patches");
+    std::vector<PatchedFile> out;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        const json& patch = files[i];
+        const std::string file = "files[" + std::to_string(i) + "]";
+        const std::string where = entry + "/expect.json: " + file;
+        if (!patch.is_object() || patch.size() != (patch.contains("replace") ? 2u : 1u))
+            throw PatchError(where + " must be {\"base\": \"path\"} or {\"base\": \"path\", "
+                                     "\"replace\": [...]}");
+        PatchedFile patched = patchedFile(patch, root, entryDir, entry, file, false);
+        for (const PatchedFile& other : out)
+            if (other.name == patched.name)
+                throw PatchError(where + ": a second " + patched.name.string() +
+                                 ": each file of the submission is patched once");
+        out.push_back(std::move(patched));
+    }
     return out;
+}
+
+std::vector<fs::path> writeInto(const std::vector<PatchedFile>& files, const fs::path& dir) {
+    std::vector<fs::path> written;
+    for (const PatchedFile& file : files) {
+        const fs::path out = dir / file.name;
+        std::ofstream stream(out, std::ios::binary);
+        stream << file.text;
+        stream.close();
+        if (!stream) throw PatchError("cannot write " + out.string());
+        written.push_back(out);
+    }
+    return written;
 }
 
 } // namespace catalogue

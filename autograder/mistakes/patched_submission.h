@@ -1,8 +1,9 @@
 // A catalogue entry given as a patch: its expect.json names a base file ("base", a path relative
 // to the source root: a reference solution, or the student-style file of labs 1-2) and old/new
-// replacement pairs ("replace") that turn the base into the mistake. check_submission writes the
-// patched file into a temporary folder of its own and grades that, so a mistake reads as the lines
-// it changes, and a base that drifts away from a pair fails loudly instead of grading a stale copy.
+// replacement pairs ("replace") that turn the base into the submission; a submission of several
+// files lists one such patch a file ("files"). check_submission writes the patched files into a
+// temporary folder of its own and grades that, so an entry reads as the lines it changes, and a
+// base that drifts away from a pair fails loudly instead of grading a stale copy.
 #ifndef MCLAB_AUTOGRADER_MISTAKES_PATCHED_SUBMISSION_H
 #define MCLAB_AUTOGRADER_MISTAKES_PATCHED_SUBMISSION_H
 
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace catalogue {
 
@@ -18,14 +20,16 @@ struct PatchError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-/// Whether the entry's expect.json describes its submission as a patch ("base" or "replace").
+/// Whether the entry's expect.json describes its submission as a patch ("base", "replace" or
+/// "files").
 bool isPatch(const nlohmann::json& expect);
 
 /// `base` with each pair's "old" replaced by its "new", the pairs in order, each applied to the
 /// text the pairs before it left. Every "old" must occur exactly once in that text; otherwise
-/// throws PatchError naming `entry`, the pair (from 1) and its old text, and how to fix it.
+/// throws PatchError naming `entry`, the file (`file`, "files[1]", when it is not the entry's
+/// only one), the pair (from 1) and its old text, and how to fix it.
 std::string applyReplacements(const std::string& base, const nlohmann::json& replace,
-                              const std::string& entry);
+                              const std::string& entry, const std::string& file = "");
 
 /// A patched file: its name (the base's: integrate.cpp, ...) and its text.
 struct PatchedFile {
@@ -33,14 +37,18 @@ struct PatchedFile {
     std::string text;
 };
 
-/// Reads the entry's base (relative to `root`) and patches it. Throws PatchError for a pair that
-/// does not apply, a malformed "base" or "replace", an unreadable base, or a file of the base's
-/// name still in `entryDir` (a whole-file copy that the patch replaces).
-PatchedFile patchedSubmission(const nlohmann::json& expect, const std::filesystem::path& root,
-                              const std::filesystem::path& entryDir);
+/// The entry's submission: its base (relative to `root`) patched by "replace", or each of
+/// "files" ({"base", "replace"}; without "replace" that file is its base as it is). Throws
+/// PatchError for a pair that does not apply, a malformed "base", "replace" or "files", an
+/// unreadable base, two files of one name, or a file of a base's name still in `entryDir` (a
+/// whole-file copy that the patch replaces).
+std::vector<PatchedFile> patchedSubmission(const nlohmann::json& expect,
+                                           const std::filesystem::path& root,
+                                           const std::filesystem::path& entryDir);
 
-/// Writes `file` into the folder `dir`; returns its path. Throws PatchError when it cannot.
-std::filesystem::path writeInto(const PatchedFile& file, const std::filesystem::path& dir);
+/// Writes `files` into the folder `dir`; returns their paths. Throws PatchError when it cannot.
+std::vector<std::filesystem::path> writeInto(const std::vector<PatchedFile>& files,
+                                             const std::filesystem::path& dir);
 
 /// Whether the entry ("<lab>/<id>") is a lab's catalogued mistake, which is written as a patch
 /// unless its expect.json says why not: not a correct-* alternative, nor hostile/ or skeleton/.

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+#include <vector>
 
 namespace fs = std::filesystem;
 using catalogue::PatchError;
@@ -16,6 +17,8 @@ namespace {
 
 const std::string kBase = "double f(int n) {\n    double sum = 0.0;\n    return sum / n;\n}\n"
                           "double g(int n) {\n    double sum = 0.0;\n    return sum;\n}\n";
+
+const std::string kStratify = "double s(int n) {\n    return n;\n}\n";
 
 json pairs(std::initializer_list<std::pair<const char*, const char*>> list) {
     json out = json::array();
@@ -42,6 +45,8 @@ struct Fixture {
         root = name;
         fs::create_directories(root / "solutions/01_integrate");
         std::ofstream(root / "solutions/01_integrate/integrate.cpp") << kBase;
+        fs::create_directories(root / "solutions/02_stratify");
+        std::ofstream(root / "solutions/02_stratify/stratify.cpp") << kStratify;
     }
     ~Fixture() { fs::remove_all(root); }
     fs::path entry(const std::string& id, const json& expect) const {
@@ -116,8 +121,10 @@ TEST_CASE("a patched submission is the base patched, under the base's file name"
     Fixture f;
     const fs::path entry =
         f.entry("divide", patchExpect(pairs({{"return sum / n;", "return 1;"}})));
-    const catalogue::PatchedFile file = catalogue::patchedSubmission(
+    const std::vector<catalogue::PatchedFile> files = catalogue::patchedSubmission(
         json::parse(std::ifstream(entry / "expect.json")), f.root, entry);
+    REQUIRE(files.size() == 1);
+    const catalogue::PatchedFile& file = files[0];
     CHECK(file.name == "integrate.cpp");
     CHECK(file.text.find("return 1;") != std::string::npos);
     CHECK(file.text.find("return sum / n;") == std::string::npos);
@@ -134,6 +141,61 @@ TEST_CASE("a patched submission is the base patched, under the base's file name"
         expect["base"] = "solutions/01_integrate/gone.cpp";
         CHECK_THROWS_WITH(catalogue::patchedSubmission(expect, f.root, entry),
                           Catch::Contains("cannot read its base solutions/01_integrate/gone.cpp"));
+    }
+}
+
+TEST_CASE("a submission of several files patches each of its bases, or copies it as it is") {
+    Fixture f;
+    const json files = json::array({{{"base", "solutions/01_integrate/integrate.cpp"},
+                                     {"replace", pairs({{"return sum / n;", "return 1;"}})}},
+                                    {{"base", "solutions/02_stratify/stratify.cpp"}}});
+    json expect = {{"description", "two files"}, {"fails", json::array()}, {"files", files}};
+    const fs::path entry = f.entry("two-files", expect);
+    const std::vector<catalogue::PatchedFile> out =
+        catalogue::patchedSubmission(expect, f.root, entry);
+    REQUIRE(out.size() == 2);
+    CHECK(out[0].name == "integrate.cpp");
+    CHECK(out[0].text.find("return 1;") != std::string::npos);
+    CHECK(out[1].name == "stratify.cpp");
+    CHECK(out[1].text == kStratify);
+
+    const fs::path written = f.root / "written";
+    fs::create_directories(written);
+    CHECK(catalogue::writeInto(out, written) ==
+          std::vector<fs::path>{written / "integrate.cpp", written / "stratify.cpp"});
+    std::ifstream in(written / "stratify.cpp", std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    CHECK(text.str() == kStratify);
+
+    SECTION("a pair that does not apply names the file") {
+        expect["files"][0]["replace"] = pairs({{"return sum * n;", "x"}});
+        CHECK_THROWS_WITH(catalogue::patchedSubmission(expect, f.root, entry),
+                          Catch::Contains("01_integrate/two-files/expect.json: files[0]: replace "
+                                          "pair 1: its old text \"return sum * n;\" is not"));
+    }
+    SECTION("two files of one name are refused") {
+        expect["files"][1]["base"] = "solutions/01_integrate/integrate.cpp";
+        CHECK_THROWS_WITH(catalogue::patchedSubmission(expect, f.root, entry),
+                          Catch::Contains("files[1]: a second integrate.cpp"));
+    }
+    SECTION("a top-level base beside files is refused") {
+        expect["base"] = "solutions/01_integrate/integrate.cpp";
+        CHECK_THROWS_WITH(catalogue::patchedSubmission(expect, f.root, entry),
+                          Catch::Contains("name two submissions"));
+    }
+    SECTION("a malformed file is refused") {
+        expect["files"][1]["nwe"] = "x";
+        CHECK_THROWS_WITH(catalogue::patchedSubmission(expect, f.root, entry),
+                          Catch::Contains("files[1] must be"));
+        expect["files"] = json::array();
+        CHECK_THROWS_WITH(catalogue::patchedSubmission(expect, f.root, entry),
+                          Catch::Contains("\"files\" must be a non-empty array"));
+    }
+    SECTION("a whole file of a base's name left beside the patches is refused") {
+        std::ofstream(entry / "stratify.cpp") << kStratify;
+        CHECK_THROWS_WITH(catalogue::patchedSubmission(expect, f.root, entry),
+                          Catch::Contains("holds both a patch and a whole stratify.cpp"));
     }
 }
 
@@ -170,5 +232,5 @@ TEST_CASE("check_submission refuses a whole-file mistake that does not say why")
     const Run run = checkSubmission(f, entry);
     CHECK(run.status == 2);
     CHECK_THAT(run.output,
-               Catch::Contains("01_integrate/copied/expect.json: a mistake is a patch"));
+               Catch::Contains("01_integrate/copied/expect.json: a submission is a patch"));
 }
