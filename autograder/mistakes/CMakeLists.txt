@@ -1,6 +1,6 @@
 # The catalogue of common mistakes, correct alternatives and hostile submissions: one CTest test
-# per folder <lab>/<id>/ holding expect.json (and a student file, unless expect.json patches a
-# base file), checked by check_submission against what mclab-grade reports.
+# per folder <lab>/<id>/ holding expect.json (a patch of a base file, or why the folder holds a
+# whole file), checked by check_submission against what mclab-grade reports.
 add_library(catalogue_patch STATIC patched_submission.cpp)
 target_include_directories(catalogue_patch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(catalogue_patch PUBLIC nlohmann_json::nlohmann_json PRIVATE mclab_warnings)

@@ -26,8 +26,10 @@
 //             {"base": "autograder/mistakes/02_stratify/stratify.cpp"}]
 // each file is its base patched by its own "replace" (as above), or without "replace" its base as
 // it is; no two of them may share a name, and "files" goes with no top-level "base" or "replace".
-// Whole files stay for what is not a patch of a base (a hostile file written from scratch), in
-// an entry whose "whole_file" says why.
+// A hostile submission may patch another's whole file (forges-channel-before-main patches
+// forges-channel's). Whole files stay only for what is not a patch of a base (the forgeries, a
+// hostile file written from scratch), in an entry whose "whole_file" says why; an entry with
+// neither a patch, nor "submission", nor "whole_file" is refused (exit 2).
 //
 // expect.json:
 //   "description"  what the submission does (for people)
@@ -218,8 +220,7 @@ int main(int argc, char** argv) {
         die("usage: check_submission --grader PATH --root SRC --case DIR [--seed S]");
     const json expect = readJson(fs::path(caseDir) / "expect.json");
     const bool patch = catalogue::isPatch(expect);
-    if (!patch && catalogue::isMistakeEntry(catalogue::entryName(caseDir)) &&
-        !expect.contains("whole_file"))
+    if (!patch && !expect.contains("submission") && !expect.contains("whole_file"))
         die(catalogue::entryName(caseDir) +
             "/expect.json: a submission is a patch of a base (\"base\" and \"replace\", or "
             "\"files\"); whole files need \"whole_file\": why they are not one");

@@ -1,7 +1,6 @@
 #include "patched_submission.h"
 
 #include <algorithm>
-#include <cctype>
 #include <fstream>
 #include <sstream>
 
@@ -31,16 +30,6 @@ std::string entryName(const fs::path& entryDir) {
     const fs::path normal = entryDir.lexically_normal();
     const fs::path dir = normal.filename().empty() ? normal.parent_path() : normal;
     return (dir.parent_path().filename() / dir.filename()).generic_string();
-}
-
-bool isMistakeEntry(const std::string& entry) {
-    const std::size_t slash = entry.find('/');
-    if (slash == std::string::npos || slash < 4) return false;
-    const auto digit = [&](std::size_t i) {
-        return std::isdigit(static_cast<unsigned char>(entry[i])) != 0;
-    };
-    const bool labFolder = digit(0) && digit(1) && entry[2] == '_'; // 01_integrate, not hostile
-    return labFolder && entry.compare(slash + 1, 8, "correct-") != 0;
 }
 
 bool isPatch(const json& expect) {

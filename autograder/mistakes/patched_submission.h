@@ -50,10 +50,6 @@ std::vector<PatchedFile> patchedSubmission(const nlohmann::json& expect,
 std::vector<std::filesystem::path> writeInto(const std::vector<PatchedFile>& files,
                                              const std::filesystem::path& dir);
 
-/// Whether the entry ("<lab>/<id>") is a lab's catalogued mistake, which is written as a patch
-/// unless its expect.json says why not: not a correct-* alternative, nor hostile/ or skeleton/.
-bool isMistakeEntry(const std::string& entry);
-
 /// "05_sphere_light/cone-pdf-no-2pi" for autograder/mistakes/05_sphere_light/cone-pdf-no-2pi.
 std::string entryName(const std::filesystem::path& entryDir);
 

@@ -199,13 +199,9 @@ TEST_CASE("a submission of several files patches each of its bases, or copies it
     }
 }
 
-TEST_CASE("which entries must be patches") {
+TEST_CASE("an entry is named by its lab folder and its own") {
     CHECK(catalogue::entryName("autograder/mistakes/05_sphere_light/cone-pdf-no-2pi/") ==
           "05_sphere_light/cone-pdf-no-2pi");
-    CHECK(catalogue::isMistakeEntry("05_sphere_light/cone-pdf-no-2pi"));
-    CHECK_FALSE(catalogue::isMistakeEntry("05_sphere_light/correct-disc-facing"));
-    CHECK_FALSE(catalogue::isMistakeEntry("hostile/segfault"));
-    CHECK_FALSE(catalogue::isMistakeEntry("skeleton/untouched"));
 }
 
 TEST_CASE("check_submission stops with exit 2 and the entry's name on a patch that does not "
@@ -224,13 +220,23 @@ TEST_CASE("check_submission stops with exit 2 and the entry's name on a patch th
     CHECK_THAT(twice.output, Catch::Contains("occurs 2 times"));
 }
 
-TEST_CASE("check_submission refuses a whole-file mistake that does not say why") {
+TEST_CASE("check_submission refuses a whole file that does not say why, whatever the entry") {
     Fixture f;
-    const fs::path entry =
-        f.entry("copied", {{"description", "a copy"}, {"fails", {"integrate_unbiased"}}});
-    std::ofstream(entry / "integrate.cpp") << kBase;
-    const Run run = checkSubmission(f, entry);
+    for (const std::string id : {"copied", "correct-copied"}) {
+        const fs::path entry =
+            f.entry(id, {{"description", "a copy"}, {"fails", {"integrate_unbiased"}}});
+        std::ofstream(entry / "integrate.cpp") << kBase;
+        const Run run = checkSubmission(f, entry);
+        CHECK(run.status == 2);
+        CHECK_THAT(run.output,
+                   Catch::Contains("01_integrate/" + id + "/expect.json: a submission is a patch"));
+    }
+    const fs::path hostile = f.root / "autograder/mistakes/hostile/copied";
+    fs::create_directories(hostile);
+    std::ofstream(hostile / "expect.json")
+        << json({{"description", "a copy"}, {"fails", json::array()}, {"labs", {"1"}}}).dump();
+    std::ofstream(hostile / "integrate.cpp") << kBase;
+    const Run run = checkSubmission(f, hostile);
     CHECK(run.status == 2);
-    CHECK_THAT(run.output,
-               Catch::Contains("01_integrate/copied/expect.json: a submission is a patch"));
+    CHECK_THAT(run.output, Catch::Contains("hostile/copied/expect.json: a submission is a patch"));
 }
