@@ -88,16 +88,6 @@ public:
         return {r.mean, cpu, r.stats.seconds, r.nonFiniteSamples, r.firstNonFinite, false};
     }
 
-    // Warn about any NaN/Inf sample of a render, fresh or reused.
-    void countNonFinite(const lab::TimedRender& r, const std::string& what) {
-        if (!r.nonFiniteSamples) return;
-        nonFinite_ += r.nonFiniteSamples;
-        std::printf("warning: %s: %llu NaN/Inf samples, the first at pixel (%d, %d); counted as "
-                    "black\n",
-                    what.c_str(), (unsigned long long)r.nonFiniteSamples, r.firstNonFinite.x,
-                    r.firstNonFinite.y);
-    }
-
     // The render `name` of scene `stem`, read back from the render cache when nothing it depends
     // on changed since it was stored.
     lab::TimedRender cachedRender(const mc::Scene& scene, const std::string& stem,
@@ -105,7 +95,7 @@ public:
         lab::TimedRender r =
             lab::cachedRender(options_, name, lab::renderKeyParts(options_, sceneFile(stem), scene),
                               [&] { return render(scene, integrator); });
-        countNonFinite(r, name);
+        nonFinite_ += lab::warnNonFinite(r, name);
         return r;
     }
 
@@ -140,7 +130,7 @@ public:
                              double* cpu) {
         const lab::TimedRender r = render(
             scene, mc::withIndependentSamples(lab4::makeIntegrator(Strategy::LightArea, samples)));
-        countNonFinite(r, stem + " reference");
+        nonFinite_ += lab::warnNonFinite(r, stem + " reference");
         *cpu = r.cpuSeconds;
         return r.image;
     }

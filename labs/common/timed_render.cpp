@@ -85,4 +85,13 @@ const char* measuredWhen(bool reused) {
     return reused ? "earlier" : "now";
 }
 
+std::uint64_t warnNonFinite(const TimedRender& r, const std::string& what) {
+    if (r.nonFiniteSamples)
+        std::printf("warning: %s: %llu NaN/Inf samples, the first at pixel (%d, %d); counted as "
+                    "black\n",
+                    what.c_str(), (unsigned long long)r.nonFiniteSamples, r.firstNonFinite.x,
+                    r.firstNonFinite.y);
+    return r.nonFiniteSamples;
+}
+
 } // namespace lab

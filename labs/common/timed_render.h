@@ -38,6 +38,10 @@ TimedRender cachedRender(const DriverOptions& options, const std::string& name,
                          const std::vector<std::string>& keyParts,
                          const std::function<TimedRender()>& render);
 
+/// Prints a warning naming `what` when the render (fresh or reused) had NaN/Inf samples, which
+/// the renderer counted as black; returns how many.
+std::uint64_t warnNonFinite(const TimedRender& render, const std::string& what);
+
 /// What a run's console line ends with: " [reused: timed by an earlier run]" or "".
 std::string reusedNote(const TimedRender& render);
 
