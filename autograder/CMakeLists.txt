@@ -107,7 +107,8 @@ if(MCLAB_BUILD_TESTS)
     # Batch grading: a temporary folder holding the solutions, the skeleton, a compile error, an
     # empty folder and a stray file.
     add_executable(mcgrade_batch_tests batch/test_batch.cpp)
-    target_link_libraries(mcgrade_batch_tests PRIVATE mcgrade_batch mclab_catch2 mclab_warnings)
+    target_link_libraries(mcgrade_batch_tests PRIVATE mcgrade_batch catalogue_patch mclab_catch2
+                                                      mclab_warnings)
     target_compile_definitions(mcgrade_batch_tests PRIVATE
                                MCLAB_GRADER="$<TARGET_FILE:mclab-grade>"
                                MCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

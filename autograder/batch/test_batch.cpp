@@ -2,6 +2,7 @@
 // mclab-grade in a temporary folder.
 #include "batch/batch.h"
 #include "mclab_catch.h"
+#include "patched_submission.h"
 #include "runner/child_process.h"
 
 #include <filesystem>
@@ -68,6 +69,21 @@ std::string readFile(const fs::path& p) {
 void copyInto(const fs::path& file, const fs::path& dir) {
     fs::create_directories(dir);
     fs::copy_file(file, dir / file.filename(), fs::copy_options::overwrite_existing);
+}
+
+// The file `name` of catalogue entry `entry` (autograder/mistakes/<entry>), patched from its
+// base as check_submission makes it, written into `dir`.
+void catalogueFileInto(const std::string& entry, const std::string& name, const fs::path& dir) {
+    const fs::path entryDir = kRoot / "autograder" / "mistakes" / entry;
+    std::ifstream in(entryDir / "expect.json");
+    const nlohmann::json expect = nlohmann::json::parse(in);
+    for (const catalogue::PatchedFile& f : catalogue::patchedSubmission(expect, kRoot, entryDir))
+        if (f.name == name) {
+            fs::create_directories(dir);
+            std::ofstream(dir / f.name, std::ios::binary) << f.text;
+            return;
+        }
+    throw std::runtime_error("catalogue entry " + entry + " has no file " + name);
 }
 
 std::vector<LabSpec> specs(const std::vector<std::string>& names) {
@@ -202,7 +218,7 @@ TEST_CASE("a batch of good, skeleton, broken, empty and stray submissions", "[ba
     copyInto(kRoot / "labs/02_stratify/stratify.cpp", subs / "bob/02_stratify");
     // A name a CSV reader would split, and a lab 1 file that does not compile.
     const std::string carol = "carol, \"jr\"";
-    copyInto(kRoot / "autograder/mistakes/hostile/syntax-error/integrate.cpp", subs / carol);
+    catalogueFileInto("hostile/syntax-error", "integrate.cpp", subs / carol);
     copyInto(kRoot / "solutions/02_stratify/stratify.cpp", subs / carol);
     fs::create_directories(subs / "dave");
     std::ofstream(subs / "notes.txt") << "not a submission\n";
@@ -270,7 +286,7 @@ TEST_CASE("a batch of good, skeleton, broken, empty and stray submissions", "[ba
 TEST_CASE("a submission that hangs is stopped and the batch goes on", "[batch][slow]") {
     TempDir tmp;
     const fs::path subs = tmp.path / "in";
-    copyInto(kRoot / "autograder/mistakes/hostile/infinite-loop/integrate.cpp", subs / "hangs");
+    catalogueFileInto("hostile/infinite-loop", "integrate.cpp", subs / "hangs");
     fs::create_directories(subs / "empty");
     const fs::path out = tmp.path / "results";
     // The probe's own limit (20 s) is longer than the batch's limit per submission (3 s).
