@@ -318,8 +318,6 @@ Cell measure(const Method& method, int n, const Settings& settings) {
     return cell;
 }
 
-/// Samples per second of lab1::integrate (mc::Rng) and of the lecture's drand48 loop, measured
-/// alternately so that a change of machine load hits both.
 // measure() through the render cache (mc/render_cache.h), one entry per method and N: read back,
 // timed by an earlier run (*reused set), when this program and the run's settings are that run's.
 Cell cachedMeasure(mc::RenderCache& cache, std::size_t m, const Method& method, int n,
@@ -348,6 +346,8 @@ Cell cachedMeasure(mc::RenderCache& cache, std::size_t m, const Method& method, 
     return c;
 }
 
+/// Samples per second of lab1::integrate (mc::Rng) and of the lecture's drand48 loop, measured
+/// alternately so that a change of machine load hits both.
 void compareWithLectureLoop(const Settings& settings) {
     const int n = 100000; // 2-3 ms a call: short enough to fit between other processes' turns
     srand48(2024);
