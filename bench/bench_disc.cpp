@@ -270,25 +270,19 @@ Cell cachedMeasure(mc::RenderCache& cache, std::size_t m, const Method& method, 
     const std::string name = "bench_disc_m" + std::to_string(m) + "_n" + std::to_string(n);
     const std::string key =
         cache.key({method.name, std::to_string(n), settings.quick ? "quick" : "full"});
-    mc::CacheEntry entry;
-    Cell c;
-    if (cache.load(name, key, entry)) {
-        std::istringstream in(entry.values["cell"]);
+    auto parse = [](const std::string& text, Cell& c) {
+        std::istringstream in(text);
         in >> c.n >> c.points >> c.seeds >> c.rmse >> c.cpuSeconds >> c.wallSeconds;
-        if (!in.fail()) {
-            *reused = true;
-            return c;
-        }
-    }
-    c = measure(method, n, settings);
-    char value[200];
-    std::snprintf(value, sizeof value, "%d %.17g %d %.17g %.17g %.17g", c.n, c.points, c.seeds,
-                  c.rmse, c.cpuSeconds, c.wallSeconds);
-    entry.values = {{"cell", value}};
-    std::string error;
-    if (!cache.store(name, key, entry, &error))
-        std::printf("note: %s is not cached (%s)\n", name.c_str(), error.c_str());
-    return c;
+        return !in.fail();
+    };
+    auto format = [](const Cell& c) {
+        char value[200];
+        std::snprintf(value, sizeof value, "%d %.17g %d %.17g %.17g %.17g", c.n, c.points, c.seeds,
+                      c.rmse, c.cpuSeconds, c.wallSeconds);
+        return std::string(value);
+    };
+    return mc::cachedCell<Cell>(
+        cache, name, key, parse, format, [&] { return measure(method, n, settings); }, reused);
 }
 
 bool writeOutputs(const std::vector<Method>& methods, const std::vector<std::vector<Cell>>& cells,

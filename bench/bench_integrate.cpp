@@ -325,25 +325,19 @@ Cell cachedMeasure(mc::RenderCache& cache, std::size_t m, const Method& method, 
     const std::string name = "bench_integrate_m" + std::to_string(m) + "_n" + std::to_string(n);
     const std::string key =
         cache.key({method.name, std::to_string(n), settings.quick ? "quick" : "full"});
-    mc::CacheEntry entry;
-    Cell c;
-    if (cache.load(name, key, entry)) {
-        std::istringstream in(entry.values["cell"]);
+    auto parse = [](const std::string& text, Cell& c) {
+        std::istringstream in(text);
         in >> c.n >> c.seeds >> c.rmse >> c.seconds >> c.cpuSeconds;
-        if (!in.fail()) {
-            *reused = true;
-            return c;
-        }
-    }
-    c = measure(method, n, settings);
-    char value[200];
-    std::snprintf(value, sizeof value, "%d %d %.17g %.17g %.17g", c.n, c.seeds, c.rmse, c.seconds,
-                  c.cpuSeconds);
-    entry.values = {{"cell", value}};
-    std::string error;
-    if (!cache.store(name, key, entry, &error))
-        std::printf("note: %s is not cached (%s)\n", name.c_str(), error.c_str());
-    return c;
+        return !in.fail();
+    };
+    auto format = [](const Cell& c) {
+        char value[200];
+        std::snprintf(value, sizeof value, "%d %d %.17g %.17g %.17g", c.n, c.seeds, c.rmse,
+                      c.seconds, c.cpuSeconds);
+        return std::string(value);
+    };
+    return mc::cachedCell<Cell>(
+        cache, name, key, parse, format, [&] { return measure(method, n, settings); }, reused);
 }
 
 /// Samples per second of lab1::integrate (mc::Rng) and of the lecture's drand48 loop, measured

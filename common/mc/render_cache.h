@@ -11,6 +11,7 @@
 
 #include "mc/image.h"
 
+#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
@@ -67,5 +68,26 @@ private:
     std::string dir_, programKey_;
     int reused_ = 0, rendered_ = 0;
 };
+
+/// A measured result that is not an image (a benchmark's cell), as the text value "cell" of
+/// entry `name` under `key`: read back with `parse(text, value)` when the cache holds a sound entry
+/// that parse accepts (*reused set), else `measure()`, stored as `format(value)` writes it (a
+/// failed store is noted on stdout and costs only the reuse next time).
+template <class T, class Parse, class Format, class Measure>
+T cachedCell(RenderCache& cache, const std::string& name, const std::string& key, Parse parse,
+             Format format, Measure measure, bool* reused) {
+    CacheEntry entry;
+    T value{};
+    if (cache.load(name, key, entry) && parse(entry.values["cell"], value)) {
+        *reused = true;
+        return value;
+    }
+    value = measure();
+    entry.values = {{"cell", format(value)}};
+    std::string error;
+    if (!cache.store(name, key, entry, &error))
+        std::printf("note: %s is not cached (%s)\n", name.c_str(), error.c_str());
+    return value;
+}
 
 } // namespace mc
