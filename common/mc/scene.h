@@ -44,6 +44,12 @@ struct RenderSettings {
     std::uint64_t seed = 1;   ///< same seed, same image, bit for bit
     int threads = 0;          ///< 0: one per hardware thread
     double exposure = 0.0;    ///< PNG output is scaled by 2^exposure
+    /// The most scattering events (bounces) of a path tracer's paths, in [1, 1000]
+    /// (kMaxPathDepth, scene_file.h), as pbrt's maxDepth: a path camera -> x1 -> ... -> xk ->
+    /// light scatters at k ≤ maxDepth surface points. 1 is direct light only (the lights the
+    /// camera sees, and light reflected once, at the camera ray's first hit); 2 adds one bounce
+    /// of indirect light. The direct-lighting labs (4 to 6) ignore it.
+    int maxDepth = 5;
 };
 
 class Scene {

@@ -597,6 +597,7 @@ RenderSettings readRender(const Node& node) {
             n->fail("got " + fmt(s.exposure) + "; expected an exposure in stops within ±" +
                     fmt(kMaxExposure) + " (the image is scaled by 2^exposure)");
     }
+    if (auto n = r.find("max_depth")) s.maxDepth = int(n->integer(1, kMaxPathDepth));
     r.finish();
     return s;
 }

@@ -31,6 +31,8 @@ inline constexpr int kMaxImageSide = 16384;
 inline constexpr int kMaxSamplesPerPixel = 1 << 24;
 /// Largest accepted render thread count (0 means one per hardware thread).
 inline constexpr int kMaxThreads = 4096;
+/// Largest accepted path depth, render.max_depth (RenderSettings::maxDepth).
+inline constexpr int kMaxPathDepth = 1000;
 /// Largest accepted |exposure| (stops).
 inline constexpr double kMaxExposure = 64.0;
 /// Largest accepted magnitude of any number in a scene (coordinates, radii, radiance,

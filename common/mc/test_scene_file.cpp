@@ -7,6 +7,7 @@
 #include <functional>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <string>
 
 using namespace mc;
 using Catch::Contains;
@@ -22,7 +23,7 @@ Json validScene() {
         "description": "one of each shape",
         "camera": {"eye": [0, 1, 5], "look_at": [0, 0.5, 0], "up": [0, 1, 0], "fov": 45,
                    "width": 64, "height": 48},
-        "render": {"spp": 4, "seed": 7, "threads": 2, "exposure": -1},
+        "render": {"spp": 4, "seed": 7, "threads": 2, "exposure": -1, "max_depth": 3},
         "materials": {"white": {"diffuse": [0.7, 0.7, 0.7]},
                       "glossy": {"diffuse": [0.2, 0.3, 0.4], "specular": [0.5, 0.5, 0.5],
                                  "exponent": 100}},
@@ -83,6 +84,7 @@ TEST_CASE("Scene file: a valid scene fills every field", "[scene_file]") {
     CHECK(s.render.seed == 7);
     CHECK(s.render.threads == 2);
     CHECK(s.render.exposure == -1.0);
+    CHECK(s.render.maxDepth == 3);
 
     REQUIRE(s.materials.size() == 2);
     const Material& glossy = s.materials[std::size_t(s.primitives[1].material)];
@@ -130,6 +132,8 @@ TEST_CASE("Scene file: optional blocks take the defaults of camera.h and scene.h
     CHECK(s.camera.fovY() == defaultCamera.fovY());
     CHECK(s.render.samplesPerPixel == defaultRender.samplesPerPixel);
     CHECK(s.render.seed == defaultRender.seed);
+    CHECK(s.render.maxDepth == defaultRender.maxDepth);
+    CHECK(defaultRender.maxDepth == 5);
     CHECK(s.materials[std::size_t(s.primitives[0].material)].diffuse == defaultMaterial.diffuse);
 
     // "up" is optional inside a camera block; eye and look_at are not.
@@ -300,7 +304,10 @@ TEST_CASE("Scene file: unknown keys are errors, with the nearest known key sugge
           "'eye', 'look_at', 'up', 'fov', 'width', 'height')");
     CHECK_THAT(errorAfter([](Json& j) { j["render"]["sample"] = 30; }),
                Contains("/render/sample: unknown key 'sample'; (the render block takes 'spp', "
-                        "'seed', 'threads', 'exposure')"));
+                        "'seed', 'threads', 'exposure', 'max_depth')"));
+    CHECK(errorAfter([](Json& j) { j["render"]["maxdepth"] = 8; }) ==
+          "test.json: /render/maxdepth: unknown key 'maxdepth'; did you mean 'max_depth'? (the "
+          "render block takes 'spp', 'seed', 'threads', 'exposure', 'max_depth')");
     CHECK_THAT(errorAfter([](Json& j) {
                    j["materials"]["white"]["difuse"] = {1, 1, 1};
                }),
@@ -517,6 +524,39 @@ TEST_CASE("Scene file: camera, render and material values out of range are rejec
     j["materials"]["glossy"]["diffuse"] = {0.3, 0.1, 0.9};
     j["materials"]["glossy"]["specular"] = {0.7, 0.9, 0.1};
     CHECK_NOTHROW(parseScene(j.dump(), "t.json"));
+}
+
+TEST_CASE("Scene file: render.max_depth is a whole number of bounces in [1, 1000], default 5",
+          "[scene_file]") {
+    auto depthOf = [](const Json& value) {
+        Json j = validScene();
+        j["render"]["max_depth"] = value;
+        return parseScene(j.dump(), "t.json").render.maxDepth;
+    };
+    CHECK(depthOf(1) == 1); // direct light only
+    CHECK(depthOf(8) == 8);
+    CHECK(depthOf(1000) == 1000);
+    CHECK(depthOf(8.0) == 8); // a whole float is fine, as for spp
+    Json j = validScene();
+    j["render"].erase("max_depth");
+    CHECK(parseScene(j.dump(), "t.json").render.maxDepth == 5);
+
+    for (int depth : {0, -1, 1001})
+        CHECK(errorAfter([depth](Json& k) { k["render"]["max_depth"] = depth; }) ==
+              "test.json: /render/max_depth: got " + std::to_string(depth) +
+                  "; expected a whole number in [1, 1000]");
+    CHECK(errorAfter([](Json& k) { k["render"]["max_depth"] = 1e6; }) ==
+          "test.json: /render/max_depth: got 1000000; expected a whole number in [1, 1000]");
+    CHECK(errorAfter([](Json& k) { k["render"]["max_depth"] = 2.5; }) ==
+          "test.json: /render/max_depth: got 2.5, not a whole number; expected a whole number in "
+          "[1, 1000]");
+    CHECK(errorAfter([](Json& k) { k["render"]["max_depth"] = "8"; }) ==
+          "test.json: /render/max_depth: got the string \"8\"; expected a whole number in [1, "
+          "1000]");
+    CHECK(errorAfter([](Json& k) { k["render"]["max_depth"] = true; }) ==
+          "test.json: /render/max_depth: got true; expected a whole number in [1, 1000]");
+    CHECK(errorAfter([](Json& k) { k["render"]["max_depth"] = nullptr; }) ==
+          "test.json: /render/max_depth: got null; expected a whole number in [1, 1000]");
 }
 
 TEST_CASE("Scene file: missing, unreadable, empty and non-object files", "[scene_file]") {
