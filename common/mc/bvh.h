@@ -4,7 +4,7 @@
 //
 // Small scenes get no tree (BvhLayout): up to kDirectLoopMaxItems items every query tests every
 // item; up to kFlatMaxItems it tests all boxes first, in SIMD, then the items whose boxes the ray
-// enters. Every lab scene (scenes/*.json: 5 to 12 primitives, lights included) takes that Flat
+// enters. Every lab scene (scenes/*.json: 5 to 23 primitives, lights included) takes that Flat
 // path. Larger scenes get a binned-SAH tree, walked 4 or 8 boxes per step.
 //
 // The queries are defined in bvh_detail.h (node layouts, SIMD walks), which only the BVH's own

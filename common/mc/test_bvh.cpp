@@ -741,7 +741,7 @@ TEST_CASE("Scene rebuilt after more shapes are added queries the new shapes", "[
     checkAgainstBruteForce(scene, 500, 902);
 }
 
-TEST_CASE("Every scene file has 5 to 12 primitives and takes the Flat layout", "[bvh]") {
+TEST_CASE("Every scene file has 5 to 32 primitives and takes the Flat layout", "[bvh]") {
     // As bvh.h says: the lab scenes never walk a tree.
     int files = 0;
     for (const auto& entry : std::filesystem::directory_iterator(MCLAB_SOURCE_DIR "/scenes")) {
@@ -750,7 +750,7 @@ TEST_CASE("Every scene file has 5 to 12 primitives and takes the Flat layout", "
         const Scene scene = loadScene(entry.path().string());
         INFO(entry.path().filename().string() << ": " << scene.primitives.size() << " shapes");
         CHECK(scene.primitives.size() >= 5);
-        CHECK(scene.primitives.size() <= 12);
+        CHECK(scene.primitives.size() <= Bvh::kFlatMaxItems); // the Cornell boxes: 16 to 23
         CHECK(scene.bvh().layout() == BvhLayout::Flat);
     }
     CHECK(files > 0); // the folder was found

@@ -1,6 +1,8 @@
 #include "mc/scene_file.h"
 #include "mclab_catch.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +10,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 using namespace mc;
 using Catch::Contains;
@@ -673,6 +676,234 @@ TEST_CASE("Scene file: every scene in scenes/ loads and is lit", "[scene_file]")
     CHECK(gallery.triangles.size() >= 2); // one shape, one light
     CHECK(gallery.discs.size() >= 2);
     CHECK(gallery.quads.size() >= 1);
+}
+
+namespace {
+
+/// The corners of a triangle or quad primitive; empty for spheres and discs.
+std::vector<Vec3> cornersOf(const Scene& s, std::uint32_t primitive) {
+    const Primitive& p = s.primitives[primitive];
+    if (p.kind == ShapeKind::Triangle) {
+        const Triangle& t = s.triangles[p.index];
+        return {t.p0, t.p1, t.p2};
+    }
+    if (p.kind == ShapeKind::Quad) {
+        const Quad& q = s.quads[p.index];
+        return {q.pointAt(0, 0), q.pointAt(1, 0), q.pointAt(1, 1), q.pointAt(0, 1)};
+    }
+    return {};
+}
+
+Vec3 frontNormalOf(const Scene& s, std::uint32_t primitive) {
+    const Primitive& p = s.primitives[primitive];
+    return p.kind == ShapeKind::Triangle ? s.triangles[p.index].normal()
+                                         : s.quads[p.index].normal();
+}
+
+Vec3 centroidOf(const std::vector<Vec3>& points) {
+    Vec3 sum(0.0);
+    for (const Vec3& p : points)
+        sum += p;
+    return sum / double(points.size());
+}
+
+/// The material name of what the camera ray through image position (x, y) meets first.
+std::string materialSeenAt(const Scene& s, double x, double y) {
+    Hit hit;
+    if (!s.intersect(s.camera.generateRay(x, y), hit)) return "(nothing)";
+    return s.materialOf(hit.primitive).name;
+}
+
+/// Checks a closed-but-for-the-front box scene: its walls are the planar shapes (lights
+/// excluded) that have all the scene's geometry on one side of their plane (within 1% of the
+/// scene's size: a measured wall is not quite flat); each must face the box's centre. Every other
+/// planar shape belongs to a block (the shapes that share corners); each must face away from its
+/// block, all of whose corners lie behind its plane. Returns the number of walls.
+int checkBoxFacesInsideAndBlocksOutside(const Scene& s) {
+    std::vector<std::uint32_t> planar;
+    Bounds3 all;
+    for (std::uint32_t i = 0; i < s.primitives.size(); ++i) {
+        if (s.lightOf(i) || cornersOf(s, i).empty()) continue;
+        planar.push_back(i);
+        all.extend(s.primitiveBounds(i));
+    }
+    const Vec3 centre = all.centroid();
+    const double tolerance = 0.01 * glm::length(all.diagonal());
+    std::vector<std::uint32_t> walls, blockFaces;
+    for (std::uint32_t i : planar) {
+        const Vec3 n = frontNormalOf(s, i), p0 = cornersOf(s, i)[0];
+        double lo = 0.0, hi = 0.0;
+        for (std::uint32_t j : planar)
+            for (const Vec3& v : cornersOf(s, j)) {
+                lo = std::min(lo, glm::dot(n, v - p0));
+                hi = std::max(hi, glm::dot(n, v - p0));
+            }
+        (lo > -tolerance || hi < tolerance ? walls : blockFaces).push_back(i);
+    }
+    for (std::uint32_t i : walls) {
+        INFO("wall: primitive " << i << " (" << s.materialOf(i).name << ")");
+        const std::vector<Vec3> corners = cornersOf(s, i);
+        CHECK(glm::dot(frontNormalOf(s, i), centre - centroidOf(corners)) > 0.0);
+    }
+    // Blocks: the faces that share a corner, grouped transitively.
+    auto shareCorner = [&](std::uint32_t a, std::uint32_t b) {
+        for (const Vec3& u : cornersOf(s, a))
+            for (const Vec3& v : cornersOf(s, b))
+                if (glm::length(u - v) < 1e-4 * tolerance) return true;
+        return false;
+    };
+    std::vector<int> block(blockFaces.size(), -1);
+    int blocks = 0;
+    for (std::size_t seed = 0; seed < blockFaces.size(); ++seed) {
+        if (block[seed] >= 0) continue;
+        block[seed] = blocks;
+        for (bool grew = true; grew;) {
+            grew = false;
+            for (std::size_t a = 0; a < blockFaces.size(); ++a) {
+                if (block[a] != blocks) continue;
+                for (std::size_t b = 0; b < blockFaces.size(); ++b) {
+                    if (block[b] < 0 && shareCorner(blockFaces[a], blockFaces[b])) {
+                        block[b] = blocks;
+                        grew = true;
+                    }
+                }
+            }
+        }
+        ++blocks;
+    }
+    CHECK(blocks == 2);
+    for (std::size_t a = 0; a < blockFaces.size(); ++a) {
+        INFO("block " << block[a] << " face: primitive " << blockFaces[a]);
+        const Vec3 n = frontNormalOf(s, blockFaces[a]), p0 = cornersOf(s, blockFaces[a])[0];
+        double hi = -kInfinity;
+        for (std::size_t b = 0; b < blockFaces.size(); ++b)
+            if (block[b] == block[a])
+                for (const Vec3& v : cornersOf(s, blockFaces[b]))
+                    hi = std::max(hi, glm::dot(n, v - p0));
+        CHECK(hi < 1e-4 * tolerance); // every corner of the block behind or on the face
+    }
+    return int(walls.size());
+}
+
+} // namespace
+
+TEST_CASE("Scene file: the lab 7 Cornell boxes' walls face inside, their blocks' faces outside",
+          "[scene_file]") {
+    const std::filesystem::path dir = std::filesystem::path(MCLAB_SOURCE_DIR) / "scenes";
+    struct Box {
+        const char* file;
+        int walls;      // planar wall shapes: measured walls are 2 triangles each
+        bool redOnLeft; // Cornell's photographs: red on the left; Shirley's book: on the right
+    };
+    for (const Box& box :
+         {Box{"lab7_cornell.json", 10, true}, Box{"lab7_cornell_glossy.json", 10, true},
+          Box{"lab7_cornell_troyl.json", 5, false}}) {
+        INFO(box.file);
+        const Scene s = loadScene((dir / box.file).string());
+        REQUIRE(s.lights.size() == 1);
+        const Light& light = s.lights[0];
+        REQUIRE(light.shape == ShapeKind::Quad);
+        CHECK(s.quads[light.shapeIndex].normal().y == Approx(-1.0)); // a ceiling light, facing down
+        CHECK(s.render.maxDepth > 1); // a path tracer's scene: indirect light too
+        CHECK(checkBoxFacesInsideAndBlocksOutside(s) == box.walls);
+        // The camera sees the coloured walls on the expected sides, the light in the middle.
+        const double w = s.camera.width(), h = s.camera.height();
+        CHECK(materialSeenAt(s, 0.03 * w, 0.5 * h) == (box.redOnLeft ? "red" : "green"));
+        CHECK(materialSeenAt(s, 0.97 * w, 0.5 * h) == (box.redOnLeft ? "green" : "red"));
+        Hit hit;
+        REQUIRE(s.intersect(s.camera.generateRay(0.5 * w, 0.03 * h), hit));
+        CHECK(s.materialOf(hit.primitive).name == "white"); // the ceiling, above the light
+        bool lightSeen = false;
+        for (double x = 0.3 * w; x < 0.7 * w && !lightSeen; x += 1.0)
+            for (double y = 0.0; y < 0.2 * h && !lightSeen; y += 1.0)
+                lightSeen = s.intersect(s.camera.generateRay(x, y), hit) &&
+                            s.lightOf(hit.primitive) != nullptr;
+        CHECK(lightSeen);
+    }
+    // The glossy box differs from the diffuse one in its blocks' materials only.
+    const Scene diffuse = loadScene((dir / "lab7_cornell.json").string());
+    const Scene glossy = loadScene((dir / "lab7_cornell_glossy.json").string());
+    REQUIRE(glossy.primitives.size() == diffuse.primitives.size());
+    int glossyShapes = 0;
+    for (std::uint32_t i = 0; i < glossy.primitives.size(); ++i) {
+        CHECK(cornersOf(glossy, i) == cornersOf(diffuse, i));
+        const Material& m = glossy.materialOf(i);
+        if (m.isGlossy()) {
+            ++glossyShapes;
+            CHECK(maxComponent(m.diffuse + m.specular) <= 1.0);
+        } else {
+            CHECK(m.name == diffuse.materialOf(i).name);
+        }
+    }
+    CHECK(glossyShapes == 12); // two blocks of 6 faces (a top of 2 triangles, 4 sides)
+}
+
+TEST_CASE("Scene file: every plate of lab7_veach mirrors four equal-power lights to the camera",
+          "[scene_file]") {
+    const Scene s = loadScene(
+        (std::filesystem::path(MCLAB_SOURCE_DIR) / "scenes" / "lab7_veach.json").string());
+    REQUIRE(s.lights.size() == 5); // four lights in a row and a fill light
+    const Camera& c = s.camera;
+    const Vec3 forward = glm::normalize(c.lookAt() - c.eye());
+    const Vec3 right = glm::normalize(glm::cross(forward, c.up()));
+    const Vec3 up = glm::cross(right, forward);
+    const double tanHalf = std::tan(0.5 * c.fovY() * kPi / 180.0);
+    const double aspect = double(c.width()) / c.height();
+    auto inImage = [&](const Vec3& p) {
+        const Vec3 d = p - c.eye();
+        const double z = glm::dot(d, forward);
+        return z > 0.0 && std::fabs(glm::dot(d, right) / z) < tanHalf * aspect &&
+               std::fabs(glm::dot(d, up) / z) < tanHalf;
+    };
+    std::vector<double> exponents;
+    for (std::uint32_t plate = 0; plate < s.primitives.size(); ++plate) {
+        const Material& m = s.materialOf(plate);
+        if (!m.isGlossy()) continue;
+        exponents.push_back(m.exponent);
+        INFO("plate " << plate << " (" << m.name << ")");
+        REQUIRE(s.primitives[plate].kind == ShapeKind::Quad);
+        const Quad& q = s.quads[s.primitives[plate].index];
+        const Vec3 n = q.normal();
+        // The camera's mirror image in the plate's plane; the line from it to a light's centre
+        // crosses the plane at the point where the camera sees that light mirrored.
+        const Vec3 mirroredEye = c.eye() - 2.0 * glm::dot(c.eye() - q.corner, n) * n;
+        std::vector<const Light*> mirrored;
+        for (const Light& light : s.lights) {
+            REQUIRE(light.shape == ShapeKind::Sphere);
+            const Vec3 centre = s.spheres[light.shapeIndex].center;
+            const Vec3 toLight = centre - mirroredEye;
+            const Vec3 p =
+                mirroredEye + glm::dot(q.corner - mirroredEye, n) / glm::dot(toLight, n) * toLight;
+            Hit hit;
+            if (!inImage(p) ||
+                !s.intersect(Ray{c.eye(), glm::normalize(p - c.eye()), kInfinity}, hit) ||
+                hit.primitive != plate)
+                continue; // off the plate, or hidden behind another plate
+            const Ray reflected = spawnRay(hit.surface.p, hit.surface.pError, hit.surface.n,
+                                           glm::normalize(centre - hit.surface.p));
+            Hit seen;
+            if (s.intersect(reflected, seen) && seen.primitive == light.primitive)
+                mirrored.push_back(&light);
+        }
+        REQUIRE(mirrored.size() == 4);
+        // Equal power, pi L 4 pi R^2 (summed over the channels), from radii spanning 100x.
+        double smallest = kInfinity, largest = 0.0;
+        for (const Light* light : mirrored) {
+            const double r = s.spheres[light->shapeIndex].radius;
+            smallest = std::min(smallest, r);
+            largest = std::max(largest, r);
+            const Light& first = *mirrored[0];
+            const double r0 = s.spheres[first.shapeIndex].radius;
+            const Vec3& l = light->radiance;
+            const Vec3& l0 = first.radiance;
+            CHECK((l.x + l.y + l.z) * r * r ==
+                  Approx((l0.x + l0.y + l0.z) * r0 * r0).epsilon(1e-6));
+        }
+        CHECK(largest / smallest == Approx(100.0));
+    }
+    std::sort(exponents.begin(), exponents.end());
+    CHECK(exponents == std::vector<double>{10, 100, 1000, 10000});
+    CHECK(s.render.maxDepth == 1); // Veach's figure: direct light only
 }
 
 TEST_CASE("Scene file: the example in docs/scene-format.md loads", "[scene_file]") {
