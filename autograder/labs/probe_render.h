@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -18,9 +19,12 @@ namespace mc::grade {
 /// Renders scenes/<scene>.json of the suite (MCLAB_SUITE_ROOT, which the probe build defines)
 /// at `width` pixels wide, its aspect kept, with `spp` samples per pixel from `seed`, on one
 /// thread (the grader's limits are per process: one core is what it promises), through
-/// `integrator`; then putRenderedImage. Arguments: scene=NAME width=W spp=S seed=X.
-inline void renderSceneForGrading(const ProbeArgs& args, ChannelWriter& out,
-                                  const mc::Integrator& integrator) {
+/// the integrator `integratorFor(scene)` makes for it (a lab whose integrator depends on the
+/// scene: its lights, its maxDepth); then putRenderedImage. Arguments: scene=NAME width=W spp=S
+/// seed=X.
+inline void
+renderSceneForGrading(const ProbeArgs& args, ChannelWriter& out,
+                      const std::function<mc::Integrator(const mc::Scene&)>& integratorFor) {
     const std::string name = probeText(args, "scene");
     for (char ch : name)
         if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'))
@@ -35,7 +39,13 @@ inline void renderSceneForGrading(const ProbeArgs& args, ChannelWriter& out,
     options.seed = probeArg(args, "seed");
     options.threads = 1;
     options.progress = mc::RenderOptions::Progress::Never;
-    putRenderedImage(out, mc::render(scene, integrator, options));
+    putRenderedImage(out, mc::render(scene, integratorFor(scene), options));
+}
+
+/// The same with one integrator for any scene.
+inline void renderSceneForGrading(const ProbeArgs& args, ChannelWriter& out,
+                                  const mc::Integrator& integrator) {
+    renderSceneForGrading(args, out, [&](const mc::Scene&) { return integrator; });
 }
 
 } // namespace mc::grade

@@ -307,6 +307,41 @@ HypothesisTest tTestWithin(const Summary& sample, double reference, double allow
     return r;
 }
 
+HypothesisTest empiricalBernsteinTest(const Summary& sample, double expected, double range,
+                                      double observedMin, double observedMax, Tail tail) {
+    const std::string name = "empirical Bernstein bound" + tailText(tail);
+    if (std::string why = sampleProblem(sample, 2, "the sample"); !why.empty())
+        return invalid(name, why);
+    if (!(range > 0) || !std::isfinite(range) || !std::isfinite(expected))
+        return invalid(name, "the range " + formatNumber(range) + " or the expected value " +
+                                 formatNumber(expected) + " is not finite (range > 0)");
+    if (!(observedMin >= 0) || !(observedMax <= range))
+        return invalid(name, "a value lies outside [0, " + formatNumber(range) +
+                                 "] (seen: " + formatNumber(observedMin) + " to " +
+                                 formatNumber(observedMax) + "), where the bound holds");
+    const double n = static_cast<double>(sample.n);
+    const double deviation = sample.mean - expected;
+    HypothesisTest r;
+    r.test = name;
+    r.statistic = finiteStatistic(deviation / range);
+    r.label = "mean " + formatNumber(sample.mean) + " vs " + formatNumber(expected) + " over " +
+              formatNumber(n) + " values in [0, " + formatNumber(range) + "]";
+    r.valid = true;
+    const double t = tail == Tail::Greater ? deviation
+                     : tail == Tail::Less  ? -deviation
+                                           : std::fabs(deviation);
+    if (!(t > 0)) {
+        r.p = 1.0;
+        return r;
+    }
+    // t = b·s + a·s² with s = √L: the bound's deviation at δ = 2·e^(−L), solved for L.
+    const double a = 7.0 * range / (3.0 * (n - 1.0)), b = std::sqrt(2.0 * sample.variance / n);
+    const double s = 2.0 * t / (b + std::sqrt(b * b + 4.0 * a * t));
+    const double sides = tail == Tail::TwoSided ? 2.0 : 1.0;
+    r.p = std::min(1.0, sides * 2.0 * std::exp(-s * s));
+    return r;
+}
+
 HypothesisTest welchTTest(const Summary& a, const Summary& b, Tail tail) {
     const std::string name = "Welch two-sample t-test" + tailText(tail);
     if (std::string why = sampleProblem(a, 2, "sample a"); !why.empty()) return invalid(name, why);

@@ -141,6 +141,18 @@ HypothesisTest tTest(const Summary& sample, double reference, Tail tail = Tail::
 /// the interval: "t(99) = 2.1 beyond 1.5 ± 1e-6". Invalid: as tTest, or allowance not finite ≥ 0.
 HypothesisTest tTestWithin(const Summary& sample, double reference, double allowance);
 
+/// The empirical Bernstein bound (Maurer and Pontil 2009, theorem 4) as a test of H0: the true
+/// mean is `expected`, for i.i.d. values known to lie in [0, range]. Valid for EVERY law on that
+/// range (no normal approximation: rare large values, Bernoulli-like hits and skewed laws keep
+/// the stated false-failure probability), and sharper than Hoeffding's bound when the variance is
+/// small: with L = ln(2/δ), P(mean − μ ≥ √(2·s²·L/n) + 7·range·L/(3(n − 1))) ≤ δ, and the same
+/// below. p is the smallest δ (doubled for two sides) at which the observed deviation is out of
+/// bounds, capped at 1. Conservative: under H0 the real rate is below α. Invalid: n < 2, a value
+/// outside [0, range], non-finite input, range ≤ 0.
+HypothesisTest empiricalBernsteinTest(const Summary& sample, double expected, double range,
+                                      double observedMin, double observedMax,
+                                      Tail tail = Tail::TwoSided);
+
 /// Welch's two-sample t-test of H0: both samples have the same true mean (variances may differ):
 /// t = (x̄_a − x̄_b)/√(s_a²/n_a + s_b²/n_b), Welch–Satterthwaite dof. Greater: a's mean is higher.
 /// Same assumptions as tTest. Invalid: either n < 2, non-finite values, both variances 0.

@@ -722,3 +722,48 @@ TEST_CASE("t-test against an interval: a mean within the allowance passes, beyon
     bad.nonFinite = 3;
     CHECK_FALSE(tTestWithin(bad, exact, allowance).valid);
 }
+
+TEST_CASE("empirical Bernstein bound: valid for a rare-hit law, and has power", "[stats]") {
+    // Bernoulli(0.005) hits of weight 40: the kind of estimator a t-test misjudges. The bound is
+    // conservative, so at α = 0.05 the failures of 2000 correct runs stay far below 2000·0.05 =
+    // 100 (none, with this fixed seed); a bound whose rate exceeded α would fail here.
+    mc::Rng rng(91, 7);
+    const double weight = 40.0, rate = 0.005, mean = weight * rate;
+    auto run = [&](double hitRate) {
+        std::vector<double> v(5000);
+        for (double& x : v)
+            x = rng.uniform() < hitRate ? weight : 0.0;
+        return v;
+    };
+    int failures = 0;
+    for (int k = 0; k < 2000; ++k) {
+        const std::vector<double> v = run(rate);
+        const HypothesisTest h = empiricalBernsteinTest(summarize(v), mean, weight, 0.0, weight);
+        REQUIRE(h.valid);
+        failures += h.p < 0.05;
+    }
+    CHECK(failures <= 100);
+    // Four times the hits (100 expected against 25) are rejected at α = 1e-3 in most runs: the
+    // bound pays for its validity with power, so the labs give it many samples. (97 of 100
+    // with this fixed seed.)
+    int rejected = 0;
+    for (int k = 0; k < 100; ++k) {
+        const std::vector<double> v = run(4 * rate);
+        rejected += empiricalBernsteinTest(summarize(v), mean, weight, 0.0, weight).p < 1e-3;
+    }
+    CHECK(rejected >= 80);
+}
+
+TEST_CASE("empirical Bernstein bound: one-sided, and invalid outside its range", "[stats]") {
+    std::vector<double> v(1000, 0.0);
+    for (std::size_t i = 0; i < v.size(); i += 2)
+        v[i] = 1.0; // mean 0.5, s² ≈ 0.25
+    const Summary s = summarize(v);
+    CHECK(empiricalBernsteinTest(s, 0.3, 1.0, 0.0, 1.0, Tail::Less).p == 1.0);
+    CHECK(empiricalBernsteinTest(s, 0.3, 1.0, 0.0, 1.0, Tail::Greater).p < 1e-6);
+    CHECK(empiricalBernsteinTest(s, 0.5, 1.0, 0.0, 1.0).p == 1.0);
+    const HypothesisTest outside = empiricalBernsteinTest(s, 0.5, 0.5, 0.0, 1.0);
+    CHECK_FALSE(outside.valid);
+    CHECK(outside.reason.find("outside [0, 0.5]") != std::string::npos);
+    CHECK_FALSE(empiricalBernsteinTest(s, 0.5, 1.0, -0.1, 1.0).valid);
+}

@@ -1,0 +1,478 @@
+// Lab 7's tests: the power heuristic's values; light sampling's points, pdfs and the mean it
+// gives; and each path tracer's mean in a furnace (every truncation depth has a closed form) and
+// under direct light (Lambert's formula, or quadrature for a glossy floor). Every expected value
+// comes from the mathematics (exact.h), never from the reference solution, and every mean is
+// judged by a bound valid for any law on the range a conforming estimator keeps.
+
+#include "core/estimator_checks.h"
+#include "core/lab_registry.h"
+#include "labs/05_sphere_light/exact.h"
+#include "labs/07_path_tracing/exact.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace mc::grade {
+
+using namespace lab7;
+
+namespace {
+
+const char* kChannel[3] = {"R", "G", "B"};
+
+std::string str(std::size_t v) {
+    return std::to_string(v);
+}
+std::string arg(const char* key, std::uint64_t v) {
+    return std::string(key) + "=" + std::to_string(v);
+}
+double channel(const Vec3& v, int k) {
+    return k == 0 ? v.x : k == 1 ? v.y : v.z;
+}
+
+void finish(TestResult& r, const Verdicts& v, const std::string& passed,
+            const std::string& failed) {
+    r.status = v.passed ? Status::Passed : Status::Failed;
+    r.summary = v.passed ? passed : failed;
+}
+
+std::uint64_t probeSeed(const TestContext& ctx) {
+    return ctx.seed() % (1ULL << 62);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+void powerHeuristicTest(TestContext& ctx, TestResult& r) {
+    ctx.run({"heuristic"});
+    const std::vector<std::pair<double, double>> in = heuristicInputs();
+    const std::vector<double>& w = ctx.values("weights", in.size());
+    Verdicts v;
+    std::size_t wrong = 0, balance = 0, distinguishing = 0, overflowed = 0;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        const auto [a, b] = in[i];
+        const long double ratio = (long double)b / (long double)a;
+        const double want = a > 0.0 ? double(1.0L / (1.0L + ratio * ratio)) : 0.0;
+        const double bal = a > 0.0 ? double((long double)a / ((long double)a + b)) : 0.0;
+        const bool ok = std::isfinite(w[i]) &&
+                        std::fabs(w[i] - want) <= 1e-12 * std::max(want, 1e-300) + 1e-300;
+        const bool large =
+            std::max(a, b) > 1e100 || (std::max(a, b) > 0 && std::max(a, b) < 1e-100);
+        if (!large && std::fabs(bal - want) > 1e-9) {
+            ++distinguishing;
+            balance += std::isfinite(w[i]) && std::fabs(w[i] - bal) <= 1e-12 * bal;
+        } else if (large && !ok) {
+            ++overflowed;
+        }
+        if (ok) continue;
+        ++wrong;
+        v.check(false,
+                "powerHeuristic(" + num(a) + ", " + num(b) + ") = " + num(w[i]) + ", needs " +
+                    num(want),
+                r.details);
+    }
+    v.check(wrong == 0,
+            str(in.size() - wrong) + " of " + str(in.size()) +
+                " pairs give p_a²/(p_a² + p_b²) to 1e-12 (0 when p_a = 0), densities 1e-200 to "
+                "1e200 included",
+            r.details);
+    // Named only on the evidence of every ordinary pair where the two heuristics differ.
+    if (distinguishing > 0 && balance == distinguishing && r.diagnosis.empty())
+        r.diagnosis = "the balance heuristic p_a/(p_a + p_b): the lab asks for the power "
+                      "heuristic p_a²/(p_a² + p_b²)";
+    else if (overflowed > 0 && wrong == overflowed && r.diagnosis.empty())
+        r.diagnosis = "right for ordinary densities, wrong at 1e±200: the squares overflow or "
+                      "underflow; divide by p_a first, 1/(1 + (p_b/p_a)²)";
+    if (!r.diagnosis.empty()) r.details.push_back("diagnosis: " + r.diagnosis);
+    finish(r, v, "p_a²/(p_a² + p_b²) at every pair, extremes included",
+           "not the power heuristic at some pairs");
+}
+
+// ---------------------------------------------------------------------------------------------
+
+// One light sample as the probe hands it over.
+struct LightSampleView {
+    bool ok;
+    Vec3 y, ny, wi;
+    double distance;
+    Vec3 radiance;
+    double pdf, light, pdfAtY;
+};
+
+LightSampleView sampleAt(const std::vector<double>& d, std::size_t i) {
+    const double* p = d.data() + i * kLightSampleValues;
+    return {p[0] != 0.0,
+            {p[1], p[2], p[3]},
+            {p[4], p[5], p[6]},
+            {p[7], p[8], p[9]},
+            p[10],
+            {p[11], p[12], p[13]},
+            p[14],
+            p[15],
+            p[16]};
+}
+
+// Where y is off the light's surface, or "" when it lies on it (to 1e-9 of the light's size).
+std::string offTheLight(const Scene& scene, const Light& light, const Vec3& y) {
+    const double tol = 1e-9;
+    if (light.shape == ShapeKind::Sphere) {
+        const Sphere& s = scene.spheres[light.shapeIndex];
+        const double d = glm::length(y - s.center);
+        return std::fabs(d - s.radius) <= tol * s.radius
+                   ? ""
+                   : "at distance " + num(d) + " from the centre, radius " + num(s.radius);
+    }
+    Vec3 origin, e1, e2;
+    bool triangle = false;
+    double size = 0.0;
+    if (light.shape == ShapeKind::Quad) {
+        const Quad& q = scene.quads[light.shapeIndex];
+        origin = q.corner, e1 = q.edge1, e2 = q.edge2;
+    } else if (light.shape == ShapeKind::Triangle) {
+        const Triangle& t = scene.triangles[light.shapeIndex];
+        origin = t.p0, e1 = t.p1 - t.p0, e2 = t.p2 - t.p0, triangle = true;
+    } else {
+        const Disc& d = scene.discs[light.shapeIndex];
+        const double off = glm::dot(y - d.center, d.normal);
+        const double radial = glm::length((y - d.center) - off * d.normal);
+        if (std::fabs(off) > tol * d.radius) return "off the disc's plane by " + num(off);
+        return radial <= d.radius * (1.0 + tol)
+                   ? ""
+                   : "outside the disc, " + num(radial) + " from its centre (radius " +
+                         num(d.radius) + ")";
+    }
+    size = std::max(glm::length(e1), glm::length(e2));
+    const Vec3 n = glm::cross(e1, e2);
+    const Vec3 w = y - origin;
+    const double off = glm::dot(w, glm::normalize(n));
+    if (std::fabs(off) > tol * size) return "off the light's plane by " + num(off);
+    const double s = glm::dot(glm::cross(w, e2), n) / glm::dot(n, n),
+                 t = glm::dot(glm::cross(e1, w), n) / glm::dot(n, n);
+    const bool inside = triangle ? s >= -tol && t >= -tol && s + t <= 1.0 + tol
+                                 : s >= -tol && t >= -tol && s <= 1.0 + tol && t <= 1.0 + tol;
+    return inside ? "" : "outside the light (edge coordinates " + num(s) + ", " + num(t) + ")";
+}
+
+// The solid-angle density the contract gives the direction from x to y on the light, its
+// choice included (path_tracing.h: pmf·r²/(A·|cos θ′|), or the sphere's cone density).
+double contractPdf(const Scene& scene, const Light& light, double pmf, const Vec3& x,
+                   const Vec3& y) {
+    if (light.shape == ShapeKind::Sphere) {
+        const Sphere& s = scene.spheres[light.shapeIndex];
+        const double d = glm::length(s.center - x);
+        return pmf / (kTwoPi * double(lab5cases::exactOneMinusCosThetaMax(s.radius, d)));
+    }
+    const Vec3 n = light.shape == ShapeKind::Quad       ? scene.quads[light.shapeIndex].normal()
+                   : light.shape == ShapeKind::Triangle ? scene.triangles[light.shapeIndex].normal()
+                                                        : scene.discs[light.shapeIndex].normal;
+    const Vec3 d = y - x;
+    const double r2 = glm::dot(d, d), cosLight = std::fabs(glm::dot(n, d)) / std::sqrt(r2);
+    return pmf * r2 / (scene.primitiveArea(light.primitive) * cosLight);
+}
+
+void lightSamplingTest(TestContext& ctx, TestResult& r) {
+    const std::size_t n = std::size_t(ctx.param("samples"));
+    Verdicts v;
+    std::size_t badProbes = 0;
+    for (std::size_t k = 0; k < lightProbes().size(); ++k) {
+        const LightProbe& p = lightProbes()[k];
+        const Scene scene = buildScene({p.name, p.scene});
+        const std::vector<double> pmf = lightPmf(scene);
+        ctx.run({"lights", arg("probe", k), arg("n", n), arg("seed", probeSeed(ctx))});
+        const std::vector<double>& d = ctx.values("samples", n * kLightSampleValues);
+        std::string firstBad;
+        std::size_t bad = 0, taken = 0;
+        std::vector<double> contributions(n, 0.0);
+        for (std::size_t i = 0; i < n; ++i) {
+            const LightSampleView s = sampleAt(d, i);
+            if (!s.ok) continue;
+            ++taken;
+            std::string why;
+            const bool finite = isFinite(s.y) && isFinite(s.wi) && isFinite(s.radiance) &&
+                                std::isfinite(s.distance) && std::isfinite(s.pdf) &&
+                                std::isfinite(s.pdfAtY);
+            if (!finite) {
+                why = "a value is NaN or Inf";
+            } else if (!(s.light >= 0.0) || !(s.light < double(scene.lights.size())) ||
+                       s.light != std::floor(s.light)) {
+                why = "light index " + num(s.light) + " is not one of the scene's " +
+                      str(scene.lights.size()) + " lights";
+            } else {
+                const Light& light = scene.lights[std::size_t(s.light)];
+                const Vec3 toY = s.y - p.x;
+                const double dist = glm::length(toY);
+                const bool front = glm::dot(light.shape == ShapeKind::Sphere
+                                                ? s.y - scene.spheres[light.shapeIndex].center
+                                                : s.ny,
+                                            p.x - s.y) > 0.0;
+                const double want = contractPdf(scene, light, pmf[std::size_t(s.light)], p.x, s.y);
+                const std::string off = offTheLight(scene, light, s.y);
+                if (!off.empty())
+                    why =
+                        "y = " + num(s.y.x) + ", " + num(s.y.y) + ", " + num(s.y.z) + " is " + off;
+                else if (!(std::fabs(s.distance - dist) <= 1e-9 * dist))
+                    why = "distance " + num(s.distance) + ", |y − x| = " + num(dist);
+                else if (!(glm::length(s.wi - toY / dist) <= 1e-9))
+                    why = "wi is not (y − x)/|y − x|";
+                else if (!(glm::length(s.radiance - (front ? light.radiance : Vec3(0.0))) <=
+                           1e-12 * maxComponent(light.radiance)))
+                    why = std::string("radiance ") + num(s.radiance.x) + ", " + num(s.radiance.y) +
+                          ", " + num(s.radiance.z) +
+                          (front ? ": x is on the light's front side"
+                                 : ": x sees the light's back side, which is black");
+                else if (!(std::fabs(s.pdf - want) <= 1e-6 * want))
+                    why = "pdf " + num(s.pdf) +
+                          ", the contract's pmf·r²/(A·|cos θ′|) (or cone density) is " + num(want) +
+                          " (ratio " + num(s.pdf / want) + ")";
+                else if (!(std::fabs(s.pdfAtY - s.pdf) <= 1e-6 * s.pdf))
+                    why = "lightPdf at y gives " + num(s.pdfAtY) + ", sampleLight's pdf " +
+                          num(s.pdf);
+                if (why.empty() && s.pdf > 0.0) {
+                    const double cosI = std::max(0.0, glm::dot(p.n, s.wi));
+                    contributions[i] = (s.radiance.x + s.radiance.y + s.radiance.z) * cosI / s.pdf;
+                }
+            }
+            if (why.empty()) continue;
+            if (bad++ == 0) firstBad = "sample " + str(i) + ": " + why;
+        }
+        const double exact = exactLightMean(p), range = lightSampleRange(p);
+        bool ok = bad == 0;
+        std::string line = p.name + ": " + str(taken) + " of " + str(n) + " calls gave a sample";
+        if (bad) line += ", " + str(bad) + " wrong (" + firstBad + ")";
+        if (range == 0.0) {
+            // x inside a sphere light or on a light's plane: no light reaches it.
+            const bool none = std::all_of(contributions.begin(), contributions.end(),
+                                          [](double c) { return c == 0.0; });
+            ok = ok && none;
+            line += none ? "; no light reaches x, and none was counted"
+                         : "; light counted where none reaches x";
+        } else {
+            const double lo = *std::min_element(contributions.begin(), contributions.end()),
+                         hi = *std::max_element(contributions.begin(), contributions.end());
+            const Verdict mean =
+                judge(empiricalBernsteinTest(summarize(contributions), exact, range, lo, hi),
+                      ctx.alpha());
+            ok = ok && mean.pass;
+            line += "; mean of Lₑ·cos θ/pdf (RGB summed) " + mean.text;
+        }
+        if (!ok) ++badProbes;
+        v.check(ok, line, r.details);
+    }
+    finish(r, v,
+           "points on the lights, pdfs in solid angle with the choice by power, and an unbiased "
+           "direct-light estimate at every probe",
+           str(badProbes) + " of " + str(lightProbes().size()) + " probes wrong");
+}
+
+// ---------------------------------------------------------------------------------------------
+
+// One case's estimates, per channel, for the verdict and for naming a mistake.
+struct CaseResult {
+    bool passed = false;
+    Summary channels[3];
+};
+
+// Judges one case's estimates (R × RGB): per channel, finite and ≥ 0, and a mean that the
+// empirical Bernstein bound on the conforming range accepts (one-sided on a capped value where
+// no range exists). Adds a line per channel that fails, and its mean/exact ratio to `ratios`.
+CaseResult judgeCase(TestContext& ctx, TestResult& r, Verdicts& v, const std::string& where,
+                     const std::vector<double>& est, const Vec3& exact, const Vec3& range,
+                     std::string& ratios) {
+    const std::size_t reps = est.size() / 3;
+    CaseResult result;
+    result.passed = true;
+    for (int k = 0; k < 3; ++k) {
+        std::vector<double> x(reps);
+        std::size_t nonFinite = 0, negative = 0;
+        for (std::size_t i = 0; i < reps; ++i) {
+            x[i] = est[3 * i + std::size_t(k)];
+            nonFinite += !std::isfinite(x[i]);
+            negative += std::isfinite(x[i]) && x[i] < 0.0;
+        }
+        const double want = channel(exact, k);
+        std::string line = where + ", " + kChannel[k] + ": ";
+        result.channels[k] = summarize(x);
+        bool ok = nonFinite == 0 && negative == 0;
+        if (!ok) {
+            line += str(nonFinite) + " NaN or Inf and " + str(negative) + " negative values in " +
+                    str(reps) + " calls";
+        } else {
+            double cap = channel(range, k);
+            Tail tail = Tail::TwoSided;
+            if (!std::isfinite(cap)) {
+                cap = kFurnaceNeeTruncation * want;
+                for (double& xi : x)
+                    xi = std::min(xi, cap);
+                tail = Tail::Greater;
+            }
+            const double lo = *std::min_element(x.begin(), x.end()),
+                         hi = *std::max_element(x.begin(), x.end());
+            const Verdict verdict =
+                judge(empiricalBernsteinTest(summarize(x), want, cap, lo, hi, tail), ctx.alpha());
+            ok = verdict.pass;
+            line += verdict.text;
+            if (tail == Tail::Greater)
+                line += " (values capped at " + num(cap) + ": tested for too high only)";
+            if (!ok)
+                ratios += (ratios.empty() ? "" : "; ") + where + " " + kChannel[k] + " mean " +
+                          num(result.channels[k].mean / want) + "× the exact value";
+        }
+        if (!ok) {
+            result.passed = false;
+            v.check(false, line, r.details);
+        }
+    }
+    return result;
+}
+
+// A mistake whose mean has a closed form at every case of a test: named only when the means
+// fit it everywhere (within 6 standard errors) while the exact values failed.
+struct PredictedMistake {
+    const char* name;
+    std::vector<Strategy> strategies; ///< the estimators it can be a mistake of
+    /// Its mean at a case for the strategy, RGB; false when it has none there (then it is not
+    /// named).
+    std::function<bool(const PathCase&, Strategy, Vec3&)> mean;
+};
+
+Vec3 furnaceTo(const PathCase& c, int depth) {
+    PathCase d = c;
+    d.maxDepth = std::max(depth, 0);
+    return exactFurnace(d);
+}
+
+const std::vector<PredictedMistake>& predictedMistakes() {
+    static const std::vector<PredictedMistake> list{
+        {"emission counted twice: by the light sample and again when the BSDF-sampled ray "
+         "meets the light (next-event estimation counts emission on the camera ray only; MIS "
+         "weights the two so they sum to 1)",
+         {Strategy::Nee, Strategy::Mis},
+         [](const PathCase& c, Strategy, Vec3& m) {
+             const Vec3 exact = c.scene == SceneKind::Furnace ? exactFurnace(c) : exactDirect(c);
+             m = c.scene == SceneKind::Furnace ? 2.0 * exact - kFurnaceRadiance : 2.0 * exact;
+             return true;
+         }},
+        {"one bounce too many: the camera ray's hit is vertex 0, and a path ends at vertex "
+         "maxDepth (emission is collected at vertices 0 to maxDepth, light sampled at 0 to "
+         "maxDepth - 1)",
+         {Strategy::Bsdf, Strategy::Nee, Strategy::Mis},
+         [](const PathCase& c, Strategy, Vec3& m) {
+             if (c.scene != SceneKind::Furnace) return false; // the floor cases cannot tell
+             m = furnaceTo(c, c.maxDepth + 1);
+             return true;
+         }},
+        {"one bounce too few: the camera ray's hit is vertex 0, and a path ends at vertex "
+         "maxDepth (emission is collected at vertices 0 to maxDepth, light sampled at 0 to "
+         "maxDepth - 1)",
+         {Strategy::Bsdf, Strategy::Nee, Strategy::Mis},
+         [](const PathCase& c, Strategy, Vec3& m) {
+             m = c.scene == SceneKind::Furnace ? furnaceTo(c, c.maxDepth - 1) : Vec3(0.0);
+             return c.scene == SceneKind::Furnace || c.maxDepth == 1;
+         }},
+        {"the throughput is not multiplied by each bounce's weight f·cos/pdf (bsdfSample's "
+         "weight): every vertex counts as if it were the first",
+         {Strategy::Bsdf, Strategy::Nee},
+         [](const PathCase& c, Strategy s, Vec3& m) {
+             if (c.scene == SceneKind::Furnace) {
+                 // β stays 1: each bounce adds Lₑ (BSDF sampling) or a·Lₑ (a light sample).
+                 const double perBounce = s == Strategy::Bsdf ? 1.0 : c.albedo;
+                 m = kFurnaceRadiance * (1.0 + double(c.maxDepth) * perBounce);
+                 return true;
+             }
+             const Material f = floorMaterial(c);
+             if (f.isGlossy()) return false;
+             m = exactDirect(c) / f.diffuse; // Lₑ·E/π: the hit without the albedo
+             return true;
+         }},
+    };
+    return list;
+}
+
+bool fits(const Summary& s, double predicted) {
+    const double tolerance = std::max(6.0 * s.standardError, 1e-9 * std::fabs(predicted));
+    return std::fabs(s.mean - predicted) <= tolerance;
+}
+
+// The first predicted mistake of `strategy` that every case's means fit.
+std::string nameMistake(Strategy strategy, const std::vector<PathCase>& cases,
+                        const std::vector<CaseResult>& results) {
+    for (const PredictedMistake& m : predictedMistakes()) {
+        if (std::find(m.strategies.begin(), m.strategies.end(), strategy) == m.strategies.end())
+            continue;
+        bool all = true;
+        for (std::size_t i = 0; all && i < cases.size(); ++i) {
+            Vec3 predicted;
+            if (!m.mean(cases[i], strategy, predicted)) {
+                all = false;
+                break;
+            }
+            for (int k = 0; k < 3; ++k)
+                all = all && fits(results[i].channels[k], channel(predicted, k));
+        }
+        if (all) return m.name;
+    }
+    return "";
+}
+
+void pathTest(TestContext& ctx, TestResult& r, Strategy strategy, int family) {
+    const std::vector<PathCase>& cases = family == 0 ? furnaceCases() : directCases();
+    const std::size_t reps = std::size_t(ctx.param("reps"));
+    Verdicts v;
+    std::size_t passed = 0;
+    std::string ratios;
+    std::vector<CaseResult> results;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const PathCase& c = cases[i];
+        ctx.run({"path", arg("family", std::uint64_t(family)), arg("case", i),
+                 arg("strategy", std::uint64_t(strategy)), arg("reps", reps),
+                 arg("seed", probeSeed(ctx))});
+        const std::vector<double>& est = ctx.values("estimates", 3 * reps);
+        const Vec3 exact = family == 0 ? exactFurnace(c) : exactDirect(c);
+        results.push_back(
+            judgeCase(ctx, r, v, c.name, est, exact, estimateRange(c, strategy), ratios));
+        passed += results.back().passed;
+    }
+    v.check(passed == cases.size(),
+            str(passed) + " of " + str(cases.size()) + " cases: " + strategyFunction(strategy) +
+                (family == 0 ? " gives Lₑ·(1 + a + … + a^maxDepth) in the furnace"
+                             : " gives the exact direct light (maxDepth 1)"),
+            r.details);
+    if (!ratios.empty()) r.details.push_back("where it is off: " + ratios);
+    if (passed < cases.size()) {
+        r.diagnosis = nameMistake(strategy, cases, results);
+        if (!r.diagnosis.empty()) r.details.push_back("diagnosis: " + r.diagnosis);
+    }
+    finish(r, v, std::string(strategyFunction(strategy)) + " is unbiased at every case",
+           std::string(strategyFunction(strategy)) + "'s mean is off at " +
+               str(cases.size() - passed) + " of " + str(cases.size()) + " cases");
+}
+
+TestBody pathBody(Strategy strategy, int family) {
+    return
+        [strategy, family](TestContext& ctx, TestResult& r) { pathTest(ctx, r, strategy, family); };
+}
+
+CheckCount perCaseChannel(int family) {
+    return [family](const TestSpec&) {
+        return 3 * int(family == 0 ? furnaceCases().size() : directCases().size());
+    };
+}
+
+} // namespace
+
+static std::vector<TestDefinition> lab07Tests() {
+    return {
+        {"power_heuristic", fixedChecks(0), powerHeuristicTest},
+        {"light_sampling", fixedChecks(int(lightProbes().size())), lightSamplingTest},
+        {"direct_bsdf", perCaseChannel(1), pathBody(Strategy::Bsdf, 1)},
+        {"direct_nee", perCaseChannel(1), pathBody(Strategy::Nee, 1)},
+        {"direct_mis", perCaseChannel(1), pathBody(Strategy::Mis, 1)},
+        {"furnace_bsdf", perCaseChannel(0), pathBody(Strategy::Bsdf, 0)},
+        {"furnace_nee", perCaseChannel(0), pathBody(Strategy::Nee, 0)},
+        {"furnace_mis", perCaseChannel(0), pathBody(Strategy::Mis, 0)},
+    };
+}
+
+MCLAB_REGISTER_LAB("07_path_tracing", lab07Tests);
+
+} // namespace mc::grade
