@@ -44,20 +44,9 @@ std::vector<Vec3> outline(const Scene& scene, const Light& light) {
     }
 }
 
-Vec3 planarNormal(const Scene& scene, const Light& light) {
-    switch (light.shape) {
-    case ShapeKind::Quad:
-        return scene.quads[light.shapeIndex].normal();
-    case ShapeKind::Triangle:
-        return scene.triangles[light.shapeIndex].normal();
-    default:
-        return scene.discs[light.shapeIndex].normal;
-    }
-}
-
 // x's height above the light's plane, on its front side (≤ 0: x sees its back or its edge).
 double heightInFront(const Scene& scene, const Light& light, const Vec3& x) {
-    return glm::dot(planarNormal(scene, light), x - outline(scene, light).front());
+    return glm::dot(planarLightNormal(scene, light), x - outline(scene, light).front());
 }
 
 // ∫ max(0, n·ω) dω over the light's front side as seen from x: the irradiance per radiance.
@@ -114,6 +103,25 @@ Vec3 bsdfMax(const Material& m) {
 }
 
 } // namespace
+
+Vec3 planarLightNormal(const Scene& scene, const Light& light) {
+    switch (light.shape) {
+    case ShapeKind::Quad:
+        return scene.quads[light.shapeIndex].normal();
+    case ShapeKind::Triangle:
+        return scene.triangles[light.shapeIndex].normal();
+    default:
+        return scene.discs[light.shapeIndex].normal;
+    }
+}
+
+bool seesFront(const Scene& scene, const Light& light, const Vec3& x) {
+    if (isSphere(light)) {
+        const Sphere& s = scene.spheres[light.shapeIndex];
+        return glm::length(s.center - x) > s.radius;
+    }
+    return heightInFront(scene, light, x) > 0.0;
+}
 
 const char* strategyFunction(Strategy s) {
     return s == Strategy::Bsdf  ? "pathTraceBsdf"

@@ -43,6 +43,11 @@ inline constexpr double kFurnaceNeeTruncation = 3.0;
 double exactLightMean(const LightProbe& p);
 double lightSampleRange(const LightProbe& p);
 
+/// The unit front normal of a quad, triangle or disc light.
+Vec3 planarLightNormal(const Scene& scene, const Light& light);
+/// Whether x sees the light's front side: in front of a planar light's plane, outside a sphere.
+bool seesFront(const Scene& scene, const Light& light, const Vec3& x);
+
 /// Each light's probability of being chosen, as light_power.h defines it.
 std::vector<double> lightPmf(const Scene& scene);
 

@@ -6,6 +6,7 @@
 
 #include "core/estimator_checks.h"
 #include "core/lab_registry.h"
+#include "image/image_test.h"
 #include "labs/05_sphere_light/exact.h"
 #include "labs/07_path_tracing/exact.h"
 
@@ -162,22 +163,72 @@ double contractPdf(const Scene& scene, const Light& light, double pmf, const Vec
         const double d = glm::length(s.center - x);
         return pmf / (kTwoPi * double(lab5cases::exactOneMinusCosThetaMax(s.radius, d)));
     }
-    const Vec3 n = light.shape == ShapeKind::Quad       ? scene.quads[light.shapeIndex].normal()
-                   : light.shape == ShapeKind::Triangle ? scene.triangles[light.shapeIndex].normal()
-                                                        : scene.discs[light.shapeIndex].normal;
+    const Vec3 n = planarLightNormal(scene, light);
     const Vec3 d = y - x;
     const double r2 = glm::dot(d, d), cosLight = std::fabs(glm::dot(n, d)) / std::sqrt(r2);
     return pmf * r2 / (scene.primitiveArea(light.primitive) * cosLight);
+}
+
+// Records a planar light sample's wrong pdf (ratio = its pdf / the contract's) against the two
+// known mistakes' factors.
+void notePlanarPdf(double ratio, const Vec3& lightNormal, const Vec3& x, const Vec3& y,
+                   std::size_t& wrong, std::size_t& cosineMissing, std::size_t& areaMeasure) {
+    const Vec3 d = x - y;
+    const double r2 = glm::dot(d, d),
+                 cosLight = std::fabs(glm::dot(lightNormal, d)) / std::sqrt(r2);
+    ++wrong;
+    cosineMissing += std::fabs(ratio - cosLight) <= 1e-6 * cosLight;
+    areaMeasure += std::fabs(ratio - cosLight / r2) <= 1e-6 * cosLight / r2;
+}
+
+// Where x sees two lights or more from the front: the chi-square test of how often each was
+// chosen against the power distribution (restricted to them). Appends to `line`; returns the
+// diagnosis of a failure ("" when it passes or does not apply).
+std::string checkChoice(TestContext& ctx, const Scene& scene, const std::vector<double>& pmf,
+                        const Vec3& x, const std::vector<double>& chosen, std::string& line) {
+    std::vector<std::size_t> front; // a sample of any other light may rightly be refused
+    for (std::size_t l = 0; l < scene.lights.size(); ++l)
+        if (seesFront(scene, scene.lights[l], x)) front.push_back(l);
+    if (front.size() < 2) return "";
+    double total = 0.0, mass = 0.0;
+    for (std::size_t l : front)
+        total += chosen[l], mass += pmf[l];
+    if (!(total > 0.0)) return "";
+    std::vector<double> observed, expected;
+    for (std::size_t l : front) {
+        observed.push_back(chosen[l]);
+        expected.push_back(total * pmf[l] / mass);
+    }
+    const ChiSquareResult chi = chiSquareGoodnessOfFit(observed, expected);
+    const Verdict verdict = judge(chi, ctx.alpha());
+    std::string counts;
+    for (std::size_t i = 0; i < front.size(); ++i)
+        counts += (i ? ", " : "") + std::string("light ") + str(front[i]) + " " + num(observed[i]) +
+                  " times (by power " + num(expected[i]) + ")";
+    line += "; lights chosen " + counts + ": " + verdict.text;
+    if (verdict.pass) return "";
+    for (std::size_t i = 0; i < front.size(); ++i)
+        if (observed[i] == total)
+            return "one light always sampled: every sample took light " + str(front[i]) +
+                   ", which has probability " + num(pmf[front[i]]) +
+                   " by power; choose with lights.pick(uLight)";
+    return "";
 }
 
 void lightSamplingTest(TestContext& ctx, TestResult& r) {
     const std::size_t n = std::size_t(ctx.param("samples"));
     Verdicts v;
     std::size_t badProbes = 0;
+    // Planar-light samples whose pdf is wrong, and of those, how many are off by exactly the
+    // factor of a known mistake: |cos θ′| (the cosine at the light forgotten) or |cos θ′|/r² (the
+    // pdf left in area measure).
+    std::size_t pdfWrong = 0, cosineMissing = 0, areaMeasure = 0;
+    std::string choiceProblem;
     for (std::size_t k = 0; k < lightProbes().size(); ++k) {
         const LightProbe& p = lightProbes()[k];
         const Scene scene = buildScene({p.name, p.scene});
         const std::vector<double> pmf = lightPmf(scene);
+        std::vector<double> chosen(scene.lights.size(), 0.0);
         ctx.run({"lights", arg("probe", k), arg("n", n), arg("seed", probeSeed(ctx))});
         const std::vector<double>& d = ctx.values("samples", n * kLightSampleValues);
         std::string firstBad;
@@ -207,6 +258,10 @@ void lightSamplingTest(TestContext& ctx, TestResult& r) {
                                             p.x - s.y) > 0.0;
                 const double want = contractPdf(scene, light, pmf[std::size_t(s.light)], p.x, s.y);
                 const std::string off = offTheLight(scene, light, s.y);
+                const bool pdfOk = std::fabs(s.pdf - want) <= 1e-6 * want;
+                if (!pdfOk && light.shape != ShapeKind::Sphere)
+                    notePlanarPdf(s.pdf / want, planarLightNormal(scene, light), p.x, s.y, pdfWrong,
+                                  cosineMissing, areaMeasure);
                 if (!off.empty())
                     why =
                         "y = " + num(s.y.x) + ", " + num(s.y.y) + ", " + num(s.y.z) + " is " + off;
@@ -220,14 +275,16 @@ void lightSamplingTest(TestContext& ctx, TestResult& r) {
                           ", " + num(s.radiance.z) +
                           (front ? ": x is on the light's front side"
                                  : ": x sees the light's back side, which is black");
-                else if (!(std::fabs(s.pdf - want) <= 1e-6 * want))
+                else if (!pdfOk)
                     why = "pdf " + num(s.pdf) +
                           ", the contract's pmf·r²/(A·|cos θ′|) (or cone density) is " + num(want) +
                           " (ratio " + num(s.pdf / want) + ")";
                 else if (!(std::fabs(s.pdfAtY - s.pdf) <= 1e-6 * s.pdf))
                     why = "lightPdf at y gives " + num(s.pdfAtY) + ", sampleLight's pdf " +
                           num(s.pdf);
-                if (why.empty() && s.pdf > 0.0) {
+                chosen[std::size_t(s.light)] += 1.0;
+                // The estimate the sample gives, right or wrong, so the mean shows its effect.
+                if (s.pdf > 0.0) {
                     const double cosI = std::max(0.0, glm::dot(p.n, s.wi));
                     contributions[i] = (s.radiance.x + s.radiance.y + s.radiance.z) * cosI / s.pdf;
                 }
@@ -255,9 +312,23 @@ void lightSamplingTest(TestContext& ctx, TestResult& r) {
             ok = ok && mean.pass;
             line += "; mean of Lₑ·cos θ/pdf (RGB summed) " + mean.text;
         }
+        if (const std::string problem = checkChoice(ctx, scene, pmf, p.x, chosen, line);
+            !problem.empty()) {
+            ok = false;
+            if (choiceProblem.empty()) choiceProblem = problem;
+        }
         if (!ok) ++badProbes;
         v.check(ok, line, r.details);
     }
+    if (pdfWrong > 0 && cosineMissing == pdfWrong)
+        r.diagnosis = "the cosine at the light forgotten: every wrong pdf is pmf·r²/A, |cos θ′| "
+                      "times the contract's pmf·r²/(A·|cos θ′|)";
+    else if (pdfWrong > 0 && areaMeasure == pdfWrong)
+        r.diagnosis = "the light's pdf left in area measure: every wrong pdf is pmf/A; in solid "
+                      "angle it is pmf·r²/(A·|cos θ′|)";
+    else if (!choiceProblem.empty())
+        r.diagnosis = choiceProblem;
+    if (!r.diagnosis.empty()) r.details.push_back("diagnosis: " + r.diagnosis);
     finish(r, v,
            "points on the lights, pdfs in solid angle with the choice by power, and an unbiased "
            "direct-light estimate at every probe",
@@ -458,18 +529,32 @@ CheckCount perCaseChannel(int family) {
     };
 }
 
+// One mean a probe, and one chi-square of the light choice where x sees two lights or more.
+int lightSamplingChecks(const TestSpec&) {
+    int checks = 0;
+    for (const LightProbe& p : lightProbes()) {
+        const Scene scene = buildScene({p.name, p.scene});
+        int front = 0;
+        for (const Light& light : scene.lights)
+            front += seesFront(scene, light, p.x);
+        checks += 1 + (front >= 2);
+    }
+    return checks;
+}
+
 } // namespace
 
 static std::vector<TestDefinition> lab07Tests() {
     return {
         {"power_heuristic", fixedChecks(0), powerHeuristicTest},
-        {"light_sampling", fixedChecks(int(lightProbes().size())), lightSamplingTest},
+        {"light_sampling", lightSamplingChecks, lightSamplingTest},
         {"direct_bsdf", perCaseChannel(1), pathBody(Strategy::Bsdf, 1)},
         {"direct_nee", perCaseChannel(1), pathBody(Strategy::Nee, 1)},
         {"direct_mis", perCaseChannel(1), pathBody(Strategy::Mis, 1)},
         {"furnace_bsdf", perCaseChannel(0), pathBody(Strategy::Bsdf, 0)},
         {"furnace_nee", perCaseChannel(0), pathBody(Strategy::Nee, 0)},
         {"furnace_mis", perCaseChannel(0), pathBody(Strategy::Mis, 0)},
+        {"images", imageChecks(), gradeImages},
     };
 }
 
