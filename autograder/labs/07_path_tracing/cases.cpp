@@ -15,11 +15,13 @@ Vec3 quadLightCentre() {
     return kQuadCorner + 0.5 * (kQuadEdge1 + kQuadEdge2);
 }
 
-// The floor: 10 × 10 about the origin, facing +y.
-std::uint32_t addFloor(Scene& scene, const Material& m) {
+// The floor: 10 × 10 about the origin, its front side +y (or −y: seen from its back).
+std::uint32_t addFloor(Scene& scene, const Material& m, bool facingDown = false) {
     scene.materials.push_back(m);
     const std::int32_t material = std::int32_t(scene.materials.size() - 1);
-    return scene.add(Quad{{-5.0, 0.0, -5.0}, {0.0, 0.0, 10.0}, {10.0, 0.0, 0.0}}, material);
+    const Vec3 a{0.0, 0.0, 10.0}, b{10.0, 0.0, 0.0};
+    return scene.add(facingDown ? Quad{{-5.0, 0.0, -5.0}, b, a} : Quad{{-5.0, 0.0, -5.0}, a, b},
+                     material);
 }
 
 void addQuadLight(Scene& scene) {
@@ -71,6 +73,7 @@ const std::vector<PathCase>& directCases() {
         {"sphere light", SceneKind::SphereLight, 0.0, 1, false},
         {"three lights of unequal power, one facing away", SceneKind::ManyLights, 0.0, 1, false},
         {"glossy floor (n = 30) mirroring the quad light", SceneKind::GlossyQuad, 0.0, 1, false},
+        {"quad light, the floor seen from its back side", SceneKind::BackFloor, 0.0, 1, false},
     };
     return cases;
 }
@@ -97,6 +100,10 @@ Scene buildScene(const PathCase& c) {
     case SceneKind::QuadLight:
     case SceneKind::GlossyQuad:
         addFloor(scene, floorMaterial(c));
+        addQuadLight(scene);
+        break;
+    case SceneKind::BackFloor:
+        addFloor(scene, floorMaterial(c), true);
         addQuadLight(scene);
         break;
     case SceneKind::DiscLight:

@@ -29,6 +29,7 @@ enum class SceneKind {
     SphereLight,   ///< the floor under one sphere light
     ManyLights,    ///< a quad, a small bright sphere, and a triangle facing away (dark from x)
     GlossyQuad,    ///< a glossy floor (Phong n = 30) whose mirror direction meets the quad light
+    BackFloor,     ///< QuadLight with the floor's front side facing down: x seen from its back
 };
 
 /// One configuration the path tracers are run at.

@@ -440,6 +440,15 @@ const std::vector<PredictedMistake>& predictedMistakes() {
              m = c.scene == SceneKind::Furnace ? furnaceTo(c, c.maxDepth - 1) : Vec3(0.0);
              return c.scene == SceneKind::Furnace || c.maxDepth == 1;
          }},
+        {"the hit's normal not turned toward the arriving ray: a surface seen from its back "
+         "side then samples and lights the side away from the path (every surface reflects on "
+         "both sides; flip the geometric normal to face −ray.d)",
+         {Strategy::Bsdf, Strategy::Nee, Strategy::Mis},
+         [](const PathCase& c, Strategy, Vec3& m) {
+             if (c.scene == SceneKind::Furnace) return false;
+             m = c.scene == SceneKind::BackFloor ? Vec3(0.0) : exactDirect(c);
+             return true;
+         }},
         {"the throughput is not multiplied by each bounce's weight f·cos/pdf (bsdfSample's "
          "weight): every vertex counts as if it were the first",
          {Strategy::Bsdf, Strategy::Nee},
