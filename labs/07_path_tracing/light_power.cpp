@@ -30,12 +30,16 @@ LightPower::LightPower(const mc::Scene& scene) {
 }
 
 std::uint32_t LightPower::pick(double u) const {
-    // The last i with cdf_[i] <= u, skipping lights of zero probability (equal cdf entries).
+    // The last i with cdf_[i] <= u. A light of probability 0 is never returned: not one before
+    // a later light (equal cdf entries), nor one at the end, where rounding can leave cdf_[i]
+    // a hair below 1.
     const auto it = std::upper_bound(cdf_.begin(), cdf_.end() - 1, u);
     std::size_t i = std::size_t(it - cdf_.begin());
     i = i == 0 ? 0 : i - 1;
     while (i + 1 < pmf_.size() && pmf_[i] == 0.0)
         ++i;
+    while (i > 0 && pmf_[i] == 0.0)
+        --i;
     return std::uint32_t(i);
 }
 

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -221,23 +222,39 @@ void run(const lab::DriverOptions& options) {
                          "plates and the small lights; MIS is good everywhere."}}});
 }
 
-// The demo page lists the lab even when a function is not written yet, saying which one.
+// The demo page lists the lab even when a function is not written yet, saying which one; a
+// function of an earlier lab (lab 3's, 5's or 6's light and lobe samplers) names that lab's file.
 void runChecked(const lab::DriverOptions& options) {
     try {
         run(options);
     } catch (const mc::NotImplemented& e) {
         const std::string& f = e.function();
-        const std::string file =
-            f.rfind("lab7::", 0) == 0
-                ? "labs/07_path_tracing/path_tracing.cpp"
-                : "labs/0" + f.substr(3, 1) + "_*/ (lab " + f.substr(3, 1) + ", which lab 7 uses)";
+        const std::string name = f.substr(f.rfind(':') + 1);
+        if (f.rfind("lab7::", 0) == 0) {
+            lab::writeSection(options.outDir,
+                              {"Lab 7: " + name + " not written yet",
+                               std::string(e.what()) +
+                                   ": write it in labs/07_path_tracing/path_tracing.cpp, then run "
+                                   "./mclab demo again to see the renders here.",
+                               {},
+                               {}});
+            throw;
+        }
+        const char n = f.size() > 3 ? f[3] : '?';
+        const std::string file = n == '2'   ? "labs/02_stratify/stratify.cpp"
+                                 : n == '3' ? "labs/03_sampling/sampling.cpp"
+                                 : n == '4' ? "labs/04_area_light/area_light.cpp"
+                                 : n == '5' ? "labs/05_sphere_light/sphere_light.cpp"
+                                            : "labs/06_glossy/glossy.cpp";
+        const std::string message =
+            std::string(e.what()) + ": lab 7 uses it; write it in " + file + " first";
+        std::fprintf(stderr, "%s.\n", message.c_str());
         lab::writeSection(options.outDir,
-                          {"Lab 7: " + f.substr(f.rfind(':') + 1) + " not written yet",
-                           std::string(e.what()) + ": write it in " + file +
-                               ", then run ./mclab demo again to see the renders here.",
+                          {"Lab 7: lab " + std::string(1, n) + "'s " + name + " not written yet",
+                           message + ", then run ./mclab demo again to see the renders here.",
                            {},
                            {}});
-        throw;
+        std::exit(1);
     }
 }
 

@@ -21,8 +21,9 @@
 //     is sampled (next-event estimation) at vertices 0..maxDepth−1. maxDepth = 0 sees emission
 //     only; maxDepth = 1 is direct light.
 //   - Russian roulette: after a bounce, a path may end with probability 1 − q and go on with its
-//     throughput divided by q, for any q in (0, 1]. The reference uses q = min(1, max channel of
-//     β) from vertex 3 on; any such rule is unbiased and passes.
+//     throughput divided by q, for any q with min(1, max channel of β) ≤ q ≤ 1 (so that β never
+//     grows past max(1, β before it): the grader bounds each call's value by that), from any
+//     vertex on. The reference uses q = min(1, max channel of β) from vertex 3 on.
 //   - Random numbers come from `rng` only (rng.uniform()), as many as you like.
 //   - Returned radiance is linear RGB (W·sr⁻¹·m⁻²), finite and ≥ 0 for every input, and
 //     unbiased: its mean over many calls is the maxDepth-truncated solution of the equation.
