@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace mc::grade::lab7 {
 
@@ -177,6 +178,31 @@ const std::vector<LightProbe>& lightProbes() {
         {"on the quad light's plane", SceneKind::QuadLight, {2.0, 2.0, 0.0}, {0.0, -1.0, 0.0}},
     };
     return probes;
+}
+
+std::vector<Ray> efficiencyRays(const Scene& scene, bool veach) {
+    const Vec3 eye = scene.camera.eye();
+    std::vector<Vec3> targets;
+    if (veach) {
+        for (const Primitive& p : scene.primitives) {
+            if (p.kind != ShapeKind::Quad || p.material == kNone) continue;
+            if (scene.materials[std::size_t(p.material)].name.rfind("plate_", 0) != 0) continue;
+            const Quad& q = scene.quads[p.index];
+            for (std::size_t i = 0; i < kPointsPerPlate; ++i)
+                targets.push_back(q.pointAt((double(i) + 0.5) / double(kPointsPerPlate), 0.5));
+        }
+        if (targets.size() != kVeachPlates * kPointsPerPlate)
+            throw std::runtime_error("probe: lab7_veach has not four plates");
+    } else {
+        // Floor, back wall, red and green walls, ceiling, the blocks' tops and the short one's
+        // front (Cornell's coordinates, mm).
+        targets = {{278, 0, 420},   {278, 300, 559}, {550, 300, 300}, {2, 300, 300},
+                   {278, 548, 120}, {185, 165, 170}, {370, 330, 350}, {200, 80, 90}};
+    }
+    std::vector<Ray> rays;
+    for (const Vec3& t : targets)
+        rays.push_back({eye, glm::normalize(t - eye), kInfinity});
+    return rays;
 }
 
 } // namespace mc::grade::lab7

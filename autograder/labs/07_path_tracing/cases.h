@@ -75,6 +75,13 @@ struct LightProbe {
 };
 const std::vector<LightProbe>& lightProbes();
 
+/// The efficiency test's camera rays, from the scene's own camera: on lab7_veach, toward
+/// kPointsPerPlate points along the centre line of each of its four plates (the quads of the
+/// materials plate_n10 … plate_n10000, back to front as the scene lists them), plate by plate; on
+/// lab7_cornell, toward kCornellPoints points on its walls, floor, ceiling and blocks.
+inline constexpr std::size_t kVeachPlates = 4, kPointsPerPlate = 8, kCornellPoints = 8;
+std::vector<Ray> efficiencyRays(const Scene& scene, bool veach);
+
 /// Numbers the probe hands back per light sample: ok, y (3), y's normal (3), wi (3), distance,
 /// radiance (3), pdf, light, lightPdf at y.
 inline constexpr std::size_t kLightSampleValues = 17;

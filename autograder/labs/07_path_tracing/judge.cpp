@@ -538,6 +538,106 @@ CheckCount perCaseChannel(int family) {
     };
 }
 
+// ---------------------------------------------------------------------------------------------
+
+// Σ over a group of points of one strategy's per-point sample variance, with that sum's own
+// variance (per point (m₄ − s⁴(n−3)/(n−1))/n, the large-sample variance of s²).
+struct PooledVariance {
+    double v = 0.0, varianceOfV = 0.0;
+};
+
+PooledVariance pooledVariance(const std::vector<double>& est, std::size_t first, std::size_t points,
+                              std::size_t reps) {
+    PooledVariance p;
+    for (std::size_t i = first; i < first + points; ++i) {
+        const std::vector<double> x(est.begin() + std::ptrdiff_t(i * reps),
+                                    est.begin() + std::ptrdiff_t((i + 1) * reps));
+        const Summary s = summarize(x);
+        const double n = double(s.n), s4 = s.variance * s.variance;
+        p.v += s.variance;
+        p.varianceOfV += std::max(0.0, s.fourthMoment - s4 * (n - 3.0) / (n - 1.0)) / n;
+    }
+    return p;
+}
+
+// Whether strategy a's cost × variance exceeds `factor` times b's, significantly: a one-sided
+// z-test on the log of the ratio, its standard error by the delta method.
+Verdict slowerThan(TestContext& ctx, const PooledVariance& a, double costA, const PooledVariance& b,
+                   double costB, double factor, std::string& ratioText) {
+    if (!(a.v > 0.0)) {
+        ratioText = "0 (no variance)";
+        return {true, "no variance at all"};
+    }
+    if (!(b.v > 0.0)) {
+        ratioText = "infinite (the other has no variance)";
+        return {false, "the other strategy has no variance here"};
+    }
+    const double ratio = (a.v * costA) / (b.v * costB);
+    ratioText = num(ratio);
+    const double se = std::sqrt(a.varianceOfV / (a.v * a.v) + b.varianceOfV / (b.v * b.v));
+    return judge(zTest(std::log(ratio), std::log(factor), se, Tail::Greater), ctx.alpha());
+}
+
+void efficiencyTest(TestContext& ctx, TestResult& r) {
+    const std::size_t reps = std::size_t(ctx.param("reps"));
+    const double tolerance = ctx.paramNumber("tolerance");
+    Verdicts v;
+    const char* names[3] = {"BSDF sampling", "NEE", "MIS"};
+    for (const bool veach : {true, false}) {
+        const std::size_t points = veach ? kVeachPlates * kPointsPerPlate : kCornellPoints;
+        ctx.run({"efficiency", veach ? "scene=lab7_veach" : "scene=lab7_cornell", arg("reps", reps),
+                 arg("seed", probeSeed(ctx))});
+        const std::vector<double>& est = ctx.values("estimates", 3 * points * reps);
+        const std::vector<double>& rays = ctx.values("rays", 3);
+        if (const std::string bad = describeNonFinite(est, "estimates"); !bad.empty()) {
+            v.check(false, std::string(veach ? "lab7_veach" : "lab7_cornell") + ": " + bad,
+                    r.details);
+            continue;
+        }
+        double cost[3];
+        for (int s = 0; s < 3; ++s)
+            cost[s] = rays[std::size_t(s)] / double(points * reps);
+        const std::string costs =
+            "rays a call: BSDF " + num(cost[0]) + ", NEE " + num(cost[1]) + ", MIS " + num(cost[2]);
+        if (!veach) {
+            const PooledVariance bsdf = pooledVariance(est, 0, points, reps),
+                                 nee = pooledVariance(est, points, points, reps);
+            std::string ratio;
+            const Verdict verdict = slowerThan(ctx, nee, cost[1], bsdf, cost[0], 1.0, ratio);
+            v.check(verdict.pass,
+                    "lab7_cornell, " + str(points) + " points: NEE's variance × rays is " + ratio +
+                        " times BSDF sampling's (must not be significantly above 1; " + costs +
+                        "): " + verdict.text,
+                    r.details);
+            continue;
+        }
+        for (std::size_t plate = 0; plate < kVeachPlates; ++plate) {
+            PooledVariance pv[3];
+            double e[3];
+            for (std::size_t s = 0; s < 3; ++s) {
+                pv[s] = pooledVariance(est, s * points + plate * kPointsPerPlate, kPointsPerPlate,
+                                       reps);
+                e[s] = pv[s].v * cost[s];
+            }
+            const std::size_t best = e[0] <= e[1] ? 0 : 1;
+            std::string ratio;
+            const Verdict verdict =
+                slowerThan(ctx, pv[2], cost[2], pv[best], cost[best], tolerance, ratio);
+            v.check(verdict.pass,
+                    "lab7_veach plate " + str(plate + 1) +
+                        " of 4 (back to front): MIS's variance × rays is " + ratio + " times " +
+                        names[best] +
+                        "'s, the better of the two (must not be significantly above " +
+                        num(tolerance) + "; " + costs + "): " + verdict.text,
+                    r.details);
+        }
+    }
+    finish(r, v,
+           "MIS as good as the better strategy on every Veach plate, NEE better than BSDF "
+           "sampling on the Cornell box",
+           "a strategy is less efficient than it should be (see the lines above)");
+}
+
 // One mean a probe, and one chi-square of the light choice where x sees two lights or more.
 int lightSamplingChecks(const TestSpec&) {
     int checks = 0;
@@ -563,6 +663,7 @@ static std::vector<TestDefinition> lab07Tests() {
         {"furnace_bsdf", perCaseChannel(0), pathBody(Strategy::Bsdf, 0)},
         {"furnace_nee", perCaseChannel(0), pathBody(Strategy::Nee, 0)},
         {"furnace_mis", perCaseChannel(0), pathBody(Strategy::Mis, 0)},
+        {"efficiency", fixedChecks(int(kVeachPlates) + 1), efficiencyTest},
         {"images", imageChecks(), gradeImages},
     };
 }

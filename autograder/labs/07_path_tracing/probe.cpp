@@ -9,6 +9,9 @@
 //                                             1 nee, 2 mis) at furnaceCases() (F = 0) or
 //                                             directCases() (F = 1)[C]; replicate r's camera ray
 //                                             from Rng(S, 2r), its path from Rng(S, 2r + 1)
+//   probe efficiency scene=NAME reps=R seed=S -> "estimates": for each strategy (0 bsdf, 1 nee,
+//                                             2 mis), each of efficiencyRays()'s rays, R
+//                                             luminances; "rays": each strategy's rays traced
 //   probe render scene=NAME strategy=T width=W spp=S seed=X -> the scene's image (image_test.h)
 
 #include "bsdf.h"
@@ -16,6 +19,7 @@
 #include "labs/07_path_tracing/cases.h"
 #include "labs/probe_args.h"
 #include "labs/probe_render.h"
+#include "mc/scene_file.h"
 #include "path_tracing.h"
 
 #include <vector>
@@ -100,6 +104,34 @@ void path(const ProbeArgs& args, ChannelWriter& out) {
     out.put("estimates", estimates);
 }
 
+// The efficiency test: at each of efficiencyRays()'s rays, `reps` calls of each strategy (the
+// luminance of each estimate), and the rays each strategy traced in all, camera rays included.
+void efficiency(const ProbeArgs& args, ChannelWriter& out) {
+    const bool veach = probeText(args, "scene") == "lab7_veach";
+    const mc::Scene scene = mc::loadScene(std::string(MCLAB_SUITE_ROOT) + "/scenes/" +
+                                          (veach ? "lab7_veach" : "lab7_cornell") + ".json");
+    const ::lab7::LightPower power(scene);
+    const ::lab7::PathContext context{&power, scene.render.maxDepth};
+    const std::vector<mc::Ray> rays = cases::efficiencyRays(scene, veach);
+    const std::uint64_t reps = probeArg(args, "reps"), seed = probeArg(args, "seed");
+    std::vector<double> estimates, rayCounts;
+    estimates.reserve(3 * rays.size() * reps);
+    for (std::uint64_t s = 0; s < 3; ++s) {
+        mc::Tracer tracer(scene);
+        for (std::size_t i = 0; i < rays.size(); ++i)
+            for (std::uint64_t r = 0; r < reps; ++r) {
+                mc::Rng rng(seed, (s * rays.size() + i) * reps + r);
+                const mc::Vec3 l = s == 0   ? ::lab7::pathTraceBsdf(rays[i], context, tracer, rng)
+                                   : s == 1 ? ::lab7::pathTraceNee(rays[i], context, tracer, rng)
+                                            : ::lab7::pathTraceMis(rays[i], context, tracer, rng);
+                estimates.push_back(mc::luminance(l));
+            }
+        rayCounts.push_back(double(tracer.stats().total()));
+    }
+    out.put("estimates", estimates);
+    out.put("rays", rayCounts);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -108,6 +140,7 @@ int main(int argc, char** argv) {
         if (command == "heuristic") return heuristic(out);
         if (command == "lights") return lights(args, out);
         if (command == "path") return path(args, out);
+        if (command == "efficiency") return efficiency(args, out);
         if (command == "render") {
             return renderSceneForGrading(args, out, [&](const mc::Scene& scene) {
                 return ::lab7::makeIntegrator(strategyArg(args), scene, scene.render.maxDepth);
