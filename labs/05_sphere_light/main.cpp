@@ -200,11 +200,7 @@ public:
     }
 
     void write(const mc::Image& image, const std::string& name, double exposure) {
-        std::string error;
-        const std::string base = options_.outDir + "/" + name;
-        if (!mc::writePng(base + ".png", image, exposure, &error) ||
-            !mc::writePfm(base + ".pfm", image, &error))
-            throw std::runtime_error(error);
+        lab::writeImage(options_, image, name, exposure);
     }
 
     static std::string fourDigits(int n) {

@@ -64,15 +64,6 @@ std::string samplesLabel(int n) {
     return std::to_string(n) + (n == 1 ? " sample" : " samples");
 }
 
-void writeImage(const lab::DriverOptions& options, const mc::Image& image, const std::string& name,
-                double exposure) {
-    std::string error;
-    const std::string base = options.outDir + "/" + name;
-    if (!mc::writePng(base + ".png", image, exposure, &error) ||
-        !mc::writePfm(base + ".pfm", image, &error))
-        throw std::runtime_error(error);
-}
-
 // Adds `count` NaN/Inf samples to *nonFinite and says so on stdout; nothing without nonFinite.
 void warnNonFinite(int samples, std::uint64_t count, mc::PixelCoord first,
                    std::uint64_t* nonFinite) {
@@ -328,7 +319,7 @@ Reference reference(const lab::DriverOptions& options, const mc::Scene& scene, i
             *cpu = r.cpuSeconds;
             return r.image;
         });
-    writeImage(options, ref.image, std::string(kScene) + "_reference", scene.render.exposure);
+    lab::writeImage(options, ref.image, std::string(kScene) + "_reference", scene.render.exposure);
     return ref;
 }
 
@@ -349,7 +340,7 @@ void run(const lab::DriverOptions& options) {
         const std::string name = std::string(kScene) + "_n" + fourDigits(n);
         results.push_back(cachedRender(options, scene, name, n, &nonFinite));
         seconds.push_back(results.back().cpuSeconds);
-        writeImage(options, results.back().image, name, scene.render.exposure);
+        lab::writeImage(options, results.back().image, name, scene.render.exposure);
         series.series.push_back({name + ".png", samplesLabel(n)});
         std::printf("  %s: %d samples, %.2f cpu s%s\n", kScene, n, seconds.back(),
                     lab::reusedNote(results.back()).c_str());

@@ -45,15 +45,6 @@ std::string renderName(const std::string& stem, lab7::Strategy strategy, int spp
     return buf;
 }
 
-void writeImage(const lab::DriverOptions& options, const mc::Image& image, const std::string& name,
-                double exposure) {
-    std::string error;
-    const std::string base = options.outDir + "/" + name;
-    if (!mc::writePng(base + ".png", image, exposure, &error) ||
-        !mc::writePfm(base + ".pfm", image, &error))
-        throw std::runtime_error(error);
-}
-
 std::string sceneFile(const lab::DriverOptions& options, const std::string& stem) {
     return lab::sceneFile(options, MCLAB_SOURCE_DIR "/scenes", stem);
 }
@@ -125,12 +116,12 @@ std::string equalTime(const lab::DriverOptions& options, const std::string& stem
         spps.push_back(std::clamp(int(std::lround(budget / perSample)), 1, 1 << 16));
         const std::string name = renderName(stem, s, spps.back()) + "_equal_time";
         renders.push_back(renderWith(options, scene, stem, s, spps.back(), name));
-        writeImage(options, renders.back().image, name, scene.render.exposure);
+        lab::writeImage(options, renders.back().image, name, scene.render.exposure);
     }
     const int referenceSpp = 4 * spps.back();
     const lab::TimedRender reference = renderWith(options, scene, stem, lab7::Strategy::Mis,
                                                   referenceSpp, stem + "_reference", true);
-    writeImage(options, reference.image, stem + "_reference", scene.render.exposure);
+    lab::writeImage(options, reference.image, stem + "_reference", scene.render.exposure);
     mc::ComparisonFigure f;
     for (std::size_t i = 0; i < renders.size(); ++i) {
         table += relMseRow(stem, kStrategies[i], spps[i], renders[i], reference.image);
@@ -169,7 +160,7 @@ void run(const lab::DriverOptions& options) {
     for (int n : counts) {
         const std::string name = renderName(kCornell, lab7::Strategy::Mis, n);
         mis.push_back(renderWith(options, scene, kCornell, lab7::Strategy::Mis, n, name));
-        writeImage(options, mis.back().image, name, exposure);
+        lab::writeImage(options, mis.back().image, name, exposure);
         series.series.push_back({name + ".png", samplesLabel(n)});
     }
     series.file = series.series.front().file;

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <stdexcept>
 
 namespace lab {
 
@@ -89,6 +90,15 @@ double rmseOverRuns(const std::function<double(int, mc::Rng&)>& estimate, int n,
         sum += error * error;
     }
     return std::sqrt(sum / runs);
+}
+
+void writeImage(const DriverOptions& options, const mc::Image& image, const std::string& name,
+                double exposure) {
+    std::string error;
+    const std::string base = options.outDir + "/" + name;
+    if (!mc::writePng(base + ".png", image, exposure, &error) ||
+        !mc::writePfm(base + ".pfm", image, &error))
+        throw std::runtime_error(error);
 }
 
 void writeOutputFile(const std::string& dir, const std::string& name, const std::string& contents) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "mc/demo_section.h"
+#include "mc/image.h"
 #include "mc/not_implemented.h"
 #include "mc/render_cache.h"
 #include "mc/rng.h"
@@ -42,6 +43,11 @@ std::string sceneFile(const DriverOptions& options, const std::string& defaultDi
 /// independent generators derived from `seed`.
 double rmseOverRuns(const std::function<double(int, mc::Rng&)>& estimate, int n, int runs,
                     std::uint64_t seed);
+
+/// Write an image as options.outDir/<name>.png (scaled by 2^exposure) and <name>.pfm (linear);
+/// throws std::runtime_error with the file and the reason on failure.
+void writeImage(const DriverOptions& options, const mc::Image& image, const std::string& name,
+                double exposure);
 
 /// Write dir/name and say so on stdout; exits 1 with the reason on failure.
 void writeOutputFile(const std::string& dir, const std::string& name, const std::string& contents);
