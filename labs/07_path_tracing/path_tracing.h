@@ -102,7 +102,9 @@ mc::Vec3 pathTraceBsdf(const mc::Ray& cameraRay, const PathContext& context, mc:
 /// The same radiance with next-event estimation: at each vertex j < maxDepth with a material
 /// that reflects, one sampleLight() sample, which adds β·f·Lₑ·(n·wi)/pdf when y is visible from
 /// the vertex (one shadow ray, tracer.unoccluded(mc::spawnRayTo(x.p, x.pError, x.n, y.p)));
-/// emission counted at vertex 0 only.
+/// emission counted at vertex 0 only. (One sample of every light instead, each light's choice
+/// made certain and its pmf divided out, is as right; the efficiency test compares your MIS with
+/// your NEE, so sample the lights the same way in both.)
 mc::Vec3 pathTraceNee(const mc::Ray& cameraRay, const PathContext& context, mc::Tracer& tracer,
                       mc::Rng& rng);
 

@@ -196,8 +196,12 @@ Vec3 estimateRange(const PathCase& c, Strategy strategy) {
     if (c.scene == SceneKind::Furnace) {
         const double depth = c.maxDepth, a = c.albedo;
         if (strategy == Strategy::Bsdf) return kFurnaceRadiance * ((depth + 1.0) * kRangeSlack);
-        if (strategy == Strategy::Mis)
-            return kFurnaceRadiance * ((1.0 + depth * (1.0 + a)) * kRangeSlack);
+        if (strategy == Strategy::Mis) {
+            // Each vertex: the BSDF-sampled emission (β·Lₑ at most) and a weighted light term of
+            // at most a·Lₑ per light sampled (one, or every light: both conform).
+            const double lights = double(scene.lights.size());
+            return kFurnaceRadiance * ((1.0 + depth * (1.0 + lights * a)) * kRangeSlack);
+        }
         if (c.maxDepth == 0) return kFurnaceRadiance * kRangeSlack;
         if (c.maxDepth > 1 || !c.central) return Vec3(kInfinity);
         // One bounce from a face's central half: every other face's plane is at least 0.5 away.

@@ -12,7 +12,8 @@
 //     f_max·Lₑ·A/(pmf·h²), h the distance from x to the light's plane; a sphere's
 //     f·Lₑ·cos θ/(pmf·p_cone) at most f_max·Lₑ·2π(1 − cos θmax)/pmf;
 //   - an MIS weight is at most 1, and a light sample's weighted term at most f·cos·Lₑ/p_bsdf
-//     (for the power heuristic half of that; the contract allows the balance heuristic too).
+//     (for the power heuristic half of that; the contract allows the balance heuristic too),
+//     for each light sampled: one chosen by power, or every light of the scene (both conform).
 #pragma once
 
 #include "labs/07_path_tracing/cases.h"
