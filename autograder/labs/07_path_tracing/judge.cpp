@@ -578,6 +578,35 @@ Verdict slowerThan(TestContext& ctx, const PooledVariance& a, double costA, cons
     return judge(zTest(std::log(ratio), std::log(factor), se, Tail::Greater), ctx.alpha());
 }
 
+// The efficiency probe's numbers for one scene: per strategy, each point's R luminances, and
+// the rays a call.
+struct EfficiencyRun {
+    std::vector<double> estimates;
+    double cost[3] = {0, 0, 0};
+    std::string nonFinite;
+};
+
+EfficiencyRun runEfficiency(TestContext& ctx, bool veach, std::size_t points, std::size_t reps,
+                            std::uint64_t seed) {
+    const std::vector<std::string> args{"efficiency",
+                                        veach ? "scene=lab7_veach" : "scene=lab7_cornell",
+                                        arg("reps", reps), arg("seed", seed)};
+    ctx.run(args);
+    EfficiencyRun run;
+    run.estimates = ctx.values("estimates", 3 * points * reps);
+    const std::vector<double>& rays = ctx.values("rays", 3);
+    for (int s = 0; s < 3; ++s)
+        run.cost[s] = rays[std::size_t(s)] / double(points * reps);
+    run.nonFinite = describeNonFinite(run.estimates, "estimates");
+    return run;
+}
+
+// On each of Veach's plates, the student's MIS against the strategy the plate is made for (the
+// scene's description): BSDF sampling on the two sharp plates at the back, light sampling on the
+// two rough ones at the front; on the Cornell box, NEE against BSDF sampling. A verdict never
+// rests on the other strategy's sample variance where that strategy is heavy-tailed (NEE on the
+// sharpest plate misses its rare large values in most runs and looks far better than it is): the
+// strategy a plate is made for is the well-behaved one there.
 void efficiencyTest(TestContext& ctx, TestResult& r) {
     const std::size_t reps = std::size_t(ctx.param("reps"));
     const double tolerance = ctx.paramNumber("tolerance");
@@ -585,27 +614,22 @@ void efficiencyTest(TestContext& ctx, TestResult& r) {
     const char* names[3] = {"BSDF sampling", "NEE", "MIS"};
     for (const bool veach : {true, false}) {
         const std::size_t points = veach ? kVeachPlates * kPointsPerPlate : kCornellPoints;
-        ctx.run({"efficiency", veach ? "scene=lab7_veach" : "scene=lab7_cornell", arg("reps", reps),
-                 arg("seed", probeSeed(ctx))});
-        const std::vector<double>& est = ctx.values("estimates", 3 * points * reps);
-        const std::vector<double>& rays = ctx.values("rays", 3);
-        if (const std::string bad = describeNonFinite(est, "estimates"); !bad.empty()) {
-            v.check(false, std::string(veach ? "lab7_veach" : "lab7_cornell") + ": " + bad,
-                    r.details);
+        const std::string scene = veach ? "lab7_veach" : "lab7_cornell";
+        const EfficiencyRun run = runEfficiency(ctx, veach, points, reps, probeSeed(ctx));
+        if (!run.nonFinite.empty()) {
+            v.check(false, scene + ": " + run.nonFinite, r.details);
             continue;
         }
-        double cost[3];
-        for (int s = 0; s < 3; ++s)
-            cost[s] = rays[std::size_t(s)] / double(points * reps);
-        const std::string costs =
-            "rays a call: BSDF " + num(cost[0]) + ", NEE " + num(cost[1]) + ", MIS " + num(cost[2]);
+        const std::string costs = "rays a call: BSDF " + num(run.cost[0]) + ", NEE " +
+                                  num(run.cost[1]) + ", MIS " + num(run.cost[2]);
         if (!veach) {
-            const PooledVariance bsdf = pooledVariance(est, 0, points, reps),
-                                 nee = pooledVariance(est, points, points, reps);
+            const PooledVariance bsdf = pooledVariance(run.estimates, 0, points, reps),
+                                 nee = pooledVariance(run.estimates, points, points, reps);
             std::string ratio;
-            const Verdict verdict = slowerThan(ctx, nee, cost[1], bsdf, cost[0], 1.0, ratio);
+            const Verdict verdict =
+                slowerThan(ctx, nee, run.cost[1], bsdf, run.cost[0], 1.0, ratio);
             v.check(verdict.pass,
-                    "lab7_cornell, " + str(points) + " points: NEE's variance × rays is " + ratio +
+                    scene + ", " + str(points) + " points: NEE's variance × rays is " + ratio +
                         " times BSDF sampling's (must not be significantly above 1; " + costs +
                         "): " + verdict.text,
                     r.details);
@@ -613,27 +637,28 @@ void efficiencyTest(TestContext& ctx, TestResult& r) {
         }
         for (std::size_t plate = 0; plate < kVeachPlates; ++plate) {
             PooledVariance pv[3];
-            double e[3];
-            for (std::size_t s = 0; s < 3; ++s) {
-                pv[s] = pooledVariance(est, s * points + plate * kPointsPerPlate, kPointsPerPlate,
-                                       reps);
-                e[s] = pv[s].v * cost[s];
-            }
-            const std::size_t best = e[0] <= e[1] ? 0 : 1;
+            for (std::size_t s = 0; s < 3; ++s)
+                pv[s] = pooledVariance(run.estimates, s * points + plate * kPointsPerPlate,
+                                       kPointsPerPlate, reps);
+            const std::size_t madeFor = plate < kVeachPlates / 2 ? 0 : 1;
             std::string ratio;
-            const Verdict verdict =
-                slowerThan(ctx, pv[2], cost[2], pv[best], cost[best], tolerance, ratio);
+            const Verdict verdict = slowerThan(ctx, pv[2], run.cost[2], pv[madeFor],
+                                               run.cost[madeFor], tolerance, ratio);
             v.check(verdict.pass,
-                    "lab7_veach plate " + str(plate + 1) +
-                        " of 4 (back to front): MIS's variance × rays is " + ratio + " times " +
-                        names[best] +
-                        "'s, the better of the two (must not be significantly above " +
+                    "lab7_veach plate " + str(plate + 1) + " of 4 (back to front, exponent " +
+                        (plate == 0   ? "10^4"
+                         : plate == 1 ? "1000"
+                         : plate == 2 ? "100"
+                                      : "10") +
+                        "): MIS's variance × rays is " + ratio + " times " + names[madeFor] +
+                        "'s, the strategy this plate is made for (must not be significantly "
+                        "above " +
                         num(tolerance) + "; " + costs + "): " + verdict.text,
                     r.details);
         }
     }
     finish(r, v,
-           "MIS as good as the better strategy on every Veach plate, NEE better than BSDF "
+           "MIS as good as the strategy each Veach plate is made for, NEE better than BSDF "
            "sampling on the Cornell box",
            "a strategy is less efficient than it should be (see the lines above)");
 }
