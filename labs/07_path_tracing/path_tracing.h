@@ -7,7 +7,7 @@
 // The rendering equation: the radiance leaving x toward ωo is
 //     L(x, ωo) = Lₑ(x, ωo) + ∫ f(x, ωo, ωi) · L(x′, −ωi) · (n·ωi) dωi,
 // x′ the first surface seen from x along ωi. A path tracer estimates it with one path a sample:
-// from the camera's first hit x₁, a direction ωi is sampled, x₂ found, and so on; the path's
+// from the camera's first hit x₀, a direction ωi is sampled, x₁ found, and so on; the path's
 // throughput β (the product of the f·cos/pdf weights so far) multiplies what it collects.
 //
 // Conventions shared by the three estimators:
