@@ -3,6 +3,18 @@
 # labs/, and `labNN_name_solution` from solutions/ (what the demo shows).
 add_library(lab_driver STATIC common/driver.cpp common/slide_render.cpp common/timed_render.cpp)
 target_link_libraries(lab_driver PUBLIC mc PRIVATE mclab_warnings)
+# Each lab's student file, from the manifests ("04=labs/04_area_light/area_light.cpp;..."): the
+# driver names the file to edit when a lab calls an earlier lab's function not written yet.
+set(studentFiles "")
+foreach(manifest ${MCLAB_LAB_MANIFESTS})
+  mclab_manifest_lab(lab ${manifest})
+  mclab_manifest_list(files ${manifest} student_files)
+  list(GET files 0 first)
+  string(SUBSTRING ${lab} 0 2 number)
+  list(APPEND studentFiles "${number}=labs/${lab}/${first}")
+endforeach()
+string(REPLACE ";" "," studentFiles "${studentFiles}")
+target_compile_definitions(lab_driver PRIVATE MCLAB_STUDENT_FILES="${studentFiles}")
 
 # The programs of the lab of `manifest`: main.cpp and the sources mclab_lab_sources lists.
 # `labNN_name` links the student's copies from labs/, `labNN_name_solution` the solutions' copies

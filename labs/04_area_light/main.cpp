@@ -389,39 +389,10 @@ void courseReferences(const lab::DriverOptions& options,
 }
 #endif
 
-// The demo page lists the lab even when a function is not written yet, saying which one it
-// stopped at.
-void notWritten(const lab::DriverOptions& options, const std::string& function,
-                const std::string& message) {
-    lab::writeSection(
-        options.outDir,
-        {"Lab 4: " + function + " not written yet",
-         message + ", then run ./mclab demo again to see its renders, table and plots here.",
-         {},
-         {}});
-}
-
-// Lab 4 calls lab 2's and lab 3's functions: name the right file when one is missing.
+// A function not written yet stops the program; the demo page still lists the lab, saying which
+// function and which file (lab::runNamingMissing).
 void runChecked(const lab::DriverOptions& options) {
-    try {
-        run(options);
-    } catch (const mc::NotImplemented& e) {
-        const std::string& f = e.function();
-        const std::string name = f.substr(f.rfind(':') + 1);
-        if (f.rfind("lab2::", 0) == 0 || f.rfind("lab3::", 0) == 0) {
-            const char* file =
-                f[3] == '2' ? "labs/02_stratify/stratify.cpp" : "labs/03_sampling/sampling.cpp";
-            std::fprintf(stderr, "%s: lab 4 samples with it; write it in %s first.\n", e.what(),
-                         file);
-            notWritten(options, "lab " + f.substr(3, 1) + "'s " + name,
-                       std::string(e.what()) + ": lab 4 samples with it; write it in " + file +
-                           " first");
-            std::exit(1);
-        }
-        notWritten(options, name,
-                   std::string(e.what()) + ": write it in labs/04_area_light/area_light.cpp");
-        throw;
-    }
+    lab::runNamingMissing(options, 4, "its renders, table and plots", run);
 }
 
 } // namespace

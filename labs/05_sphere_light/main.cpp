@@ -410,23 +410,10 @@ void courseReferences(const lab::DriverOptions& options,
 }
 #endif
 
-// A function not written yet stops the program (runDriver names it and the file); the demo page
-// still lists the lab, saying which function it stopped at.
-void runListed(const lab::DriverOptions& options) {
-    try {
-        run(options);
-    } catch (const mc::NotImplemented& e) {
-        const std::string name = e.function().substr(e.function().rfind(':') + 1);
-        lab::writeSection(
-            options.outDir,
-            {"Lab 5: " + name + " not written yet",
-             std::string(e.what()) +
-                 ": write it in labs/05_sphere_light/sphere_light.cpp, then run "
-                 "./mclab demo again to see its renders, table and time-against-error plots here.",
-             {},
-             {}});
-        throw;
-    }
+// A function not written yet stops the program; the demo page still lists the lab, saying which
+// function and which file (lab::runNamingMissing).
+void runChecked(const lab::DriverOptions& options) {
+    lab::runNamingMissing(options, 5, "its renders, table and time-against-error plots", run);
 }
 
 } // namespace
@@ -445,5 +432,5 @@ int main(int argc, char** argv) {
         return 2;
 #endif
     }
-    return lab::runDriver(options, "labs/05_sphere_light/sphere_light.cpp", runListed);
+    return lab::runDriver(options, "labs/05_sphere_light/sphere_light.cpp", runChecked);
 }

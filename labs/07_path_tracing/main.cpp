@@ -23,7 +23,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -213,40 +212,10 @@ void run(const lab::DriverOptions& options) {
                          "plates and the small lights; MIS is good everywhere."}}});
 }
 
-// The demo page lists the lab even when a function is not written yet, saying which one; a
-// function of an earlier lab (lab 3's, 5's or 6's light and lobe samplers) names that lab's file.
+// A function not written yet stops the program; the demo page still lists the lab, saying which
+// function and which file (lab::runNamingMissing).
 void runChecked(const lab::DriverOptions& options) {
-    try {
-        run(options);
-    } catch (const mc::NotImplemented& e) {
-        const std::string& f = e.function();
-        const std::string name = f.substr(f.rfind(':') + 1);
-        if (f.rfind("lab7::", 0) == 0) {
-            lab::writeSection(options.outDir,
-                              {"Lab 7: " + name + " not written yet",
-                               std::string(e.what()) +
-                                   ": write it in labs/07_path_tracing/path_tracing.cpp, then run "
-                                   "./mclab demo again to see the renders here.",
-                               {},
-                               {}});
-            throw;
-        }
-        const char n = f.size() > 3 ? f[3] : '?';
-        const std::string file = n == '2'   ? "labs/02_stratify/stratify.cpp"
-                                 : n == '3' ? "labs/03_sampling/sampling.cpp"
-                                 : n == '4' ? "labs/04_area_light/area_light.cpp"
-                                 : n == '5' ? "labs/05_sphere_light/sphere_light.cpp"
-                                            : "labs/06_glossy/glossy.cpp";
-        const std::string message =
-            std::string(e.what()) + ": lab 7 uses it; write it in " + file + " first";
-        std::fprintf(stderr, "%s.\n", message.c_str());
-        lab::writeSection(options.outDir,
-                          {"Lab 7: lab " + std::string(1, n) + "'s " + name + " not written yet",
-                           message + ", then run ./mclab demo again to see the renders here.",
-                           {},
-                           {}});
-        std::exit(1);
-    }
+    lab::runNamingMissing(options, 7, "the renders", run);
 }
 
 } // namespace

@@ -92,6 +92,51 @@ double rmseOverRuns(const std::function<double(int, mc::Rng&)>& estimate, int n,
     return std::sqrt(sum / runs);
 }
 
+namespace {
+
+// Lab N's student file ("labs/0N_name/file.cpp"), from MCLAB_STUDENT_FILES; "" when unknown.
+std::string studentFileOf(int lab) {
+    char key[8];
+    std::snprintf(key, sizeof key, "%02d=", lab);
+    const std::string all = MCLAB_STUDENT_FILES;
+    const std::size_t at = all.find(key);
+    if (at == std::string::npos) return "";
+    const std::size_t start = at + 3, end = all.find(',', start);
+    return all.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
+} // namespace
+
+void runNamingMissing(const DriverOptions& options, int lab, const std::string& shows,
+                      const std::function<void(const DriverOptions&)>& body) {
+    try {
+        body(options);
+    } catch (const mc::NotImplemented& e) {
+        const std::string& f = e.function(); // "labN::name"
+        const std::string name = f.substr(f.rfind(':') + 1);
+        const int owner = f.rfind("lab", 0) == 0 ? std::atoi(f.c_str() + 3) : lab;
+        const std::string heading = "Lab " + std::to_string(lab) + ": ";
+        const std::string then = ", then run ./mclab demo again to see " + shows + " here.";
+        if (owner == lab || owner <= 0) {
+            writeSection(options.outDir,
+                         {heading + name + " not written yet",
+                          std::string(e.what()) + ": write it in " + studentFileOf(lab) + then,
+                          {},
+                          {}});
+            throw;
+        }
+        const std::string message = std::string(e.what()) + ": lab " + std::to_string(lab) +
+                                    " uses it; write it in " + studentFileOf(owner) + " first";
+        std::fprintf(stderr, "%s.\n", message.c_str());
+        writeSection(options.outDir,
+                     {heading + "lab " + std::to_string(owner) + "'s " + name + " not written yet",
+                      message + then,
+                      {},
+                      {}});
+        std::exit(1);
+    }
+}
+
 void writeImage(const DriverOptions& options, const mc::Image& image, const std::string& name,
                 double exposure) {
     std::string error;

@@ -35,6 +35,14 @@ DriverOptions parseDriverOptions(int argc, char** argv, const std::string& progr
 int runDriver(const DriverOptions& options, const std::string& studentFile,
               const std::function<void(const DriverOptions&)>& body);
 
+/// Runs a lab program's body and, when it stops at a function not written yet (mc::NotImplemented),
+/// writes the demo section "<heading>: <function> not written yet" saying which file to edit and
+/// that the page will then show `shows`. A function of this lab (`lab`, e.g. 4: "lab4::...") is
+/// rethrown, for runDriver to name the file; an earlier lab's ("lab3::...") is named with its
+/// lab's student file (from the manifests) and the program exits 1.
+void runNamingMissing(const DriverOptions& options, int lab, const std::string& shows,
+                      const std::function<void(const DriverOptions&)>& body);
+
 /// options.scenesDir/<stem>.json, or defaultDir/<stem>.json when no --scenes was given.
 std::string sceneFile(const DriverOptions& options, const std::string& defaultDir,
                       const std::string& stem);

@@ -2,6 +2,7 @@
 #include "path_tracing.h"
 
 #include "bsdf.h"
+#include "integrators.h" // lab7::Strategy
 #include "mc/frame.h"
 #include "sampling.h"     // lab 3: disc and triangle points
 #include "sphere_light.h" // lab 5: the cone a sphere subtends
@@ -40,7 +41,7 @@ bool survives(int depth, mc::Vec3& beta, mc::Rng& rng) {
     return true;
 }
 
-// A point y uniform by area on a planar light, and its area.
+// A point y uniform by area on a planar light, and the light's front normal.
 mc::Vec3 planarLightPoint(const mc::Scene& scene, const mc::Light& light, mc::Vec2 u,
                           mc::Vec3& normal) {
     switch (light.shape) {
@@ -67,12 +68,13 @@ mc::Vec3 planarLightPoint(const mc::Scene& scene, const mc::Light& light, mc::Ve
 double areaToSolidAngle(double area, const mc::Vec3& x, const mc::Vec3& y, const mc::Vec3& ny) {
     const mc::Vec3 d = y - x;
     const double r2 = glm::dot(d, d);
+    if (!(r2 > 0.0)) return 0.0;
     const double cosLight = std::fabs(glm::dot(ny, d)) / std::sqrt(r2);
-    if (!(r2 > 0.0) || !(cosLight > 0.0)) return 0.0;
+    if (!(cosLight > 0.0)) return 0.0;
     return r2 / (area * cosLight);
 }
 
-// One light sample at x, weighted by `weight(sample, f)` before it is added: the NEE term.
+// One light sample at x, times `weight(sample)` (1 for NEE, the MIS weight): the NEE term.
 template <class Weight>
 mc::Vec3 lightTerm(const mc::SurfacePoint& x, const mc::Vec3& wo, const mc::Material& m,
                    const PathContext& context, mc::Tracer& tracer, mc::Rng& rng, Weight weight) {
@@ -89,8 +91,6 @@ mc::Vec3 lightTerm(const mc::SurfacePoint& x, const mc::Vec3& wo, const mc::Mate
         return mc::Vec3(0.0);
     return f * s.radiance * (cosI / s.pdf * weight(s));
 }
-
-enum class Strategy { Bsdf, Nee, Mis };
 
 // The three estimators share one loop; they differ in what each vertex adds.
 mc::Vec3 pathTrace(Strategy strategy, const mc::Ray& cameraRay, const PathContext& context,

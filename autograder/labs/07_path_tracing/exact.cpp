@@ -44,9 +44,21 @@ std::vector<Vec3> outline(const Scene& scene, const Light& light) {
     }
 }
 
+// A point of a planar light's plane.
+Vec3 pointOnPlane(const Scene& scene, const Light& light) {
+    switch (light.shape) {
+    case ShapeKind::Quad:
+        return scene.quads[light.shapeIndex].corner;
+    case ShapeKind::Triangle:
+        return scene.triangles[light.shapeIndex].p0;
+    default:
+        return scene.discs[light.shapeIndex].center;
+    }
+}
+
 // x's height above the light's plane, on its front side (≤ 0: x sees its back or its edge).
 double heightInFront(const Scene& scene, const Light& light, const Vec3& x) {
-    return glm::dot(planarLightNormal(scene, light), x - outline(scene, light).front());
+    return glm::dot(planarLightNormal(scene, light), x - pointOnPlane(scene, light));
 }
 
 // ∫ max(0, n·ω) dω over the light's front side as seen from x: the irradiance per radiance.

@@ -252,16 +252,19 @@ void lightSamplingTest(TestContext& ctx, TestResult& r) {
                 const Light& light = scene.lights[std::size_t(s.light)];
                 const Vec3 toY = s.y - p.x;
                 const double dist = glm::length(toY);
-                const bool front = glm::dot(light.shape == ShapeKind::Sphere
-                                                ? s.y - scene.spheres[light.shapeIndex].center
-                                                : s.ny,
-                                            p.x - s.y) > 0.0;
+                // From the light's own geometry: the normal the sample reports is checked, not
+                // trusted.
+                const bool front = seesFront(scene, light, p.x);
+                const Vec3 normal = light.shape == ShapeKind::Sphere
+                                        ? (s.y - scene.spheres[light.shapeIndex].center) /
+                                              scene.spheres[light.shapeIndex].radius
+                                        : planarLightNormal(scene, light);
                 const double want = contractPdf(scene, light, pmf[std::size_t(s.light)], p.x, s.y);
                 const std::string off = offTheLight(scene, light, s.y);
                 const bool pdfOk = std::fabs(s.pdf - want) <= 1e-6 * want;
                 if (!pdfOk && light.shape != ShapeKind::Sphere)
-                    notePlanarPdf(s.pdf / want, planarLightNormal(scene, light), p.x, s.y, pdfWrong,
-                                  cosineMissing, areaMeasure);
+                    notePlanarPdf(s.pdf / want, normal, p.x, s.y, pdfWrong, cosineMissing,
+                                  areaMeasure);
                 if (!off.empty())
                     why =
                         "y = " + num(s.y.x) + ", " + num(s.y.y) + ", " + num(s.y.z) + " is " + off;
@@ -269,6 +272,10 @@ void lightSamplingTest(TestContext& ctx, TestResult& r) {
                     why = "distance " + num(s.distance) + ", |y − x| = " + num(dist);
                 else if (!(glm::length(s.wi - toY / dist) <= 1e-9))
                     why = "wi is not (y − x)/|y − x|";
+                else if (!(glm::length(s.ny - normal) <= 1e-6))
+                    why = "y's normal is (" + num(s.ny.x) + ", " + num(s.ny.y) + ", " +
+                          num(s.ny.z) + "), the light's front normal there is (" + num(normal.x) +
+                          ", " + num(normal.y) + ", " + num(normal.z) + ")";
                 else if (!(glm::length(s.radiance - (front ? light.radiance : Vec3(0.0))) <=
                            1e-12 * maxComponent(light.radiance)))
                     why = std::string("radiance ") + num(s.radiance.x) + ", " + num(s.radiance.y) +
