@@ -223,6 +223,10 @@ void lightSamplingTest(TestContext& ctx, TestResult& r) {
     // factor of a known mistake: |cos θ′| (the cosine at the light forgotten) or |cos θ′|/r² (the
     // pdf left in area measure).
     std::size_t pdfWrong = 0, cosineMissing = 0, areaMeasure = 0;
+    // Wrong samples, and of those, how many are right in every number but y's normal, which is
+    // exactly minus the light's front normal (and the radiance, which may follow that normal).
+    std::size_t samplesWrong = 0, normalReversed = 0;
+    bool failedWithoutWrongSample = false; // a probe whose failure no sample explains
     std::string choiceProblem;
     for (std::size_t k = 0; k < lightProbes().size(); ++k) {
         const LightProbe& p = lightProbes()[k];
@@ -265,19 +269,31 @@ void lightSamplingTest(TestContext& ctx, TestResult& r) {
                 if (!pdfOk && light.shape != ShapeKind::Sphere)
                     notePlanarPdf(s.pdf / want, normal, p.x, s.y, pdfWrong, cosineMissing,
                                   areaMeasure);
+                const bool distanceOk = std::fabs(s.distance - dist) <= 1e-9 * dist,
+                           wiOk = glm::length(s.wi - toY / dist) <= 1e-9,
+                           normalOk = glm::length(s.ny - normal) <= 1e-6,
+                           pdfAtYOk = std::fabs(s.pdfAtY - s.pdf) <= 1e-6 * s.pdf;
+                const auto radianceIs = [&](bool lit) {
+                    return glm::length(s.radiance - (lit ? light.radiance : Vec3(0.0))) <=
+                           1e-12 * maxComponent(light.radiance);
+                };
+                const bool radianceOk = radianceIs(front);
+                // The reversed normal's own radiance: the light as if its back were its front.
+                const bool reversed = off.empty() && distanceOk && wiOk && pdfOk && pdfAtYOk &&
+                                      glm::length(s.ny + normal) <= 1e-6 &&
+                                      (radianceOk || radianceIs(!front));
                 if (!off.empty())
                     why =
                         "y = " + num(s.y.x) + ", " + num(s.y.y) + ", " + num(s.y.z) + " is " + off;
-                else if (!(std::fabs(s.distance - dist) <= 1e-9 * dist))
+                else if (!distanceOk)
                     why = "distance " + num(s.distance) + ", |y − x| = " + num(dist);
-                else if (!(glm::length(s.wi - toY / dist) <= 1e-9))
+                else if (!wiOk)
                     why = "wi is not (y − x)/|y − x|";
-                else if (!(glm::length(s.ny - normal) <= 1e-6))
+                else if (!normalOk)
                     why = "y's normal is (" + num(s.ny.x) + ", " + num(s.ny.y) + ", " +
                           num(s.ny.z) + "), the light's front normal there is (" + num(normal.x) +
                           ", " + num(normal.y) + ", " + num(normal.z) + ")";
-                else if (!(glm::length(s.radiance - (front ? light.radiance : Vec3(0.0))) <=
-                           1e-12 * maxComponent(light.radiance)))
+                else if (!radianceOk)
                     why = std::string("radiance ") + num(s.radiance.x) + ", " + num(s.radiance.y) +
                           ", " + num(s.radiance.z) +
                           (front ? ": x is on the light's front side"
@@ -286,9 +302,10 @@ void lightSamplingTest(TestContext& ctx, TestResult& r) {
                     why = "pdf " + num(s.pdf) +
                           ", the contract's pmf·r²/(A·|cos θ′|) (or cone density) is " + num(want) +
                           " (ratio " + num(s.pdf / want) + ")";
-                else if (!(std::fabs(s.pdfAtY - s.pdf) <= 1e-6 * s.pdf))
+                else if (!pdfAtYOk)
                     why = "lightPdf at y gives " + num(s.pdfAtY) + ", sampleLight's pdf " +
                           num(s.pdf);
+                normalReversed += !why.empty() && reversed;
                 chosen[std::size_t(s.light)] += 1.0;
                 // The estimate the sample gives, right or wrong, so the mean shows its effect.
                 if (s.pdf > 0.0) {
@@ -297,6 +314,7 @@ void lightSamplingTest(TestContext& ctx, TestResult& r) {
                 }
             }
             if (why.empty()) continue;
+            ++samplesWrong;
             if (bad++ == 0) firstBad = "sample " + str(i) + ": " + why;
         }
         const double exact = exactLightMean(p), range = lightSampleRange(p);
@@ -325,6 +343,7 @@ void lightSamplingTest(TestContext& ctx, TestResult& r) {
             if (choiceProblem.empty()) choiceProblem = problem;
         }
         if (!ok) ++badProbes;
+        failedWithoutWrongSample = failedWithoutWrongSample || (!ok && bad == 0);
         v.check(ok, line, r.details);
     }
     if (pdfWrong > 0 && cosineMissing == pdfWrong)
@@ -333,6 +352,11 @@ void lightSamplingTest(TestContext& ctx, TestResult& r) {
     else if (pdfWrong > 0 && areaMeasure == pdfWrong)
         r.diagnosis = "the light's pdf left in area measure: every wrong pdf is pmf/A; in solid "
                       "angle it is pmf·r²/(A·|cos θ′|)";
+    else if (samplesWrong > 0 && normalReversed == samplesWrong && !failedWithoutWrongSample)
+        r.diagnosis = "the light sample's normal reversed: every wrong sample reports y's normal "
+                      "as minus the light's front normal, and is right otherwise (scene.emitted() "
+                      "then sees the light's back side, which sends nothing); report the front "
+                      "normal";
     else if (!choiceProblem.empty())
         r.diagnosis = choiceProblem;
     if (!r.diagnosis.empty()) r.details.push_back("diagnosis: " + r.diagnosis);
