@@ -427,14 +427,25 @@ CaseResult judgeCase(TestContext& ctx, TestResult& r, Verdicts& v, const std::st
     return result;
 }
 
-// A mistake whose mean has a closed form at every case of a test: named only when the means
-// fit it everywhere (within 6 standard errors) while the exact values failed.
+// A mistake whose mean is known at every case of a test (in closed form, or by quadrature from
+// the contract): named only when the means fit it everywhere (within 6 standard errors, and the
+// prediction's own error) while the exact values failed.
+struct Prediction {
+    Vec3 mean;
+    double relativeError = 1e-9; ///< of the computation (quadrature, discretization)
+};
+
 struct PredictedMistake {
     const char* name;
     std::vector<Strategy> strategies; ///< the estimators it can be a mistake of
-    /// Its mean at a case for the strategy, RGB; false when it has none there (then it is not
-    /// named).
-    std::function<bool(const PathCase&, Strategy, Vec3&)> mean;
+    /// Ways the same mistake can be made (its parameters: a heuristic, where roulette starts);
+    /// the mistake is named when the means fit one of them at every case.
+    int variants = 1;
+    /// Its mean at a case for the strategy and variant; false when it has none there (then that
+    /// variant is not named).
+    std::function<bool(const PathCase&, Strategy, int, Prediction&)> mean;
+    /// What the variant that fits was, appended to the name ("" for nothing).
+    std::function<std::string(int)> which = [](int) { return std::string(); };
 };
 
 Vec3 furnaceTo(const PathCase& c, int depth) {
@@ -443,86 +454,187 @@ Vec3 furnaceTo(const PathCase& c, int depth) {
     return exactFurnace(d);
 }
 
+// The MIS mistakes' variants: which heuristic, and whether the lights are chosen by power or
+// every light is sampled (both conform, and change the light density in the weights).
+MisRule misVariant(Weight light, Weight bsdf, int variant) {
+    return {light, bsdf, variant % 2 == 1};
+}
+
+// The furnace chain's discretization error allowed (exact.h: within 1e-3 of the limit).
+constexpr double kFurnaceChainError = 2e-3;
+
+// An MIS mean under a rule: by quadrature over the lights, or through the furnace's vertex
+// chain.
+bool misMean(const PathCase& c, const MisRule& rule, Prediction& p) {
+    if (c.scene == SceneKind::Furnace) {
+        p = {misFurnace(c, rule), kFurnaceChainError};
+    } else {
+        p = {misDirect(c, rule), 1e-6};
+    }
+    return true;
+}
+
+// Roulette from vertex 0 … 9: the deepest furnace case bounces 10 times.
+constexpr int kRouletteStarts = 10;
+
 const std::vector<PredictedMistake>& predictedMistakes() {
     static const std::vector<PredictedMistake> list{
         {"emission counted twice: by the light sample and again when the BSDF-sampled ray "
          "meets the light (next-event estimation counts emission on the camera ray only; MIS "
          "weights the two so they sum to 1)",
          {Strategy::Nee, Strategy::Mis},
-         [](const PathCase& c, Strategy, Vec3& m) {
+         1,
+         [](const PathCase& c, Strategy, int, Prediction& p) {
              const Vec3 exact = c.scene == SceneKind::Furnace ? exactFurnace(c) : exactDirect(c);
-             m = c.scene == SceneKind::Furnace ? 2.0 * exact - kFurnaceRadiance : 2.0 * exact;
+             p.mean = c.scene == SceneKind::Furnace ? 2.0 * exact - kFurnaceRadiance : 2.0 * exact;
              return true;
          }},
         {"one bounce too many: the camera ray's hit is vertex 0, and a path ends at vertex "
          "maxDepth (emission is collected at vertices 0 to maxDepth, light sampled at 0 to "
          "maxDepth - 1)",
          {Strategy::Bsdf, Strategy::Nee, Strategy::Mis},
-         [](const PathCase& c, Strategy, Vec3& m) {
+         1,
+         [](const PathCase& c, Strategy, int, Prediction& p) {
              if (c.scene != SceneKind::Furnace) return false; // the floor cases cannot tell
-             m = furnaceTo(c, c.maxDepth + 1);
+             p.mean = furnaceTo(c, c.maxDepth + 1);
              return true;
          }},
         {"one bounce too few: the camera ray's hit is vertex 0, and a path ends at vertex "
          "maxDepth (emission is collected at vertices 0 to maxDepth, light sampled at 0 to "
          "maxDepth - 1)",
          {Strategy::Bsdf, Strategy::Nee, Strategy::Mis},
-         [](const PathCase& c, Strategy, Vec3& m) {
-             m = c.scene == SceneKind::Furnace ? furnaceTo(c, c.maxDepth - 1) : Vec3(0.0);
+         1,
+         [](const PathCase& c, Strategy, int, Prediction& p) {
+             p.mean = c.scene == SceneKind::Furnace ? furnaceTo(c, c.maxDepth - 1) : Vec3(0.0);
              return c.scene == SceneKind::Furnace || c.maxDepth == 1;
          }},
         {"the hit's normal not turned toward the arriving ray: a surface seen from its back "
          "side then samples and lights the side away from the path (every surface reflects on "
          "both sides; flip the geometric normal to face −ray.d)",
          {Strategy::Bsdf, Strategy::Nee, Strategy::Mis},
-         [](const PathCase& c, Strategy, Vec3& m) {
+         1,
+         [](const PathCase& c, Strategy, int, Prediction& p) {
              if (c.scene == SceneKind::Furnace) return false;
-             m = c.scene == SceneKind::BackFloor ? Vec3(0.0) : exactDirect(c);
+             p.mean = c.scene == SceneKind::BackFloor ? Vec3(0.0) : exactDirect(c);
              return true;
          }},
         {"the throughput is not multiplied by each bounce's weight f·cos/pdf (bsdfSample's "
          "weight): every vertex counts as if it were the first",
          {Strategy::Bsdf, Strategy::Nee},
-         [](const PathCase& c, Strategy s, Vec3& m) {
+         1,
+         [](const PathCase& c, Strategy s, int, Prediction& p) {
              if (c.scene == SceneKind::Furnace) {
                  // β stays 1: each bounce adds Lₑ (BSDF sampling) or a·Lₑ (a light sample).
                  const double perBounce = s == Strategy::Bsdf ? 1.0 : c.albedo;
-                 m = kFurnaceRadiance * (1.0 + double(c.maxDepth) * perBounce);
+                 p.mean = kFurnaceRadiance * (1.0 + double(c.maxDepth) * perBounce);
                  return true;
              }
              const Material f = floorMaterial(c);
              if (f.isGlossy()) return false;
-             m = exactDirect(c) / f.diffuse; // Lₑ·E/π: the hit without the albedo
+             p.mean = exactDirect(c) / f.diffuse; // Lₑ·E/π: the hit without the albedo
              return true;
+         }},
+        // Σ ∫ (w_light + 1)·f·Lₑ·cos θ dω: each path counted 1 + w_light times.
+        {"the BSDF-sampled emission counted with weight 1: MIS weights its light samples but "
+         "not the emission its BSDF-sampled rays meet, so light is counted 1 + w_light times "
+         "(weight that emission by powerHeuristic(its bsdf pdf, lightPdf() of the point it hit))",
+         {Strategy::Mis},
+         4,
+         [](const PathCase& c, Strategy, int v, Prediction& p) {
+             return misMean(c, misVariant(v / 2 ? Weight::Balance : Weight::Power, Weight::One, v),
+                            p);
+         }},
+        {"the two sides' heuristics mixed: the balance heuristic on one side and the power "
+         "heuristic on the other, so a path's two weights do not sum to 1 (powerHeuristic() on "
+         "both sides)",
+         {Strategy::Mis},
+         4,
+         [](const PathCase& c, Strategy, int v, Prediction& p) {
+             return misMean(c,
+                            v / 2 ? misVariant(Weight::Power, Weight::Balance, v)
+                                  : misVariant(Weight::Balance, Weight::Power, v),
+                            p);
+         }},
+        // The roulette rules the prediction covers: q = min(1, max channel of β), β after the
+        // bounce's weight, from any one vertex on (the reference's rule, undivided); a rule that
+        // draws q otherwise is not named.
+        {"Russian roulette without dividing by q: a path that goes on with probability q must "
+         "carry β/q, or the light of the longer paths is lost",
+         {Strategy::Bsdf, Strategy::Nee, Strategy::Mis},
+         4 * kRouletteStarts,
+         [](const PathCase& c, Strategy s, int v, Prediction& p) {
+             if (c.scene != SceneKind::Furnace) return false;
+             if (s != Strategy::Mis && v % 4 != 0) return false; // the heuristic plays no part
+             const Weight w = v % 4 / 2 ? Weight::Balance : Weight::Power;
+             p = {rouletteUndividedFurnace(c, s, v / 4, misVariant(w, w, v % 4)),
+                  s == Strategy::Mis ? kFurnaceChainError : 1e-9};
+             return true;
+         },
+         [](int v) {
+             return " (the means fit q = min(1, max β) from vertex " + std::to_string(v / 4) +
+                    " on, not divided)";
          }},
     };
     return list;
 }
 
-bool fits(const Summary& s, double predicted) {
-    const double tolerance = std::max(6.0 * s.standardError, 1e-9 * std::fabs(predicted));
+bool fits(const Summary& s, const Prediction& p, int k) {
+    const double predicted = channel(p.mean, k);
+    const double tolerance = std::max(6.0 * s.standardError, 1e-9 * std::fabs(predicted)) +
+                             p.relativeError * std::fabs(predicted);
     return std::fabs(s.mean - predicted) <= tolerance;
 }
 
-// The first predicted mistake of `strategy` that every case's means fit.
+bool fitsAll(const CaseResult& r, const Prediction& p) {
+    for (int k = 0; k < 3; ++k)
+        if (!fits(r.channels[k], p, k)) return false;
+    return true;
+}
+
+// The predicted mistake of `strategy` that every case's means fit, when exactly one does and the
+// exact values do not ("" otherwise: two that fit would contradict each other); `evidence` says
+// how closely its prediction fits.
 std::string nameMistake(Strategy strategy, const std::vector<PathCase>& cases,
-                        const std::vector<CaseResult>& results) {
+                        const std::vector<Vec3>& exact, const std::vector<CaseResult>& results,
+                        std::string& evidence) {
+    bool exactFits = true;
+    for (std::size_t i = 0; exactFits && i < cases.size(); ++i)
+        exactFits = fitsAll(results[i], {exact[i]});
+    if (exactFits) return "";
+    std::vector<std::string> named, fit;
     for (const PredictedMistake& m : predictedMistakes()) {
         if (std::find(m.strategies.begin(), m.strategies.end(), strategy) == m.strategies.end())
             continue;
-        bool all = true;
-        for (std::size_t i = 0; all && i < cases.size(); ++i) {
-            Vec3 predicted;
-            if (!m.mean(cases[i], strategy, predicted)) {
-                all = false;
+        for (int variant = 0; variant < m.variants; ++variant) {
+            bool all = true;
+            double worst = -1.0;
+            std::string where;
+            for (std::size_t i = 0; all && i < cases.size(); ++i) {
+                Prediction predicted;
+                all = m.mean(cases[i], strategy, variant, predicted) &&
+                      fitsAll(results[i], predicted);
+                for (int k = 0; all && k < 3; ++k) {
+                    const Summary& x = results[i].channels[k];
+                    const double want = channel(predicted.mean, k);
+                    const double z =
+                        x.standardError > 0.0 ? std::fabs(x.mean - want) / x.standardError : 0.0;
+                    if (z <= worst) continue;
+                    worst = z;
+                    where = cases[i].name + ", " + kChannel[k] + ": mean " + num(x.mean) +
+                            ", predicted " + num(want);
+                }
+            }
+            if (all) {
+                named.push_back(m.name + m.which(variant));
+                fit.push_back("its predicted means fit every case, the farthest " + num(worst) +
+                              " standard errors off (" + where + ")");
                 break;
             }
-            for (int k = 0; k < 3; ++k)
-                all = all && fits(results[i].channels[k], channel(predicted, k));
         }
-        if (all) return m.name;
     }
-    return "";
+    if (named.size() != 1) return "";
+    evidence = fit.front();
+    return named.front();
 }
 
 void pathTest(TestContext& ctx, TestResult& r, Strategy strategy, int family) {
@@ -532,15 +644,16 @@ void pathTest(TestContext& ctx, TestResult& r, Strategy strategy, int family) {
     std::size_t passed = 0;
     std::string ratios;
     std::vector<CaseResult> results;
+    std::vector<Vec3> exact;
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const PathCase& c = cases[i];
         ctx.run({"path", arg("family", std::uint64_t(family)), arg("case", i),
                  arg("strategy", std::uint64_t(strategy)), arg("reps", reps),
                  arg("seed", probeSeed(ctx))});
         const std::vector<double>& est = ctx.values("estimates", 3 * reps);
-        const Vec3 exact = family == 0 ? exactFurnace(c) : exactDirect(c);
+        exact.push_back(family == 0 ? exactFurnace(c) : exactDirect(c));
         results.push_back(
-            judgeCase(ctx, r, v, c.name, est, exact, estimateRange(c, strategy), ratios));
+            judgeCase(ctx, r, v, c.name, est, exact.back(), estimateRange(c, strategy), ratios));
         passed += results.back().passed;
     }
     v.check(passed == cases.size(),
@@ -550,8 +663,12 @@ void pathTest(TestContext& ctx, TestResult& r, Strategy strategy, int family) {
             r.details);
     if (!ratios.empty()) r.details.push_back("where it is off: " + ratios);
     if (passed < cases.size()) {
-        r.diagnosis = nameMistake(strategy, cases, results);
-        if (!r.diagnosis.empty()) r.details.push_back("diagnosis: " + r.diagnosis);
+        std::string evidence;
+        r.diagnosis = nameMistake(strategy, cases, exact, results, evidence);
+        if (!r.diagnosis.empty()) {
+            r.details.push_back("diagnosis: " + r.diagnosis);
+            r.details.push_back(evidence);
+        }
     }
     finish(r, v, std::string(strategyFunction(strategy)) + " is unbiased at every case",
            std::string(strategyFunction(strategy)) + "'s mean is off at " +
@@ -632,6 +749,74 @@ EfficiencyRun runEfficiency(TestContext& ctx, bool veach, std::size_t points, st
     return run;
 }
 
+// The two-sample Kolmogorov–Smirnov test: D = sup |F_a − F_b| of the two empirical
+// distributions, and its p-value by Kolmogorov's limiting law with Stephens' small-sample
+// correction. Valid for any law; conservative where the laws have atoms (ties are stepped over
+// together, as the distributions themselves jump).
+struct KsResult {
+    double d = 0.0, p = 1.0;
+};
+
+KsResult twoSampleKs(std::vector<double> a, std::vector<double> b) {
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    const double na = double(a.size()), nb = double(b.size());
+    KsResult r;
+    for (std::size_t i = 0, j = 0; i < a.size() && j < b.size();) {
+        const double x = std::min(a[i], b[j]);
+        while (i < a.size() && a[i] == x)
+            ++i;
+        while (j < b.size() && b[j] == x)
+            ++j;
+        r.d = std::max(r.d, std::fabs(double(i) / na - double(j) / nb));
+    }
+    const double ne = na * nb / (na + nb);
+    const double lambda = (std::sqrt(ne) + 0.12 + 0.11 / std::sqrt(ne)) * r.d;
+    if (lambda < 1.18) {
+        // Q(λ) = 1 − √(2π)/λ·Σ exp(−(2j − 1)²π²/(8λ²)), which converges fast for small λ.
+        if (lambda < 0.2) return r; // Q > 1 − 1e-25
+        double sum = 0.0;
+        for (int j = 1; j <= 8; ++j)
+            sum +=
+                std::exp(-double((2 * j - 1) * (2 * j - 1)) * kPi * kPi / (8.0 * lambda * lambda));
+        r.p = std::clamp(1.0 - std::sqrt(kTwoPi) / lambda * sum, 0.0, 1.0);
+    } else {
+        // Q(λ) = 2·Σ (−1)^(j−1) exp(−2j²λ²).
+        double sum = 0.0;
+        for (int j = 1; j <= 100; ++j)
+            sum += (j % 2 ? 2.0 : -2.0) * std::exp(-2.0 * double(j * j) * lambda * lambda);
+        r.p = std::clamp(sum, 0.0, 1.0);
+    }
+    return r;
+}
+
+// MIS with the constant weights 1/2 at maxDepth 1 (lab7_veach's), the camera ray's hit fixed
+// and not emitting (test_exact.cpp checks both of the scene): each call is ½·(a light sample's
+// term) + ½·(a BSDF sample's), drawn independently, with the laws of the student's own NEE and BSDF
+// sampling at that point. So its values follow the law of ½·(NEE's value + BSDF sampling's value),
+// a law every point's three runs sample. A two-sample Kolmogorov–Smirnov test of MIS's values
+// against ½·(NEE_i + BSDF_i) on each plate (its points pooled, both sides alike) checks that law
+// itself, which no heavy tail upsets; the variances' relation, Var_MIS = (Var_NEE + Var_BSDF)/4,
+// does not tell: on every plate one strategy is heavy-tailed, its variance's standard error as
+// large as itself, and a correct MIS fits it within 6 standard errors.
+std::string constantWeightsEvidence(TestContext& ctx, const std::vector<double>& est,
+                                    std::size_t points, std::size_t reps) {
+    std::string evidence;
+    for (std::size_t plate = 0; plate < kVeachPlates; ++plate) {
+        std::vector<double> mis, halves;
+        for (std::size_t i = plate * kPointsPerPlate; i < (plate + 1) * kPointsPerPlate; ++i)
+            for (std::size_t k = 0; k < reps; ++k) {
+                mis.push_back(est[(2 * points + i) * reps + k]);
+                halves.push_back(0.5 * (est[i * reps + k] + est[(points + i) * reps + k]));
+            }
+        const KsResult ks = twoSampleKs(mis, halves);
+        if (!(ks.p >= ctx.alpha())) return "";
+        evidence += (plate ? "; plate " : "plate ") + str(plate + 1) + " D = " + num(ks.d) +
+                    " (p = " + num(ks.p) + ")";
+    }
+    return evidence;
+}
+
 // On each of Veach's plates, the student's MIS against the strategy the plate is made for (the
 // scene's description): BSDF sampling on the two sharp plates at the back, light sampling on the
 // two rough ones at the front; on the Cornell box, NEE against BSDF sampling. A verdict never
@@ -643,12 +828,15 @@ void efficiencyTest(TestContext& ctx, TestResult& r) {
     const double tolerance = ctx.paramNumber("tolerance");
     Verdicts v;
     const char* names[3] = {"BSDF sampling", "NEE", "MIS"};
+    bool plateFailed = false, otherFailed = false;
+    std::string halvesLaw;
     for (const bool veach : {true, false}) {
         const std::size_t points = veach ? kVeachPlates * kPointsPerPlate : kCornellPoints;
         const std::string scene = veach ? "lab7_veach" : "lab7_cornell";
         const EfficiencyRun run = runEfficiency(ctx, veach, points, reps, probeSeed(ctx));
         if (!run.nonFinite.empty()) {
             v.check(false, scene + ": " + run.nonFinite, r.details);
+            otherFailed = true;
             continue;
         }
         const std::string costs = "rays a call: BSDF " + num(run.cost[0]) + ", NEE " +
@@ -659,6 +847,7 @@ void efficiencyTest(TestContext& ctx, TestResult& r) {
             std::string ratio;
             const Verdict verdict =
                 slowerThan(ctx, nee, run.cost[1], bsdf, run.cost[0], 1.0, ratio);
+            otherFailed = otherFailed || !verdict.pass;
             v.check(verdict.pass,
                     scene + ", " + str(points) + " points: NEE's variance × rays is " + ratio +
                         " times BSDF sampling's (must not be significantly above 1; " + costs +
@@ -675,6 +864,7 @@ void efficiencyTest(TestContext& ctx, TestResult& r) {
             std::string ratio;
             const Verdict verdict = slowerThan(ctx, pv[2], run.cost[2], pv[madeFor],
                                                run.cost[madeFor], tolerance, ratio);
+            plateFailed = plateFailed || !verdict.pass;
             v.check(verdict.pass,
                     "lab7_veach plate " + str(plate + 1) + " of 4 (back to front, exponent " +
                         (plate == 0   ? "10^4"
@@ -687,6 +877,18 @@ void efficiencyTest(TestContext& ctx, TestResult& r) {
                         num(tolerance) + "; " + costs + "): " + verdict.text,
                     r.details);
         }
+        halvesLaw = constantWeightsEvidence(ctx, run.estimates, points, reps);
+    }
+    // Named only where the failures are MIS's on the plates, whose law the evidence checks.
+    if (plateFailed && !otherFailed && !halvesLaw.empty()) {
+        r.diagnosis = "constant MIS weights 1/2: on every Veach plate your MIS's values follow "
+                      "the law of ½·(your NEE's value) + ½·(your BSDF sampling's), the average "
+                      "of the two estimators, which keeps half of the worse one's noise; weight "
+                      "each sample by powerHeuristic() of the two densities";
+        r.details.push_back("diagnosis: " + r.diagnosis);
+        r.details.push_back("two-sample Kolmogorov–Smirnov test of MIS's values against ½·(NEE "
+                            "+ BSDF sampling), per plate: " +
+                            halvesLaw + ", none below α = " + num(ctx.alpha()));
     }
     finish(r, v,
            "MIS as good as the strategy each Veach plate is made for, NEE better than BSDF "
