@@ -39,3 +39,12 @@ if(areaLightSources)
   target_link_libraries(mclab-bench-area-light PRIVATE mc mclab_warnings)
 endif()
 
+
+# mclab-bench-path: lab 7's path tracers, and Shirley's Cornell box at the book's size.
+mclab_lab_sources(pathSources pathIncludes 07_path_tracing SOLUTION)
+if(pathSources)
+  add_executable(mclab-bench-path bench_path.cpp ${pathSources})
+  target_include_directories(mclab-bench-path PRIVATE ${pathIncludes})
+  target_compile_definitions(mclab-bench-path PRIVATE MCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(mclab-bench-path PRIVATE lab_driver mc mclab_warnings)
+endif()
