@@ -297,7 +297,11 @@ int main(int argc, char** argv) {
                  std::string(settings.quick ? "16" : "64") +
                  " samples a pixel, each on one core: error against CPU time. On the Cornell box "
                  "next-event estimation and MIS are close and both far ahead of BSDF sampling; "
-                 "on Veach's plates neither single strategy is good everywhere and MIS is best.",
+                 "on Veach's plates neither single strategy is good everywhere and MIS is best." +
+                 std::string(settings.quick
+                                 ? " Shirley's Cornell box at 600x600 against the book's own "
+                                   "code is in docs/path-benchmark.md (the full run)."
+                                 : ""),
              {{"relMSE against time" + earlier, table}},
              {{"relmse_vs_time_lab7_cornell.svg", "The Cornell box" + earlier,
                "Lower left is better: less error for less time."},
