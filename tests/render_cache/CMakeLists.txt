@@ -10,7 +10,7 @@ if(TARGET mclab-demo)
     endif()
   endforeach()
   foreach(pair "02_time_against_error=mclab-bench-integrate" "03_time_against_error=mclab-bench-disc"
-               "04_time_against_error=mclab-bench-area-light")
+               "04_time_against_error=mclab-bench-area-light" "07_time_against_error=mclab-bench-path")
     string(REPLACE "=" ";" parts ${pair})
     list(GET parts 0 section)
     list(GET parts 1 bench)
