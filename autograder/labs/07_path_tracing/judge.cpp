@@ -537,7 +537,8 @@ const std::vector<PredictedMistake>& predictedMistakes() {
         // Σ ∫ (w_light + 1)·f·Lₑ·cos θ dω: each path counted 1 + w_light times.
         {"the BSDF-sampled emission counted with weight 1: MIS weights its light samples but "
          "not the emission its BSDF-sampled rays meet, so light is counted 1 + w_light times "
-         "(weight that emission by powerHeuristic(its bsdf pdf, lightPdf() of the point it hit))",
+         "(weight that emission by the power heuristic of its bsdf pdf and the light's pdf of "
+         "the point it hit)",
          {Strategy::Mis},
          4,
          [](const PathCase& c, Strategy, int v, Prediction& p) {
@@ -545,8 +546,8 @@ const std::vector<PredictedMistake>& predictedMistakes() {
                             p);
          }},
         {"the two sides' heuristics mixed: the balance heuristic on one side and the power "
-         "heuristic on the other, so a path's two weights do not sum to 1 (powerHeuristic() on "
-         "both sides)",
+         "heuristic on the other, so a path's two weights do not sum to 1 (the power heuristic "
+         "on both sides)",
          {Strategy::Mis},
          4,
          [](const PathCase& c, Strategy, int v, Prediction& p) {
@@ -884,7 +885,7 @@ void efficiencyTest(TestContext& ctx, TestResult& r) {
         r.diagnosis = "constant MIS weights 1/2: on every Veach plate your MIS's values follow "
                       "the law of ½·(your NEE's value) + ½·(your BSDF sampling's), the average "
                       "of the two estimators, which keeps half of the worse one's noise; weight "
-                      "each sample by powerHeuristic() of the two densities";
+                      "each sample by the power heuristic of the two densities";
         r.details.push_back("diagnosis: " + r.diagnosis);
         r.details.push_back("two-sample Kolmogorov–Smirnov test of MIS's values against ½·(NEE "
                             "+ BSDF sampling), per plate: " +
