@@ -617,8 +617,10 @@ std::string nameMistake(Strategy strategy, const std::vector<PathCase>& cases,
                 for (int k = 0; all && k < 3; ++k) {
                     const Summary& x = results[i].channels[k];
                     const double want = channel(predicted.mean, k);
-                    const double z =
-                        x.standardError > 0.0 ? std::fabs(x.mean - want) / x.standardError : 0.0;
+                    // In standard errors, at least the fit's floor (a furnace case without
+                    // roulette gives BSDF sampling one value, its standard error rounding).
+                    const double z = std::fabs(x.mean - want) /
+                                     std::max({x.standardError, 1e-9 * std::fabs(want), 1e-300});
                     if (z <= worst) continue;
                     worst = z;
                     where = cases[i].name + ", " + kChannel[k] + ": mean " + num(x.mean) +
