@@ -49,10 +49,48 @@ std::vector<std::string> unfoundedBlame(const std::string& diagnosis, const LabS
     return unfounded;
 }
 
+std::string contradictingTest(const std::string& diagnosis, const std::string& testId,
+                              const std::vector<const TestResult*>& results) {
+    if (diagnosis.empty()) return "";
+    for (const TestResult* r : results)
+        for (const std::string& mistake : r->ruledOut)
+            if (r->id != testId && !mistake.empty() &&
+                diagnosis.compare(0, mistake.size(), mistake) == 0)
+                return r->id;
+    return "";
+}
+
+namespace {
+
+// Clears r's diagnosis; the detail line that stated it ("diagnosis: ...") says why instead.
+void withhold(TestResult& r, const std::string& why) {
+    const std::string stated = "diagnosis: " + r.diagnosis;
+    const std::string instead = "no diagnosis: \"" + r.diagnosis + "\" " + why;
+    bool replaced = false;
+    for (std::string& line : r.details)
+        if (line.compare(0, stated.size(), stated) == 0) {
+            line = instead;
+            replaced = true;
+        }
+    if (!replaced) r.details.push_back(instead);
+    r.diagnosis.clear();
+}
+
+} // namespace
+
 void withholdUnfoundedDiagnoses(const LabSpec& spec, const std::vector<TestResult*>& results) {
     const std::vector<const TestResult*> judged(results.begin(), results.end());
-    for (TestResult* r : results) // statuses alone decide, so clearing one changes no other
-        if (!unfoundedBlame(r->diagnosis, spec, judged).empty()) r->diagnosis.clear();
+    // Statuses and ruledOut alone decide, so clearing one diagnosis changes no other verdict.
+    for (TestResult* r : results) {
+        const std::vector<std::string> blamed = unfoundedBlame(r->diagnosis, spec, judged);
+        if (!blamed.empty()) {
+            withhold(*r, "would blame " + blamed.front() + ", whose own tests passed");
+            continue;
+        }
+        const std::string against = contradictingTest(r->diagnosis, r->id, judged);
+        if (!against.empty())
+            withhold(*r, "fits here, but " + against + "'s results do not fit that mistake");
+    }
 }
 
 } // namespace mc::grade

@@ -41,6 +41,10 @@ struct TestResult {
     /// The catalogued mistake the result looks like, if any ("divides by n - 1 instead of n"),
     /// or "" when it matches none or the test passed.
     std::string diagnosis;
+    /// Mistakes this test's evidence contradicts: each predicted a statistic at every case the
+    /// test ran, and the observations did not fit it. Each is the beginning of the diagnosis that
+    /// would name it; another test's diagnosis that begins so is withheld (diagnosis_rule.h).
+    std::vector<std::string> ruledOut;
     /// Earlier labs' functions this test relied on, e.g. "lab 2: jittered2D (reference version)".
     std::vector<std::string> reliedOn;
     int statisticalChecks = 0; ///< p-value comparisons made, each at the run's per-check α

@@ -67,3 +67,31 @@ TEST_CASE("diagnosis rule: a test that did not run is no evidence either way", "
     withholdUnfoundedDiagnoses(spec, {&closed});
     CHECK(closed.diagnosis == "squareToCone() is off");
 }
+
+TEST_CASE("diagnosis rule: a mistake another test's results contradict is not named",
+          "[diagnosis_rule]") {
+    const LabSpec spec = lab();
+    // stress names a mistake whose prediction closed_form evaluated at every case and found off.
+    TestResult closed = result("closed_form", Status::Failed);
+    closed.ruledOut = {"the cone's pdf without its 2π"};
+    TestResult stress = result("stress", Status::Failed,
+                               "the cone's pdf without its 2π: every value 2π times too large");
+    stress.details = {"case a: off", "diagnosis: " + stress.diagnosis + "; fits every case"};
+    CHECK(contradictingTest(stress.diagnosis, "stress", {&closed, &stress}) == "closed_form");
+    // A test's own ruledOut is no evidence against its own name, and other names are untouched.
+    CHECK(contradictingTest(stress.diagnosis, "closed_form", {&closed, &stress}).empty());
+    CHECK(contradictingTest("squareToCone() is off", "stress", {&closed, &stress}).empty());
+
+    withholdUnfoundedDiagnoses(spec, {&closed, &stress});
+    CHECK(stress.diagnosis.empty());
+    REQUIRE(stress.details.size() == 2);
+    CHECK(stress.details[0] == "case a: off");
+    CHECK(stress.details[1] == "no diagnosis: \"the cone's pdf without its 2π: every value 2π "
+                               "times too large\" fits here, but closed_form's results do not "
+                               "fit that mistake");
+
+    // Without the contradicting evidence, the name stands.
+    TestResult stressAlone = result("stress", Status::Failed, "the cone's pdf without its 2π");
+    withholdUnfoundedDiagnoses(spec, {&stressAlone});
+    CHECK(stressAlone.diagnosis == "the cone's pdf without its 2π");
+}

@@ -597,23 +597,24 @@ bool fitsAll(const CaseResult& r, const Prediction& p) {
 // how closely its prediction fits.
 std::string nameMistake(Strategy strategy, const std::vector<PathCase>& cases,
                         const std::vector<Vec3>& exact, const std::vector<CaseResult>& results,
-                        std::string& evidence) {
+                        std::string& evidence, std::vector<std::string>& ruledOut) {
     bool exactFits = true;
     for (std::size_t i = 0; exactFits && i < cases.size(); ++i)
         exactFits = fitsAll(results[i], {exact[i]});
-    if (exactFits) return "";
     std::vector<std::string> named, fit;
     for (const PredictedMistake& m : predictedMistakes()) {
         if (std::find(m.strategies.begin(), m.strategies.end(), strategy) == m.strategies.end())
             continue;
+        // Ruled out: some variant predicts every case, and no variant fits them.
+        bool predictedEverywhere = false, anyFits = false;
         for (int variant = 0; variant < m.variants; ++variant) {
-            bool all = true;
+            bool all = true, predictsAll = true;
             double worst = -1.0;
             std::string where;
             for (std::size_t i = 0; all && i < cases.size(); ++i) {
                 Prediction predicted;
-                all = m.mean(cases[i], strategy, variant, predicted) &&
-                      fitsAll(results[i], predicted);
+                predictsAll = m.mean(cases[i], strategy, variant, predicted);
+                all = predictsAll && fitsAll(results[i], predicted);
                 for (int k = 0; all && k < 3; ++k) {
                     const Summary& x = results[i].channels[k];
                     const double want = channel(predicted.mean, k);
@@ -628,14 +629,25 @@ std::string nameMistake(Strategy strategy, const std::vector<PathCase>& cases,
                 }
             }
             if (all) {
+                anyFits = true;
                 named.push_back(m.name + m.which(variant));
                 fit.push_back("its predicted means fit every case, the farthest " + num(worst) +
                               " standard errors off (" + where + ")");
                 break;
             }
+            // `all` stopped at the first case that failed to fit or had no prediction.
+            if (predictsAll) {
+                bool rest = true;
+                for (std::size_t i = 0; rest && i < cases.size(); ++i) {
+                    Prediction unused;
+                    rest = m.mean(cases[i], strategy, variant, unused);
+                }
+                predictedEverywhere = predictedEverywhere || rest;
+            }
         }
+        if (predictedEverywhere && !anyFits) ruledOut.push_back(m.name);
     }
-    if (named.size() != 1) return "";
+    if (exactFits || named.size() != 1) return "";
     evidence = fit.front();
     return named.front();
 }
@@ -665,13 +677,13 @@ void pathTest(TestContext& ctx, TestResult& r, Strategy strategy, int family) {
                              : " gives the exact direct light (maxDepth 1)"),
             r.details);
     if (!ratios.empty()) r.details.push_back("where it is off: " + ratios);
-    if (passed < cases.size()) {
-        std::string evidence;
-        r.diagnosis = nameMistake(strategy, cases, exact, results, evidence);
-        if (!r.diagnosis.empty()) {
-            r.details.push_back("diagnosis: " + r.diagnosis);
-            r.details.push_back(evidence);
-        }
+    // Every run rules mistakes out (the evidence other tests' names are checked against); a
+    // name is given only where a case failed.
+    std::string evidence;
+    const std::string name = nameMistake(strategy, cases, exact, results, evidence, r.ruledOut);
+    if (passed < cases.size() && !name.empty()) {
+        r.diagnosis = name;
+        r.details.push_back("diagnosis: " + name + "; " + evidence);
     }
     finish(r, v, std::string(strategyFunction(strategy)) + " is unbiased at every case",
            std::string(strategyFunction(strategy)) + "'s mean is off at " +
