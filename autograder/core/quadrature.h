@@ -9,6 +9,15 @@
 
 namespace mc::grade {
 
+/// The 10-point Gauss-Legendre rule on [-1, 1]: nodes ±kGauss10Nodes[i], weights
+/// kGauss10Weights[i].
+inline constexpr double kGauss10Nodes[5] = {0.1488743389816312, 0.4333953941292472,
+                                            0.6794095682990244, 0.8650633666889845,
+                                            0.9739065285171717};
+inline constexpr double kGauss10Weights[5] = {0.2955242247147529, 0.2692667193099963,
+                                              0.2190863625159820, 0.1494513491505806,
+                                              0.0666713443086881};
+
 /// ∫_a^b f(x) dx by composite 10-point Gauss-Legendre on `pieces` equal pieces. Exact for
 /// polynomials of degree 19 on each piece; for the smooth integrands of the labs, 64 pieces give
 /// about 15 digits.

@@ -9,6 +9,7 @@
 #include "image/image_test.h"
 #include "labs/05_sphere_light/exact.h"
 #include "labs/07_path_tracing/exact.h"
+#include "labs/07_path_tracing/mistake_means.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,6 +3,7 @@
 // Lambert's formula), and the ranges every conforming estimator must keep.
 #include "core/quadrature.h"
 #include "labs/07_path_tracing/exact.h"
+#include "labs/07_path_tracing/mistake_means.h"
 #include "mc/scene_file.h"
 #include "mclab_catch.h"
 
