@@ -145,7 +145,7 @@ std::string row(const std::string& scene, Strategy s, int spp, const lab::TimedR
     char line[200];
     std::snprintf(line, sizeof line, "%-20s %-5s %7d %9.3f %11.3e %11.3e  %s%s\n", scene.c_str(),
                   lab7::strategyName(s), spp, t.cpuSeconds, relMse, relMse * t.cpuSeconds,
-                  t.reused ? "earlier" : "now",
+                  lab::measuredWhen(t.reused),
                   t.nonFiniteSamples
                       ? (" " + std::to_string(t.nonFiniteSamples) + " NaN/Inf samples").c_str()
                       : "");
