@@ -1,12 +1,14 @@
 // Lab 6's tests: the Phong lobe's distribution (chi-square in a variable that resolves the lobe
 // at every exponent), its Jacobian, its pdf and its extremes; the mirror direction; the BRDF's
-// values and energy; the glossy estimator against the exact answer inside a box of lights; and
-// an image. Every expected value comes from the mathematics (lobe_math.h), never from the
-// reference solution's outputs, so another correct warp (cos θ = u^(1/(n+1))) passes.
+// values and energy; the glossy estimator against the exact answer inside a box of lights and
+// where its rays meet a diffuse surface from either side; and an image. Every expected value comes
+// from the mathematics (lobe_math.h), never from the reference solution's outputs, so another
+// correct warp (cos θ = u^(1/(n+1))) passes.
 
 #include "core/estimator_checks.h"
 #include "core/lab_registry.h"
 #include "image/image_test.h"
+#include "labs/06_glossy/diffuse_hit.h"
 #include "labs/06_glossy/lobe_math.h"
 
 #include <algorithm>
@@ -35,6 +37,10 @@ const char* const kBelowNegative =
 const char* const kBelowCounted =
     "directions below the surface counted (|ωᵢ·n|, or a BRDF that is not 0 there): ωᵢ·n ≤ 0 "
     "must contribute 0";
+const char* const kHitNormalNotTurned =
+    "the hit's normal not turned toward the arriving ray: a diffuse surface met from its back "
+    "side gets no direct light (flip hit.surface.n when it faces away from the ray, as glossy.h "
+    "says, before directLight)";
 const char* kChannel[3] = {"R", "G", "B"};
 
 std::string arg(const char* key, std::uint64_t v) {
@@ -780,6 +786,72 @@ void furnaceTest(TestContext& ctx, TestResult& r) {
     }
 }
 
+// ---------------------------------------------------------------------------------------------
+// The glossy estimator where its rays meet a diffuse surface, from its front and from its back
+
+void diffuseHitTest(TestContext& ctx, TestResult& r) {
+    const int samples = ctx.param("samples"), reps = ctx.param("reps");
+    const Vec3 exact = lab6::diffuseHitMean(), bound = lab6::diffuseHitBound();
+    const char* const sideName[2] = {"the square facing x", "the square seen from its back"};
+    Verdicts v;
+    bool allZero[2] = {false, false}, sideFits[2] = {true, true};
+    double ratio[2] = {NAN, NAN};
+    for (int side = 0; side < 2; ++side) {
+        const std::vector<std::string> args{
+            "diffuse", arg("side", std::uint64_t(side)), arg("samples", std::uint64_t(samples)),
+            arg("reps", std::uint64_t(reps)),
+            arg("seed", (ctx.seed() + std::uint64_t(side)) % (1ULL << 62))};
+        ctx.run(args);
+        const std::vector<double>& e = ctx.values("estimates", 3 * std::size_t(reps));
+        ctx.replayInFreshChild(args, {{"estimates", 3}}, std::size_t(reps));
+        const std::string where = std::string(sideName[side]) + " (" + std::to_string(samples) +
+                                  " samples, " + std::to_string(reps) + " runs): ";
+        if (const std::string bad = describeNonFinite(e, "estimates"); !bad.empty()) {
+            v.check(false, where + bad, r.details);
+            sideFits[side] = false;
+            continue;
+        }
+        allZero[side] = std::all_of(e.begin(), e.end(), [](double x) { return x == 0.0; });
+        for (int k = 0; k < 3; ++k) {
+            std::vector<double> c;
+            for (std::size_t j = std::size_t(k); j < e.size(); j += 3)
+                c.push_back(e[j]);
+            const double lo = *std::min_element(c.begin(), c.end()),
+                         hi = *std::max_element(c.begin(), c.end());
+            // A little room above the bound for rounding; a wider range keeps the test valid.
+            const double range = bound[k] * (1.0 + 1e-9);
+            const Summary s = summarize(c);
+            if (k == 0) ratio[side] = s.mean / exact.x;
+            if (lo < 0.0 || hi > range) {
+                v.check(false,
+                        where + kChannel[k] + " an estimate of " + num(lo < 0.0 ? lo : hi) +
+                            " outside [0, " + num(bound[k]) +
+                            "], the range every sample of the contract lies in here",
+                        r.details);
+                sideFits[side] = false;
+                continue;
+            }
+            const Verdict t =
+                judge(empiricalBernsteinTest(s, exact[k], range, lo, hi), ctx.alpha());
+            sideFits[side] = sideFits[side] && t.pass;
+            v.check(t.pass, where + kChannel[k] + " " + t.text, r.details);
+        }
+    }
+    finish(r, v,
+           "glossyReflection() is unbiased where its rays meet a diffuse surface, from either side",
+           "glossyReflection() is biased where its rays meet a diffuse surface");
+    if (v.passed) return;
+    // The mistake's own prediction: with the normal as the hit gives it, D seen from its back
+    // gets no direct light at all (directLight counts no light behind its normal), so every
+    // estimate there is exactly 0, while the side facing x is right.
+    if (sideFits[0] && allZero[1]) {
+        r.diagnosis = kHitNormalNotTurned;
+        return;
+    }
+    r.details.push_back("diagnosis: mean / exact (R) " + num(ratio[0]) + " with " + sideName[0] +
+                        ", " + num(ratio[1]) + " with " + sideName[1]);
+}
+
 CheckCount perExponent(int perOne) {
     return [perOne](const TestSpec&) { return perOne * int(lobeExponents().size()); };
 }
@@ -797,6 +869,7 @@ static std::vector<TestDefinition> lab06Tests() {
         {"brdf_energy", fixedChecks(0), energyTest},
         {"glossy_furnace", [](const TestSpec& t) { return 3 * int(t.params.at("cases").size()); },
          furnaceTest},
+        {"glossy_diffuse_hit", fixedChecks(6), diffuseHitTest},
         {"images", imageChecks(), gradeImages},
     };
 }

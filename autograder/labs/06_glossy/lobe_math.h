@@ -3,6 +3,7 @@
 // they must give). Everything about the Phong lobe the judge relies on is here, once.
 #pragma once
 
+#include "core/quadrature.h"
 #include "mc/frame.h"
 #include "mc/math.h"
 #include "mc/rng.h"
@@ -69,16 +70,13 @@ inline const std::vector<double>& stressExponents() {
 /// ∫_a^b f by composite 10-point Gauss-Legendre on `pieces` equal pieces.
 inline double gaussLegendre(const std::function<double(double)>& f, double a, double b,
                             int pieces) {
-    static const double x[5] = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
-                                0.8650633666889845, 0.9739065285171717};
-    static const double w[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
-                                0.1494513491505806, 0.0666713443086881};
     double sum = 0.0;
     const double h = (b - a) / pieces;
     for (int p = 0; p < pieces; ++p) {
         const double c = a + (p + 0.5) * h, r = 0.5 * h;
         for (int k = 0; k < 5; ++k)
-            sum += r * w[k] * (f(c - r * x[k]) + f(c + r * x[k]));
+            sum += r * kGauss10Weights[k] *
+                   (f(c - r * kGauss10Nodes[k]) + f(c + r * kGauss10Nodes[k]));
     }
     return sum;
 }
@@ -146,10 +144,8 @@ inline void forEachLobeNode(double thetaR, double m,
     const Vec3 r(std::sin(thetaR), 0.0, std::cos(thetaR));
     const Frame frame(r);
     double phiNow = 0.0;
-    static const double x[5] = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
-                                0.8650633666889845, 0.9739065285171717};
-    static const double w[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
-                                0.1494513491505806, 0.0666713443086881};
+    const auto& x = kGauss10Nodes;
+    const auto& w = kGauss10Weights;
     auto nodes = [&](double a, double b, int pieces, const std::function<void(double, double)>& f) {
         const double h = (b - a) / pieces;
         for (int p = 0; p < pieces; ++p) {
@@ -281,6 +277,22 @@ inline constexpr int kSingularReps = 64;
 /// The half side of the furnace box (its faces overlap by 2% so no ray escapes at an edge).
 inline constexpr double kFurnaceHalfSide = 1.0;
 
+// ---------------------------------------------------------------------------------------------
+// The diffuse-hit case: what glossyReflection() gives where its rays meet a diffuse surface.
+// x at the origin, normal +z, seen at normal incidence (wo = +z, so the lobe's axis is +z),
+// under a diffuse square D (albedo ρ, side 2·kDiffuseHalfSide, in the plane z = kDiffuseHeight)
+// which only a square light (radiance Lₑ, side 2·kHitLightHalfSide, in the plane z =
+// kHitLightHeight < 0, facing +z) lights, from below, through x's plane (which holds no
+// geometry: the glossy rays go up and never meet the light). D is built facing x (normal −z) or
+// facing away from it (normal +z); the contract turns the hit's normal toward the arriving ray,
+// so both give the same answer.
+inline constexpr double kDiffuseHalfSide = 2.0, kDiffuseHeight = 1.0;
+inline constexpr double kHitLightHalfSide = 1.0, kHitLightHeight = -1.0;
+inline constexpr double kDiffuseHitExponent = 10.0;
+inline const Vec3 kDiffuseHitAlbedo{0.8, 0.6, 0.4};
+inline const Vec3 kDiffuseHitSpecular{0.9, 0.7, 0.5};
+inline const Vec3 kDiffuseHitRadiance{1.0, 0.8, 1.2};
+
 } // namespace mc::grade::lab6
 
 namespace mc::grade::lab6 {
@@ -294,10 +306,8 @@ struct ZNode {
 inline std::vector<ZNode> pdfNodes() {
     std::vector<ZNode> out;
     auto add = [&](double a, double b, int pieces) {
-        static const double x[5] = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
-                                    0.8650633666889845, 0.9739065285171717};
-        static const double w[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
-                                    0.1494513491505806, 0.0666713443086881};
+        const auto& x = kGauss10Nodes;
+        const auto& w = kGauss10Weights;
         const double h = (b - a) / pieces;
         for (int p = 0; p < pieces; ++p) {
             const double c = a + (p + 0.5) * h, r = 0.5 * h;

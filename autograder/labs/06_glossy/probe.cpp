@@ -18,9 +18,11 @@
 //                                        (k_s = 1, n = +z) for energyAngles() × energyExponents()
 //   probe furnace case=C samples=N reps=R seed=S -> "estimates": R × RGB glossyReflection()
 //                                        inside the furnace box; replicate r uses Rng(S, r)
+//   probe diffuse side=0|1 samples=N reps=R seed=S -> "estimates": R × RGB glossyReflection() at
+//                                        the diffuse-hit case, the square facing x (0) or away (1)
 //   probe render scene=NAME samples=N width=W spp=S seed=X -> the scene's image (image_test.h)
-//   (lobe and furnace take "pick=i,j,...": only those inputs or replicates, for the grader's
-//   replay in a fresh process)
+//   (lobe, furnace and diffuse take "pick=i,j,...": only those inputs or replicates, for the
+//   grader's replay in a fresh process)
 
 #include "glossy.h"
 #include "integrators.h"
@@ -66,6 +68,46 @@ mc::Scene furnaceScene(const FurnaceCase& c) {
     return scene;
 }
 
+// The diffuse-hit scene (lobe_math.h): the diffuse square facing x, or facing away from it, and
+// the light below x's plane.
+mc::Scene diffuseHitScene(bool facingAway) {
+    mc::Scene scene;
+    const double h = kDiffuseHalfSide, l = kHitLightHalfSide;
+    mc::Vec3 u(2.0 * h, 0.0, 0.0), v(0.0, 2.0 * h, 0.0); // u × v = +z: facing away from x
+    if (!facingAway) std::swap(u, v);
+    mc::Material diffuse;
+    diffuse.diffuse = kDiffuseHitAlbedo;
+    scene.materials.push_back(diffuse);
+    scene.add(mc::Quad{mc::Vec3(-h, -h, kDiffuseHeight), u, v}, 0);
+    const mc::Quad light{mc::Vec3(-l, -l, kHitLightHeight), mc::Vec3(2.0 * l, 0.0, 0.0),
+                         mc::Vec3(0.0, 2.0 * l, 0.0)}; // facing +z, toward D
+    scene.makeLight(scene.add(light, mc::kNone), kDiffuseHitRadiance);
+    scene.build();
+    return scene;
+}
+
+void diffuseHit(const ProbeArgs& args, ChannelWriter& out) {
+    const std::uint64_t side = probeArg(args, "side");
+    if (side > 1) throw std::runtime_error("probe: side is 0 (facing x) or 1 (facing away)");
+    const mc::Scene scene = diffuseHitScene(side == 1);
+    mc::Material m;
+    m.diffuse = mc::Vec3(0.0);
+    m.specular = kDiffuseHitSpecular;
+    m.exponent = kDiffuseHitExponent;
+    const mc::Vec3 up(0.0, 0.0, 1.0);
+    const mc::SurfacePoint x{mc::Vec3(0.0), mc::Vec3(0.0), up};
+    const int samples = int(probeArg(args, "samples"));
+    const std::uint64_t reps = probeArg(args, "reps"), seed = probeArg(args, "seed");
+    mc::Tracer tracer(scene);
+    std::vector<double> estimates;
+    estimates.reserve(3 * reps);
+    for (std::uint64_t r : probePicks(args, reps)) {
+        mc::Rng rng(seed, r);
+        append(estimates, ::lab6::glossyReflection(x, up, m, samples, 1, tracer, rng));
+    }
+    out.put("estimates", estimates);
+}
+
 void render(const ProbeArgs& args, ChannelWriter& out) {
     renderSceneForGrading(args, out, ::lab6::makeIntegrator(int(probeArg(args, "samples"))));
 }
@@ -101,6 +143,7 @@ int main(int argc, char** argv) {
         std::vector<double> a, b, b3;
         if (command == "render") return render(args, out);
         if (command == "furnace") return furnace(args, out);
+        if (command == "diffuse") return diffuseHit(args, out);
         if (command == "lobe") {
             const double e = exponentArg(args);
             const std::uint64_t k = probeArg(args, "exponent");
