@@ -11,6 +11,7 @@
 // Every render uses one camera ray per pixel with the same seed, so every image sees the same
 // pixel positions and the error is the light estimate's alone. relMSE (tev's convention) is
 // against a stratified light-area render with many light samples.
+#include "bench_cli.h"
 #include "integrators.h"
 #include "mc/cpu_time.h"
 #include "mc/demo_section.h"
@@ -18,18 +19,16 @@
 #include "mc/render.h"
 #include "mc/render_cache.h"
 #include "mc/scene_file.h"
-#include "mc/text_file.h"
 
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 #include <vector>
 
 namespace {
+
+const mc::bench::BenchProgram kProgram{"mclab-bench-area-light", "[--quick] [--out DIR]"};
 
 using lab4::Strategy;
 
@@ -88,28 +87,11 @@ Timed renderWith(mc::RenderCache& cache, const std::string& sceneText, const mc:
     return t;
 }
 
-void write(const std::string& dir, const std::string& name, const std::string& contents) {
-    std::string error;
-    if (!mc::writeTextFileAtomically(dir + "/" + name, contents, &error)) {
-        std::fprintf(stderr, "mclab-bench-area-light: %s\n", error.c_str());
-        std::exit(1);
-    }
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
     Settings settings;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--quick"))
-            settings.quick = true;
-        else if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
-            settings.outDir = argv[++i];
-        else {
-            std::fprintf(stderr, "usage: mclab-bench-area-light [--quick] [--out DIR]\n");
-            return 2;
-        }
-    }
+    kProgram.parse(argc, argv, settings.quick, settings.outDir);
     mc::Scene scene;
     const std::string path = std::string(MCLAB_SOURCE_DIR) + "/scenes/lab4_quad.json";
     std::ifstream sceneIn(path, std::ios::binary);
@@ -120,8 +102,7 @@ int main(int argc, char** argv) {
     try {
         scene = mc::loadScene(path);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "mclab-bench-area-light: %s\n", e.what());
-        return 1;
+        kProgram.fail(e.what());
     }
     const int width = settings.quick ? 80 : 160;
     const mc::Camera& c = scene.camera;
@@ -169,25 +150,17 @@ int main(int argc, char** argv) {
     std::printf("%s\n", cache.summary().c_str());
     // A measurement: say when its times are an earlier run's (column "measured" says which).
     const std::string earlier = anyReused ? " (timed by an earlier run, reused)" : "";
-    std::error_code ec;
-    std::filesystem::create_directories(settings.outDir, ec);
-    write(settings.outDir, "table.txt", table);
-    write(settings.outDir, "relmse_vs_time.svg", mc::toSvg(plot));
-    std::string error;
-    if (!mc::writeDemoSection(
-            settings.outDir,
-            {"Lab 4: time against error",
-             "The same scene by four strategies at 1 to 256 samples per camera ray: error "
-             "against CPU time. Sampling the light beats sampling directions by orders of "
-             "magnitude at equal time, and stratified light samples beat independent ones more "
-             "the more samples there are.",
-             {{"relMSE against time (one camera ray per pixel)" + earlier, table}},
-             {{"relmse_vs_time.svg", "relMSE against CPU time" + earlier,
-               "Lower left is better: less error for less time."}}},
-            &error)) {
-        std::fprintf(stderr, "mclab-bench-area-light: %s\n", error.c_str());
-        return 1;
-    }
-    std::printf("wrote %s/{table.txt,relmse_vs_time.svg,section.json}\n", settings.outDir.c_str());
+    kProgram.write(settings.outDir, "table.txt", table);
+    kProgram.write(settings.outDir, "relmse_vs_time.svg", mc::toSvg(plot));
+    kProgram.writeSection(
+        settings.outDir,
+        {"Lab 4: time against error",
+         "The same scene by four strategies at 1 to 256 samples per camera ray: error "
+         "against CPU time. Sampling the light beats sampling directions by orders of "
+         "magnitude at equal time, and stratified light samples beat independent ones more "
+         "the more samples there are.",
+         {{"relMSE against time (one camera ray per pixel)" + earlier, table}},
+         {{"relmse_vs_time.svg", "relMSE against CPU time" + earlier,
+           "Lower left is better: less error for less time."}}});
     return 0;
 }

@@ -7,6 +7,7 @@
 //     --quick    N up to about 10^4, 20 seeds, short timing (a smoke run, about a second)
 //     --out DIR  where table.txt, rmse_vs_n.svg, rmse_vs_time.svg and section.json go
 //                (default out/03_time_against_error)
+#include "bench_cli.h"
 #include "mc/cpu_time.h"
 #include "mc/demo_section.h"
 #include "mc/math.h"
@@ -21,14 +22,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 namespace {
+
+const mc::bench::BenchProgram kProgram{"mclab-bench-disc", "[--quick] [--out DIR]"};
 
 // ---------------------------------------------------------------------------------------------
 // The integrand: f(x, y) = exp(a·p) with a = (1, 1/2), tilted off the axes so that neither
@@ -285,7 +286,7 @@ Cell cachedMeasure(mc::RenderCache& cache, std::size_t m, const Method& method, 
         cache, name, key, parse, format, [&] { return measure(method, n, settings); }, reused);
 }
 
-bool writeOutputs(const std::vector<Method>& methods, const std::vector<std::vector<Cell>>& cells,
+void writeOutputs(const std::vector<Method>& methods, const std::vector<std::vector<Cell>>& cells,
                   const std::string& table, const Settings& settings, bool reused) {
     mc::LogLogPlot byN{"RMSE against points, integral of exp(x + y/2) over the unit disc",
                        "N (points on the disc)",
@@ -317,28 +318,15 @@ bool writeOutputs(const std::vector<Method>& methods, const std::vector<std::vec
     byN.series.push_back(through(5, -1.0, "N^-1", "#c5b0d5"));
     byN.series.push_back(through(1, -0.75, "N^-3/4", "#9edae5"));
 
-    std::error_code ec;
-    std::filesystem::create_directories(settings.outDir, ec);
-    if (ec) {
-        std::fprintf(stderr, "mclab-bench-disc: cannot create --out directory '%s': %s\n",
-                     settings.outDir.c_str(), ec.message().c_str());
-        return false;
-    }
     const std::pair<std::string, std::string> files[] = {
         {"rmse_vs_n.svg", mc::toSvg(byN, kPlotWidth, kPlotHeight)},
         {"rmse_vs_time.svg", mc::toSvg(byTime, kPlotWidth, kPlotHeight)},
         {"table.txt", table}};
     for (const auto& [name, contents] : files) {
-        std::string path = settings.outDir + "/" + name, error;
-        if (!mc::writeTextFileAtomically(path, contents, &error)) {
-            std::fprintf(stderr, "mclab-bench-disc: %s\n", error.c_str());
-            return false;
-        }
-        std::printf("wrote %s\n", path.c_str());
+        kProgram.write(settings.outDir, name, contents);
     }
     // A measurement: say when its times are an earlier run's.
     const std::string earlier = reused ? " (timed by an earlier run, reused)" : "";
-    std::string error;
     char intro[800];
     std::snprintf(
         intro, sizeof intro,
@@ -350,44 +338,21 @@ bool writeOutputs(const std::vector<Method>& methods, const std::vector<std::vec
         "beat the polar map's wedges; rejection, stratified on the square it rejects from, "
         "falls as N^-3/4 only. docs/disc-benchmark.md discusses them.",
         kExact);
-    if (!mc::writeDemoSection(
-            settings.outDir,
-            {"Lab 3: time against error",
-             intro,
-             {{"RMSE over seeds" + earlier, table}},
-             {{"rmse_vs_n.svg", "Error against points", "RMSE over many seeds against N."},
-              {"rmse_vs_time.svg", "Error against time" + earlier,
-               "The same, against the thread's CPU time per estimate."}}},
-            &error)) {
-        std::fprintf(stderr, "mclab-bench-disc: %s\n", error.c_str());
-        return false;
-    }
-    return true;
-}
-
-int usage(const char* message) {
-    std::fprintf(stderr, "mclab-bench-disc: %s\nusage: mclab-bench-disc [--quick] [--out DIR]\n",
-                 message);
-    return 2;
+    kProgram.writeSection(
+        settings.outDir,
+        {"Lab 3: time against error",
+         intro,
+         {{"RMSE over seeds" + earlier, table}},
+         {{"rmse_vs_n.svg", "Error against points", "RMSE over many seeds against N."},
+          {"rmse_vs_time.svg", "Error against time" + earlier,
+           "The same, against the thread's CPU time per estimate."}}});
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
     Settings settings;
-    for (int i = 1; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--quick") == 0)
-            settings.quick = true;
-        else if (std::strcmp(argv[i], "--out") == 0) {
-            if (i + 1 >= argc) return usage("--out needs a directory");
-            settings.outDir = argv[++i];
-        } else if (std::strcmp(argv[i], "-h") == 0 || std::strcmp(argv[i], "--help") == 0) {
-            std::printf("usage: mclab-bench-disc [--quick] [--out DIR]\n");
-            return 0;
-        } else {
-            return usage(("unknown argument '" + std::string(argv[i]) + "'").c_str());
-        }
-    }
+    kProgram.parse(argc, argv, settings.quick, settings.outDir);
     // Squares, so that the stratified grids have exactly N cells.
     settings.sampleCounts = {16, 100, 1024, 10000};
     if (settings.quick) {
@@ -429,10 +394,10 @@ int main(int argc, char** argv) {
 
     const std::string table = tableText(methods, cells);
     std::printf("\n%s\n%s\n", table.c_str(), cache.summary().c_str());
-    bool written = writeOutputs(methods, cells, table, settings, reused);
+    writeOutputs(methods, cells, table, settings, reused);
     double wall = secondsSince(start), cpu = mc::threadCpuSeconds() - cpuStart;
     // Single-threaded: CPU time below wall time is time other processes had the core.
     std::printf("total %.1f s; CPU time / wall time %.2f%s\n", wall, cpu / wall,
                 cpu / wall < 0.9 ? " (the machine was busy)" : "");
-    return written ? 0 : 1;
+    return 0;
 }

@@ -6,6 +6,7 @@
 //     --quick    N up to 10^4, 20 seeds, fewer timing repetitions (a smoke run, well under a
 //     second)
 //     --out DIR  where rmse_vs_n.svg and rmse_vs_time.svg go (default out/bench_integrate)
+#include "bench_cli.h"
 #include "integrate.h"
 #include "mc/cpu_time.h"
 #include "mc/demo_section.h"
@@ -22,9 +23,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <ctime>
-#include <filesystem>
 #include <functional>
 #include <math.h> // the lecture's loop calls the global exp and sin
 #include <sstream>
@@ -34,6 +33,8 @@
 #include <vector>
 
 namespace {
+
+const mc::bench::BenchProgram kProgram{"mclab-bench-integrate", "[--quick] [--out DIR]"};
 
 // The lecture's slide, verbatim: the baseline for samples per second.
 // clang-format off
@@ -448,7 +449,7 @@ void printEqualTime(const std::vector<Method>& methods,
 // Wider and taller than toSvg's default: 17 decades of error and ten legend rows.
 constexpr int kPlotWidth = 860, kPlotHeight = 560;
 
-bool writePlots(const std::vector<Method>& methods, const std::vector<std::vector<Cell>>& cells,
+void writePlots(const std::vector<Method>& methods, const std::vector<std::vector<Cell>>& cells,
                 const Settings& settings, bool reused) {
     mc::LogLogPlot byN{"RMSE against samples, ∫₀¹ exp(sin 3x²) dx",
                        "N (evaluations of f)",
@@ -491,68 +492,31 @@ bool writePlots(const std::vector<Method>& methods, const std::vector<std::vecto
     byTime.series.push_back(mc::guideLine("1.16 N^-1.5", jitterConstant * std::pow(cJittered, 1.5),
                                           -1.5, 10 * cJittered, jittered.seconds, "#bbbbbb"));
 
-    std::error_code ec;
-    std::filesystem::create_directories(settings.outDir, ec);
-    if (ec) {
-        std::fprintf(stderr, "mclab-bench-integrate: cannot create --out directory '%s': %s\n",
-                     settings.outDir.c_str(), ec.message().c_str());
-        return false;
-    }
     for (auto [plot, name] : {std::pair{&byN, "rmse_vs_n.svg"}, {&byTime, "rmse_vs_time.svg"}}) {
-        std::string path = settings.outDir + "/" + name, error;
-        if (!mc::writeTextFileAtomically(path, mc::toSvg(*plot, kPlotWidth, kPlotHeight), &error)) {
-            std::fprintf(stderr, "mclab-bench-integrate: %s\n", error.c_str());
-            return false;
-        }
-        std::printf("wrote %s\n", path.c_str());
+        kProgram.write(settings.outDir, name, mc::toSvg(*plot, kPlotWidth, kPlotHeight));
     }
     // The lecture demo page shows these plots too (mclab-demo gathers section.json files). A
     // measurement: say when its times are an earlier run's.
     const std::string earlier = reused ? " (timed by an earlier run, reused)" : "";
-    std::string error;
-    if (!mc::writeDemoSection(
-            settings.outDir,
-            {"Labs 1-2: time against error",
-             "Eight estimators of the same integral: plain Monte Carlo (lab 1), jittered (lab 2), "
-             "antithetic pairs, importance sampling, two randomised quasi-random sequences, and "
-             "Gauss-Legendre quadrature as the deterministic anchor. Error against samples, and "
-             "against seconds on this machine. docs/integration-benchmark.md discusses them.",
-             {},
-             {{"rmse_vs_n.svg", "Error against samples",
-               "RMSE over many seeds (|error| for Gauss-Legendre)."},
-              {"rmse_vs_time.svg", "Error against time" + earlier,
-               "The same, against the time per estimate."}}},
-            &error)) {
-        std::fprintf(stderr, "mclab-bench-integrate: %s\n", error.c_str());
-        return false;
-    }
-    return true;
-}
-
-int usage(const char* message) {
-    std::fprintf(stderr,
-                 "mclab-bench-integrate: %s\nusage: mclab-bench-integrate [--quick] [--out DIR]\n",
-                 message);
-    return 2;
+    kProgram.writeSection(
+        settings.outDir,
+        {"Labs 1-2: time against error",
+         "Eight estimators of the same integral: plain Monte Carlo (lab 1), jittered (lab 2), "
+         "antithetic pairs, importance sampling, two randomised quasi-random sequences, and "
+         "Gauss-Legendre quadrature as the deterministic anchor. Error against samples, and "
+         "against seconds on this machine. docs/integration-benchmark.md discusses them.",
+         {},
+         {{"rmse_vs_n.svg", "Error against samples",
+           "RMSE over many seeds (|error| for Gauss-Legendre)."},
+          {"rmse_vs_time.svg", "Error against time" + earlier,
+           "The same, against the time per estimate."}}});
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
     Settings settings;
-    for (int i = 1; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--quick") == 0)
-            settings.quick = true;
-        else if (std::strcmp(argv[i], "--out") == 0) {
-            if (i + 1 >= argc) return usage("--out needs a directory");
-            settings.outDir = argv[++i];
-        } else if (std::strcmp(argv[i], "-h") == 0 || std::strcmp(argv[i], "--help") == 0) {
-            std::printf("usage: mclab-bench-integrate [--quick] [--out DIR]\n");
-            return 0;
-        } else {
-            return usage(("unknown argument '" + std::string(argv[i]) + "'").c_str());
-        }
-    }
+    kProgram.parse(argc, argv, settings.quick, settings.outDir);
     settings.sampleCounts = {10, 100, 1000, 10000};
     if (settings.quick) {
         settings.repetitions = 2;
@@ -607,11 +571,11 @@ int main(int argc, char** argv) {
     compareWithLectureLoop(settings);
     std::printf("\n");
     std::printf("%s\n", cache.summary().c_str());
-    bool written = writePlots(methods, cells, settings, reused);
+    writePlots(methods, cells, settings, reused);
     double wall = secondsSince(start);
     double cpu = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     // The benchmark is single-threaded: CPU time below wall time is time other processes had.
     std::printf("total %.1f s; CPU time / wall time %.2f%s\n", wall, cpu / wall,
                 cpu / wall < 0.9 ? " (the machine was busy: the times above are inflated)" : "");
-    return written ? 0 : 1;
+    return 0;
 }

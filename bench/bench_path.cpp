@@ -16,6 +16,7 @@
 // random numbers of their own; the two halves' relMSE against each other, divided by 4, estimates
 // what the reference's own noise adds to every figure, and is printed beside them.
 #include "../labs/common/timed_render.h"
+#include "bench_cli.h"
 #include "integrators.h"
 #include "mc/cpu_time.h"
 #include "mc/demo_section.h"
@@ -26,9 +27,6 @@
 #include "mc/text_file.h"
 
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -37,6 +35,9 @@
 #include <vector>
 
 namespace {
+
+const mc::bench::BenchProgram kProgram{"mclab-bench-path",
+                                       "[--quick] [--out DIR] [--score IMAGE.pfm]..."};
 
 using lab7::Strategy;
 
@@ -159,14 +160,6 @@ std::string tableHeader() {
     return line;
 }
 
-void write(const std::string& dir, const std::string& name, const std::string& contents) {
-    std::string error;
-    if (!mc::writeTextFileAtomically(dir + "/" + name, contents, &error)) {
-        std::fprintf(stderr, "mclab-bench-path: %s\n", error.c_str());
-        std::exit(1);
-    }
-}
-
 // The three strategies on one scene at each of `counts` samples a pixel, one core: rows of the
 // table and a plot of relMSE against CPU time.
 std::string compareStrategies(const lab::DriverOptions& options, const BenchScene& b,
@@ -200,7 +193,7 @@ std::string compareStrategies(const lab::DriverOptions& options, const BenchScen
         }
         plot.series.push_back(series);
     }
-    write(outDir, "relmse_vs_time_" + b.stem + ".svg", mc::toSvg(plot));
+    kProgram.write(outDir, "relmse_vs_time_" + b.stem + ".svg", mc::toSvg(plot));
     return table;
 }
 
@@ -251,21 +244,8 @@ std::string shirleyBox(const lab::DriverOptions& options, const Settings& settin
 
 int main(int argc, char** argv) {
     Settings settings;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--quick"))
-            settings.quick = true;
-        else if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
-            settings.outDir = argv[++i];
-        else if (!std::strcmp(argv[i], "--score") && i + 1 < argc)
-            settings.score.push_back(argv[++i]);
-        else {
-            std::fprintf(stderr, "usage: mclab-bench-path [--quick] [--out DIR] "
-                                 "[--score IMAGE.pfm]...\n");
-            return 2;
-        }
-    }
-    std::error_code ec;
-    std::filesystem::create_directories(settings.outDir, ec);
+    kProgram.parse(argc, argv, settings.quick, settings.outDir,
+                   {{"--score", [&](const std::string& f) { settings.score.push_back(f); }}});
     // Beside the lab programs' renders (OUT/render-cache): the demo runs this with --out OUT/NN_...
     lab::DriverOptions options;
     options.outDir = settings.outDir;
@@ -283,35 +263,27 @@ int main(int argc, char** argv) {
                      "\n";
         if (!settings.quick) table += shirleyBox(options, settings, anyReused);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "mclab-bench-path: %s\n", e.what());
-        return 1;
+        kProgram.fail(e.what());
     }
     std::printf("%s\n", options.cache->summary().c_str());
-    write(settings.outDir, "table.txt", table);
+    kProgram.write(settings.outDir, "table.txt", table);
     const std::string earlier = anyReused ? " (timed by an earlier run, reused)" : "";
-    std::string error;
-    if (!mc::writeDemoSection(
-            settings.outDir,
-            {"Lab 7: time against error",
-             "The reference solution's three path tracers at 1 to " +
-                 std::string(settings.quick ? "16" : "64") +
-                 " samples a pixel, each on one core: error against CPU time. On the Cornell box "
-                 "next-event estimation and MIS are close and both far ahead of BSDF sampling; "
-                 "on Veach's plates neither single strategy is good everywhere and MIS is best." +
-                 std::string(settings.quick
-                                 ? " Shirley's Cornell box at 600x600 against the book's own "
-                                   "code is in docs/path-benchmark.md (the full run)."
-                                 : ""),
-             {{"relMSE against time" + earlier, table}},
-             {{"relmse_vs_time_lab7_cornell.svg", "The Cornell box" + earlier,
-               "Lower left is better: less error for less time."},
-              {"relmse_vs_time_lab7_veach.svg", "Veach's plates" + earlier,
-               "Lower left is better: less error for less time."}}},
-            &error)) {
-        std::fprintf(stderr, "mclab-bench-path: %s\n", error.c_str());
-        return 1;
-    }
-    std::printf("wrote %s/{table.txt,relmse_vs_time_*.svg,section.json}\n",
-                settings.outDir.c_str());
+    kProgram.writeSection(
+        settings.outDir,
+        {"Lab 7: time against error",
+         "The reference solution's three path tracers at 1 to " +
+             std::string(settings.quick ? "16" : "64") +
+             " samples a pixel, each on one core: error against CPU time. On the Cornell box "
+             "next-event estimation and MIS are close and both far ahead of BSDF sampling; "
+             "on Veach's plates neither single strategy is good everywhere and MIS is best." +
+             std::string(settings.quick
+                             ? " Shirley's Cornell box at 600x600 against the book's own "
+                               "code is in docs/path-benchmark.md (the full run)."
+                             : ""),
+         {{"relMSE against time" + earlier, table}},
+         {{"relmse_vs_time_lab7_cornell.svg", "The Cornell box" + earlier,
+           "Lower left is better: less error for less time."},
+          {"relmse_vs_time_lab7_veach.svg", "Veach's plates" + earlier,
+           "Lower left is better: less error for less time."}}});
     return 0;
 }
