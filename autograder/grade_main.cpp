@@ -35,6 +35,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -361,7 +362,7 @@ bool chooseContainment(Options& o) {
     std::optional<UserId> user = o.grade.probeUser;
     if (root && !user) {
         const unsigned uid = freshSandboxUid();
-        user = UserId{uid, uid, "user id " + std::to_string(uid)};
+        user = UserId{uid, uid, "user id " + std::to_string(uid), ""};
     }
     const SandboxSupport& support =
         sandboxSupport(user ? user->uid : geteuid(), user ? user->gid : getegid());
@@ -410,6 +411,20 @@ void writeUnfinishedJson(const std::string& path) {
         std::fprintf(stderr, "mclab grade: %s\n", error.c_str());
 }
 
+// A new folder `name`-XXXXXX in `work`, readable and writable by its owner alone (mkdtemp's
+// 0700): the grader's, or `owner`'s when given. Exits with a message when it cannot be made.
+std::string privateFolder(const fs::path& work, const std::string& name,
+                          const std::optional<UserId>& owner = std::nullopt) {
+    std::string pattern = (work / (name + "-XXXXXX")).string();
+    if (!mkdtemp(pattern.data()) ||
+        (owner && chown(pattern.c_str(), owner->uid, owner->gid) != 0)) {
+        std::fprintf(stderr, "mclab grade: cannot make a folder %s: %s\n", pattern.c_str(),
+                     std::strerror(errno));
+        std::exit(2);
+    }
+    return pattern;
+}
+
 int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     const std::vector<std::string> labs = availableLabs(suiteRoot());
@@ -423,10 +438,11 @@ int main(int argc, char** argv) {
     fs::path work = options.workDir;
     if (work.empty()) {
         // A new folder of a name nobody could have made beforehand.
-        std::string pattern = (fs::temp_directory_path() / "mclab-grade-XXXXXX").string();
+        const fs::path parent = buildFolderParent();
+        std::string pattern = (parent / "mclab-grade-XXXXXX").string();
         if (!mkdtemp(pattern.data())) {
             std::fprintf(stderr, "mclab grade: cannot make a build folder in %s: %s\n",
-                         fs::temp_directory_path().c_str(), std::strerror(errno));
+                         parent.c_str(), std::strerror(errno));
             return 2;
         }
         work = pattern;
@@ -435,6 +451,21 @@ int main(int argc, char** argv) {
                         fs::perm_options::replace);
     }
     options.grade.workDir = work.string();
+    std::error_code workError;
+    fs::create_directories(work, workError);
+    // Root's own compiles and links (the course's files) keep their temporary files in a folder
+    // of the grader's alone, never in a TMPDIR or HOME another user may write: there a process
+    // of the student's could swap them before the assembler or the linker reads them.
+    if (geteuid() == 0) {
+        const std::string own = privateFolder(work, "grader-tmp");
+        setenv("TMPDIR", own.c_str(), 1);
+        setenv("HOME", own.c_str(), 1);
+    }
+    // Without a sandbox, student code run as another user writes its temporary files in a
+    // folder of that user's, removed with the build folder.
+    if (options.grade.probeUser && !options.grade.sandbox)
+        options.grade.probeUser->scratch =
+            privateFolder(work, "student-tmp", options.grade.probeUser);
     if (options.grade.probeUser) {
         // The user runs its probes from the build folder: every folder above it must let others
         // pass through.

@@ -4,6 +4,7 @@
 #include "mc/text_file.h"
 #include "report/report_text.h"
 #include "runner/child_process.h"
+#include "runner/sandbox.h"
 
 #include <algorithm>
 #include <atomic>
@@ -341,6 +342,18 @@ int runBatch(const BatchOptions& options) {
     if (o.submissionSeconds <= 0.0)
         o.submissionSeconds = defaultSubmissionSeconds(labs, o.timeLimit);
     if (o.jobs == 0) o.jobs = std::max(1u, std::thread::hardware_concurrency());
+    if (!o.runAs.empty() && o.jobs > 1) {
+        // Without a sandbox every submission's code runs as that one user, and each run ends by
+        // killing all of its processes: submissions graded at once would see and stop each
+        // other's. One at a time, nothing of one is alive while the next is graded.
+        const UserId user = userNamed(o.runAs);
+        if (!sandboxSupport(user.uid, user.gid).available()) {
+            std::printf("no sandbox here, and every submission runs as %s: grading them one at a "
+                        "time (--jobs 1), so that none can reach another\n",
+                        o.runAs.c_str());
+            o.jobs = 1;
+        }
+    }
 
     // Every entry but hidden ones and the results folder itself (when it is inside DIR).
     std::vector<Submission> subs;
@@ -372,10 +385,11 @@ int runBatch(const BatchOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     // A new folder of a name nobody could have made beforehand; each submission's graders pass
     // through it to a folder of their own.
-    std::string pattern = (fs::temp_directory_path() / "mclab-batch-XXXXXX").string();
+    const std::string parent = buildFolderParent();
+    std::string pattern = (fs::path(parent) / "mclab-batch-XXXXXX").string();
     if (!mkdtemp(pattern.data()))
         throw std::runtime_error("cannot make a work folder in " +
-                                 fs::temp_directory_path().string() + ": " + std::strerror(errno));
+                                 parent + ": " + std::strerror(errno));
     const fs::path workRoot = pattern;
     fs::permissions(workRoot, fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec,
                     fs::perm_options::replace);

@@ -5,10 +5,12 @@
 #include "patched_submission.h"
 #include "runner/child_process.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
+#include <sys/inotify.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -360,4 +362,52 @@ TEST_CASE("with --run-as, a link to a reference solution is refused", "[batch][u
         // solution gets full marks, which is what the refusal prevents.
         CHECK(rows[1][2] == rows[1][3]);
     }
+}
+
+TEST_CASE("as root, the grader writes no temporary file in a TMPDIR another user could change",
+          "[batch][user]") {
+    if (geteuid() != 0) {
+        WARN("skipped: the rule is a root grader's");
+        return;
+    }
+    TempDir tmp;
+    const fs::path given = tmp.path / "given-tmp"; // as Gradescope's scratch folder was: anyone's
+    fs::create_directories(given);
+    fs::permissions(given, fs::perms::all, fs::perm_options::replace);
+    const int watch = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+    REQUIRE(watch >= 0);
+    REQUIRE(inotify_add_watch(watch, given.c_str(), IN_CREATE | IN_MOVED_TO) >= 0);
+    auto somethingAppeared = [watch] {
+        char events[4096];
+        bool any = false;
+        while (read(watch, events, sizeof events) > 0)
+            any = true;
+        return any;
+    };
+    const char* before = std::getenv("TMPDIR");
+    const std::string saved = before ? before : "";
+    setenv("TMPDIR", given.c_str(), 1);
+    // The control: a compile as root with that TMPDIR puts its files there, so the watch sees
+    // what the grader would write.
+    ChildLimits compile;
+    compile.wallSeconds = 120;
+    compile.memoryBytes = 0;
+    const std::string source = (tmp.path / "control.cpp").string();
+    std::ofstream(source) << "int main() { return 0; }\n";
+    const ChildResult cc = runChild(
+        {"/bin/sh", "-c", "c++ " + source + " -o " + (tmp.path / "control").string()}, compile);
+    const bool controlSeen = somethingAppeared();
+    const ChildResult r =
+        runGrader({"--submission", (kRoot / "solutions").string(), "--lab", "1", "--seed", "5"});
+    if (before)
+        setenv("TMPDIR", saved.c_str(), 1);
+    else
+        unsetenv("TMPDIR");
+    INFO(cc.output << "\n" << r.output);
+    CHECK(cc.exitCode == 0);
+    CHECK(controlSeen);
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.output.find("11.0/11.0") != std::string::npos); // efficiency's reference was built
+    CHECK_FALSE(somethingAppeared());
+    close(watch);
 }

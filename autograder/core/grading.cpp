@@ -73,6 +73,11 @@ Grader::Grader(const GradeOptions& options) : options_(options) {
                                (fs::path(options.workDir) / lab.spec.lab).string(),
                                options.probeUser, options.sandbox, options.compileSeconds);
     }
+    // The reference probes the timed tests compare with are built now, before any student code
+    // has run: nothing of the student's is alive while the grader compiles its own files.
+    for (Lab& lab : labs_)
+        for (const TestSpec& t : lab.spec.tests)
+            if (definition(lab.spec.lab, t.id).timed && !lab.referenceTried) referenceProbe(lab);
 }
 
 std::string Grader::referenceProbe(Lab& lab) {
@@ -87,15 +92,23 @@ std::string Grader::referenceProbe(Lab& lab) {
             if (ref.ok)
                 lab.referenceBinary = ref.binary;
             else
-                std::fprintf(stderr, "warning: the reference solution of %s did not build:\n%s\n",
-                             lab.spec.lab.c_str(), ref.log.c_str());
+                lab.referenceProblem = "the reference solution of " + lab.spec.lab +
+                                       " did not build, so nothing can be timed against it "
+                                       "(the grader's problem, not the submission's):\n" +
+                                       ref.log;
         }
     }
+    // A release without solutions/ has no reference (the caller skips); a reference that is
+    // there and did not build is the grader's error, never a pass.
+    if (!lab.referenceProblem.empty()) throw std::runtime_error(lab.referenceProblem);
     return lab.referenceBinary;
 }
 
 unsigned Grader::testWorkers() const {
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    // Without a sandbox, each run as the student's user ends by killing every process of that
+    // user (runner/child_process.h), so its runs go one at a time.
+    if (options_.probeUser && !options_.sandbox) return 1;
     return options_.testJobs ? options_.testJobs : std::min(cores, 4u);
 }
 

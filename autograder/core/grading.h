@@ -65,7 +65,8 @@ private:
         LabSpec spec;
         ProbeBuild build;
         bool referenceTried = false;
-        std::string referenceBinary; ///< built from solutions/ on first use; "" if none
+        std::string referenceBinary;  ///< built from solutions/ on first use; "" if none
+        std::string referenceProblem; ///< why solutions/'s build failed; "" if it did not
     };
     std::string referenceProbe(Lab& lab);
     /// One test of `lab`, judged.

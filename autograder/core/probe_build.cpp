@@ -519,6 +519,12 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
         }
     }
 
+    // The reference solution's probe runs as the student's user, who may run it but not read
+    // it (a binary needs no read permission to run).
+    if (courseFiles && build.ok)
+        fs::permissions(build.binary,
+                        fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec,
+                        fs::perm_options::replace, ec);
     build.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // Name the student's own file in the messages, not the scratch copy the compiler saw.
     for (const auto& [copy, original] : copies)
@@ -528,5 +534,18 @@ ProbeBuild buildProbe(const LabSpec& spec, const std::string& submissionDir,
     build.log = build.ok ? log : stopped + firstErrors(log, 24);
     return build;
 }
+
+std::string buildFolderParent() {
+    std::error_code ec;
+    const fs::path given = fs::temp_directory_path(ec);
+    if (ec) return "/tmp";
+    if (geteuid() != 0) return given.string();
+    struct stat st;
+    const bool rootsAlone = lstat(given.c_str(), &st) == 0 && S_ISDIR(st.st_mode) &&
+                            st.st_uid == 0 &&
+                            (!(st.st_mode & (S_IWGRP | S_IWOTH)) || (st.st_mode & S_ISVTX));
+    return rootsAlone ? given.string() : "/tmp";
+}
+
 
 } // namespace mc::grade

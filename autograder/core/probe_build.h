@@ -73,4 +73,9 @@ SandboxSpec probeSandbox(const LabSpec& spec);
 /// The root of the mclab source tree the grader was built from (or $MCLAB_ROOT).
 std::string suiteRoot();
 
+/// Where a build folder goes when none is given: the temporary folder ($TMPDIR), except that a root
+/// grader takes /tmp instead of one another user could change the entries of (not root's, or
+/// writable by others without the sticky bit), where the folder could be swapped.
+std::string buildFolderParent();
+
 } // namespace mc::grade

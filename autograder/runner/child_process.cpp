@@ -6,6 +6,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <grp.h>
@@ -248,6 +249,25 @@ void closeRange(unsigned first, unsigned last, int maxFd) {
     else
         execv(plan.path, plan.argv);
     failInChild(plan, kStepExec);
+}
+
+// Sends SIGKILL to every process of `user`, from a child that takes that user's ids (so it can
+// signal nothing else, and kill(-1) passes over the caller itself). Twice: a process that forked
+// as the first pass ran is caught by the second. Async-signal-safe calls only, as in execChild.
+void killEveryProcessOf(const UserId& user) {
+    const pid_t killer = fork();
+    if (killer < 0) return;
+    if (killer == 0) {
+        if (setgroups(0, nullptr) != 0 || setgid(static_cast<gid_t>(user.gid)) != 0 ||
+            setuid(static_cast<uid_t>(user.uid)) != 0)
+            _exit(1);
+        kill(-1, SIGKILL);
+        kill(-1, SIGKILL);
+        _exit(0);
+    }
+    int status = 0;
+    while (waitpid(killer, &status, 0) < 0 && errno == EINTR) {
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -508,7 +528,8 @@ UserId userNamed(const std::string& name) {
         throw std::runtime_error("no user '" + name + "' on this machine" +
                                  (error != 0 ? " (" + errnoText(error) + ")" : std::string()) +
                                  ": create it (useradd) or name another");
-    return UserId{static_cast<unsigned>(found->pw_uid), static_cast<unsigned>(found->pw_gid), name};
+    return UserId{static_cast<unsigned>(found->pw_uid), static_cast<unsigned>(found->pw_gid), name,
+                  ""};
 }
 
 std::string describeSignal(int signal) {
@@ -637,6 +658,13 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
             if (!cgroup) return startFailed(problem);
         }
         environment = {"PATH=/usr/bin:/bin", "HOME=/tmp", "TMPDIR=/tmp", "LANG=C.UTF-8"};
+    } else if (limits.runAs) {
+        // Another user's program sees none of the grader's environment: its PATH (for the
+        // compiler's own tools), and a scratch folder that user may write.
+        const char* path = std::getenv("PATH");
+        const std::string scratch = limits.runAs->scratch.empty() ? "/tmp" : limits.runAs->scratch;
+        environment = {std::string("PATH=") + (path ? path : "/usr/bin:/bin"), "HOME=" + scratch,
+                       "TMPDIR=" + scratch, "LANG=C.UTF-8"};
     }
     std::vector<char*> cenv;
     for (std::string& e : environment)
@@ -671,7 +699,7 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
     plan.switchUser = limits.runAs.has_value();
     plan.uid = limits.runAs ? static_cast<uid_t>(limits.runAs->uid) : 0;
     plan.gid = limits.runAs ? static_cast<gid_t>(limits.runAs->gid) : 0;
-    plan.envp = limits.sandbox ? cenv.data() : nullptr;
+    plan.envp = environment.empty() ? nullptr : cenv.data();
     plan.cgroupFds = cgroup ? cgroup->procsFds().data() : nullptr;
     plan.cgroupCount = cgroup ? int(cgroup->procsFds().size()) : 0;
     plan.limitFiles = limits.sandbox.has_value();
@@ -785,6 +813,11 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
                         double(usage.ru_stime.tv_sec) + 1e-6 * double(usage.ru_stime.tv_usec);
     if (!ended) endTime = Clock::now();
     result.seconds = std::chrono::duration<double>(endTime - start).count();
+
+    // Without a sandbox, a run as another user may leave processes behind (setsid(), a double
+    // fork); every process of that user ends with the run, so none outlives it or meets the
+    // next run (the grader makes one such run at a time).
+    if (limits.runAs && !limits.sandbox) killEveryProcessOf(*limits.runAs);
 
     if (limits.sandbox) result.cpuSeconds = std::nan("");
     if (cgroup) {

@@ -26,6 +26,9 @@ namespace mc::grade {
 struct UserId {
     unsigned uid = 0, gid = 0;
     std::string name; ///< for messages
+    /// HOME and TMPDIR of its runs outside a sandbox: a folder this user may write and the
+    /// grader's own files are not in ("": /tmp).
+    std::string scratch;
 };
 
 /// The user called `name` in the system's user database. Throws std::runtime_error naming it
@@ -55,7 +58,10 @@ struct ChildLimits {
     /// before anything else it does, so the program cannot read what that user cannot (the
     /// grader's root-only files: reference solutions, hidden tests). Needs a grader running as
     /// root; otherwise the child fails to start (StartFailed, "setgid: Operation not
-    /// permitted").
+    /// permitted"). Without a sandbox, such a run gets a clean environment (the grader's PATH,
+    /// HOME and TMPDIR = runAs->scratch, LANG=C.UTF-8), and when it ends every process of that
+    /// user is killed, so nothing it started outlives it: the grader makes one such run at a
+    /// time, as a user of its own.
     std::optional<UserId> runAs;
     /// When set, the program runs inside a sandbox made to this spec (sandbox.h), with a clean
     /// environment (PATH, HOME=/tmp, TMPDIR=/tmp, LANG=C.UTF-8 and nothing else), a file-size

@@ -133,7 +133,7 @@ const SandboxSupport& sandboxSupport(unsigned probeUid, unsigned probeGid) {
         ChildLimits limits;
         limits.wallSeconds = 20;
         limits.memoryBytes = 0;
-        if (geteuid() == 0) limits.runAs = UserId{probeUid, probeGid, "a sandbox user"};
+        if (geteuid() == 0) limits.runAs = UserId{probeUid, probeGid, "a sandbox user", ""};
         SandboxSpec spec;
         std::vector<std::string> argv = sandboxedArgv(support, spec, {"/usr/bin/true"});
         const ChildResult r = runChild(argv, limits);

@@ -27,7 +27,7 @@ struct SandboxRun {
     SandboxRun() {
         if (geteuid() == 0) {
             const unsigned uid = freshSandboxUid();
-            user = UserId{uid, uid, "sandbox user " + std::to_string(uid)};
+            user = UserId{uid, uid, "sandbox user " + std::to_string(uid), ""};
         }
         char pattern[] = "/tmp/mclab-sandbox-test-XXXXXX";
         writable = mkdtemp(pattern);
@@ -64,6 +64,18 @@ bool unavailable(const SandboxRun& run) {
     return true;
 }
 
+// Whether the setsid() grandchild of a run with `limits` (test_children/escape.cpp, "survivor")
+// writes `marker` within 3 s, twice the time it waits after the run.
+bool survivorWrites(const ChildLimits& limits, const std::string& marker) {
+    const ChildResult r = runChild({kEscape, "survivor", marker}, limits);
+    INFO(r.explanation());
+    for (int i = 0; i < 60; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (fs::exists(marker)) return true;
+    }
+    return false;
+}
+
 } // namespace
 
 TEST_CASE("a sandboxed program runs and hands back its output", "[sandbox]") {
@@ -80,24 +92,44 @@ TEST_CASE("a sandboxed program runs and hands back its output", "[sandbox]") {
 TEST_CASE("a setsid() grandchild does not outlive a sandboxed run", "[sandbox]") {
     SandboxRun run;
     if (unavailable(run)) return;
-    const std::string marker = run.writable + "/survivor-wrote-this";
-    const ChildResult r = runChild({kEscape, "survivor", marker}, run.limits());
-    INFO(r.explanation() << "\n" << r.output);
-    std::this_thread::sleep_for(std::chrono::milliseconds(2500));
-    CHECK_FALSE(fs::exists(marker));
+    CHECK_FALSE(survivorWrites(run.limits(), run.writable + "/survivor-wrote-this"));
+    // The same program as the grader itself, outside the sandbox, does survive: the check above
+    // can fail.
+    ChildLimits asGrader;
+    asGrader.wallSeconds = 20;
+    CHECK(survivorWrites(asGrader, run.writable + "/control-wrote-this"));
+}
 
-    // The same program outside the sandbox does survive: the check above can fail.
+TEST_CASE("without a sandbox, nothing a run as another user started outlives it",
+          "[sandbox][user]") {
+    SandboxRun run;
+    if (!run.user) {
+        WARN("skipped: only root may run a program as another user");
+        return;
+    }
     ChildLimits plain;
     plain.wallSeconds = 20;
     plain.runAs = run.user;
-    const ChildResult outside = runChild({kEscape, "survivor", marker}, plain);
-    INFO(outside.explanation());
-    bool appeared = false;
-    for (int i = 0; i < 60 && !appeared; ++i) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        appeared = fs::exists(marker);
-    }
-    CHECK(appeared);
+    plain.runAs->scratch = run.writable;
+    CHECK_FALSE(survivorWrites(plain, run.writable + "/survivor-wrote-this"));
+    ChildLimits asGrader; // the control, as above
+    asGrader.wallSeconds = 20;
+    CHECK(survivorWrites(asGrader, run.writable + "/control-wrote-this"));
+
+    // It sees none of the grader's environment, and writes its temporary files in its own
+    // folder.
+    setenv("MCGRADE_TEST_SECRET", "forty-two", 1);
+    const ChildResult env = runChild({kEscape, "environment"}, plain);
+    unsetenv("MCGRADE_TEST_SECRET");
+    INFO(env.output);
+    CHECK(env.output.find("forty-two") == std::string::npos);
+    CHECK(env.output.find("TMPDIR=" + run.writable + "\n") != std::string::npos);
+    CHECK(env.output.find("HOME=" + run.writable + "\n") != std::string::npos);
+    // The control: the grader's own runs keep its environment, so the check above can fail.
+    setenv("MCGRADE_TEST_SECRET", "forty-two", 1);
+    const ChildResult own = runChild({kEscape, "environment"}, asGrader);
+    unsetenv("MCGRADE_TEST_SECRET");
+    CHECK(own.output.find("MCGRADE_TEST_SECRET=forty-two\n") != std::string::npos);
 }
 
 TEST_CASE("the processes of a sandboxed run share one memory limit", "[sandbox]") {
@@ -168,12 +200,12 @@ TEST_CASE("a sandboxed run has no network and a clean environment", "[sandbox]")
     const ChildResult net = runChild({kEscape, "network"}, run.limits());
     CHECK(net.output.find("offline") != std::string::npos);
     setenv("MCGRADE_TEST_SECRET", "forty-two", 1);
-    const ChildResult env = runChild({kEscape, "read", "/proc/self/environ"}, run.limits());
+    const ChildResult env = runChild({kEscape, "environment"}, run.limits());
     unsetenv("MCGRADE_TEST_SECRET");
     INFO(env.output);
-    CHECK(env.output.rfind("read", 0) == 0);
     CHECK(env.output.find("forty-two") == std::string::npos);
-    CHECK(env.output.find("PATH=/usr/bin:/bin") != std::string::npos);
+    CHECK(env.output.find("PATH=/usr/bin:/bin\n") != std::string::npos);
+    CHECK(env.output.find("TMPDIR=/tmp\n") != std::string::npos);
 }
 
 TEST_CASE("a sandboxed run cannot start more processes than its limit", "[sandbox]") {

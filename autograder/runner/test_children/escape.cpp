@@ -4,6 +4,7 @@
 //   shm MIB            fills /dev/shm with MIB MiB
 //   write FILE MIB     writes MIB MiB to FILE
 //   read FILE          prints "read" and the first line of FILE, or "denied"
+//   environment        prints its environment, a variable a line
 //   processes          prints how many processes it can see in /proc
 //   network            prints "connected" if a TCP connection to 127.0.0.1:22 or 1.1.1.1:53 opens
 //   fork K             starts K processes that wait; prints how many forks succeeded
@@ -110,6 +111,11 @@ int main(int argc, char** argv) {
         char line[256] = {0};
         if (!std::fgets(line, sizeof line, f)) line[0] = 0;
         std::printf("read %s", line);
+        return 0;
+    }
+    if (command == "environment") {
+        for (char** e = environ; *e; ++e)
+            std::printf("%s\n", *e);
         return 0;
     }
     if (command == "processes") {
