@@ -547,5 +547,4 @@ std::string buildFolderParent() {
     return rootsAlone ? given.string() : "/tmp";
 }
 
-
 } // namespace mc::grade
