@@ -388,8 +388,8 @@ int runBatch(const BatchOptions& options) {
     const std::string parent = buildFolderParent();
     std::string pattern = (fs::path(parent) / "mclab-batch-XXXXXX").string();
     if (!mkdtemp(pattern.data()))
-        throw std::runtime_error("cannot make a work folder in " +
-                                 parent + ": " + std::strerror(errno));
+        throw std::runtime_error("cannot make a work folder in " + parent + ": " +
+                                 std::strerror(errno));
     const fs::path workRoot = pattern;
     fs::permissions(workRoot, fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec,
                     fs::perm_options::replace);
