@@ -50,12 +50,14 @@ std::vector<std::string> unfoundedBlame(const std::string& diagnosis, const LabS
 }
 
 std::string contradictingTest(const std::string& diagnosis, const std::string& testId,
+                              const std::vector<std::string>& examines,
                               const std::vector<const TestResult*>& results) {
     if (diagnosis.empty()) return "";
     for (const TestResult* r : results)
-        for (const std::string& mistake : r->ruledOut)
-            if (r->id != testId && !mistake.empty() &&
-                diagnosis.compare(0, mistake.size(), mistake) == 0)
+        for (const TestResult::RuledOut& out : r->ruledOut)
+            if (r->id != testId && !out.mistake.empty() &&
+                diagnosis.compare(0, out.mistake.size(), out.mistake) == 0 &&
+                std::find(examines.begin(), examines.end(), out.function) != examines.end())
                 return r->id;
     return "";
 }
@@ -87,7 +89,11 @@ void withholdUnfoundedDiagnoses(const LabSpec& spec, const std::vector<TestResul
             withhold(*r, "would blame " + blamed.front() + ", whose own tests passed");
             continue;
         }
-        const std::string against = contradictingTest(r->diagnosis, r->id, judged);
+        const auto test = std::find_if(spec.tests.begin(), spec.tests.end(),
+                                       [&](const TestSpec& t) { return t.id == r->id; });
+        const std::string against = contradictingTest(
+            r->diagnosis, r->id,
+            test == spec.tests.end() ? std::vector<std::string>{} : test->examines, judged);
         if (!against.empty())
             withhold(*r, "fits here, but " + against + "'s results do not fit that mistake");
     }

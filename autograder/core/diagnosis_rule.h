@@ -18,9 +18,11 @@ namespace mc::grade {
 std::vector<std::string> unfoundedBlame(const std::string& diagnosis, const LabSpec& spec,
                                         const std::vector<const TestResult*>& results);
 
-/// The id of a test among `results`, other than `testId` (the one diagnosing), whose ruledOut
-/// holds the beginning of `diagnosis`; "" when there is none.
+/// The id of a test among `results`, other than `testId` (the one diagnosing, which examines
+/// `examines`), whose ruledOut holds the beginning of `diagnosis` in one of those functions; ""
+/// when there is none.
 std::string contradictingTest(const std::string& diagnosis, const std::string& testId,
+                              const std::vector<std::string>& examines,
                               const std::vector<const TestResult*>& results);
 
 /// Clears every diagnosis among `results` (one lab's) that names a function unfoundedBlame

@@ -41,10 +41,16 @@ struct TestResult {
     /// The catalogued mistake the result looks like, if any ("divides by n - 1 instead of n"),
     /// or "" when it matches none or the test passed.
     std::string diagnosis;
-    /// Mistakes this test's evidence contradicts: each predicted a statistic at every case the
-    /// test ran, and the observations did not fit it. Each is the beginning of the diagnosis that
-    /// would name it; another test's diagnosis that begins so is withheld (diagnosis_rule.h).
-    std::vector<std::string> ruledOut;
+    /// Mistakes this test's evidence contradicts, each in one function: its prediction for that
+    /// function was evaluated at every case the test ran, and the observations did not fit it.
+    /// Another test that examines the function and whose diagnosis begins with the mistake has
+    /// its name withheld (diagnosis_rule.h); the same mistake in another function is not ruled
+    /// out (a student's three estimators are three pieces of code).
+    struct RuledOut {
+        std::string function; ///< the student function judged, e.g. "pathTraceMis"
+        std::string mistake;  ///< the beginning of the diagnosis that would name it
+    };
+    std::vector<RuledOut> ruledOut;
     /// Earlier labs' functions this test relied on, e.g. "lab 2: jittered2D (reference version)".
     std::vector<std::string> reliedOn;
     int statisticalChecks = 0; ///< p-value comparisons made, each at the run's per-check α

@@ -73,14 +73,21 @@ TEST_CASE("diagnosis rule: a mistake another test's results contradict is not na
     const LabSpec spec = lab();
     // stress names a mistake whose prediction closed_form evaluated at every case and found off.
     TestResult closed = result("closed_form", Status::Failed);
-    closed.ruledOut = {"the cone's pdf without its 2π"};
+    closed.ruledOut = {{"sphereLightCone", "the cone's pdf without its 2π"}};
     TestResult stress = result("stress", Status::Failed,
                                "the cone's pdf without its 2π: every value 2π times too large");
     stress.details = {"case a: off", "diagnosis: " + stress.diagnosis + "; fits every case"};
-    CHECK(contradictingTest(stress.diagnosis, "stress", {&closed, &stress}) == "closed_form");
+    const std::vector<std::string> stressExamines = {"sphereLightNaive", "sphereLightCone"};
+    CHECK(contradictingTest(stress.diagnosis, "stress", stressExamines, {&closed, &stress}) ==
+          "closed_form");
     // A test's own ruledOut is no evidence against its own name, and other names are untouched.
-    CHECK(contradictingTest(stress.diagnosis, "closed_form", {&closed, &stress}).empty());
-    CHECK(contradictingTest("squareToCone() is off", "stress", {&closed, &stress}).empty());
+    CHECK(contradictingTest(stress.diagnosis, "closed_form", stressExamines, {&closed, &stress})
+              .empty());
+    CHECK(contradictingTest("squareToCone() is off", "stress", stressExamines, {&closed, &stress})
+              .empty());
+    // The same mistake ruled out in another function is no evidence against it in this one.
+    CHECK(contradictingTest(stress.diagnosis, "stress", {"sphereLightNaive"}, {&closed, &stress})
+              .empty());
 
     withholdUnfoundedDiagnoses(spec, {&closed, &stress});
     CHECK(stress.diagnosis.empty());

@@ -175,6 +175,16 @@ std::vector<std::string> strings(const json& expect, const char* key) {
     return expect[key].get<std::vector<std::string>>();
 }
 
+// A test's output without the lines of names the grader withheld ("no diagnosis: \"...\" fits
+// here, but ..."): what it shows a student as found.
+std::string givenText(const std::string& output) {
+    std::string kept, line;
+    std::istringstream in(output);
+    while (std::getline(in, line))
+        if (line.find("no diagnosis: ") == std::string::npos) kept += line + "\n";
+    return kept;
+}
+
 bool identifierChar(char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
 }
@@ -473,7 +483,8 @@ int main(int argc, char** argv) {
             problems.push_back(id + " should fail but " + t["status"].get<std::string>() +
                                " with score " + t["score"].dump());
             show(id);
-        } else if (!diagnosis.empty() && output(id).find(diagnosis) == std::string::npos) {
+        } else if (!diagnosis.empty() &&
+                   givenText(output(id)).find(diagnosis) == std::string::npos) {
             problems.push_back(id + " failed, but its output does not contain the diagnosis \"" +
                                diagnosis + "\"");
             show(id);

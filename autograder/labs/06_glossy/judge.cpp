@@ -37,10 +37,17 @@ const char* const kBelowNegative =
 const char* const kBelowCounted =
     "directions below the surface counted (|ωᵢ·n|, or a BRDF that is not 0 there): ωᵢ·n ≤ 0 "
     "must contribute 0";
-const char* const kHitNormalNotTurned =
-    "the hit's normal not turned toward the arriving ray: a diffuse surface met from its back "
-    "side gets no direct light (flip hit.surface.n when it faces away from the ray, as glossy.h "
-    "says, before directLight)";
+const char* const kWoBelowCounted =
+    "wo below the surface not checked: phongBrdf() must be 0 when wo·n ≤ 0 as well as when "
+    "ωᵢ·n ≤ 0";
+const char* const kBackSideDark =
+    "a diffuse surface met from its back side gets no direct light at all, as when the hit's "
+    "normal is not turned toward the arriving ray or the point handed to directLight lies behind "
+    "the surface: turn hit.surface.n toward the ray (as glossy.h says) and hand directLight the "
+    "hit with that normal";
+const char* const kBackEmission =
+    "a light's back side counted as emitting: a light emits from its front side only, and "
+    "scene.emitted(primitive, hit, -wi) is 0 behind it";
 const char* kChannel[3] = {"R", "G", "B"};
 
 std::string arg(const char* key, std::uint64_t v) {
@@ -479,7 +486,7 @@ void brdfTest(TestContext& ctx, TestResult& r) {
     const std::vector<BrdfInput> in = brdfInputs();
     ctx.run({"brdf"});
     const std::vector<double>& f = ctx.values("values", 3 * in.size());
-    std::size_t bad = 0, belowWrong = 0, belowInputs = 0;
+    std::size_t bad = 0, belowWrong = 0, belowInputs = 0, woOnlyWrong = 0;
     std::string first;
     for (std::size_t i = 0; i < in.size(); ++i) {
         const double lobe = phongLobeValue(in[i].exponent, in[i].n, in[i].wo, in[i].wi);
@@ -489,6 +496,8 @@ void brdfTest(TestContext& ctx, TestResult& r) {
         const bool ok = isFinite(got) && maxComponent(absVec(got - want)) <= 1e-8 * scale;
         belowInputs += below;
         if (!ok && below) ++belowWrong;
+        if (!ok && glm::dot(in[i].wi, in[i].n) > 0.0 && glm::dot(in[i].wo, in[i].n) <= 0.0)
+            ++woOnlyWrong;
         if (!ok && bad++ == 0)
             first = "n = " + num(in[i].exponent) + ", ωᵢ·n = " + num(glm::dot(in[i].wi, in[i].n)) +
                     ", wo·n = " + num(glm::dot(in[i].wo, in[i].n)) + ": got " + vec(got) +
@@ -503,9 +512,11 @@ void brdfTest(TestContext& ctx, TestResult& r) {
             r.details);
     finish(r, v, "phongBrdf() is the normalized Phong lobe", "phongBrdf() is wrong");
     if (belowWrong > 0 && belowWrong == bad) {
-        r.diagnosis = kBelowCounted;
+        // Which direction's test is missing: wrong only where wo alone is below names wo.
+        r.diagnosis = woOnlyWrong == bad ? kWoBelowCounted : kBelowCounted;
         r.details.push_back("diagnosis: wrong only where ωᵢ or wo lies below the surface (" +
-                            str(belowWrong) + " of " + str(belowInputs) + " such inputs)");
+                            str(belowWrong) + " of " + str(belowInputs) + " such inputs; " +
+                            str(woOnlyWrong) + " with wo alone below)");
     }
 }
 
@@ -703,7 +714,9 @@ std::string diagnoseFurnace(const std::vector<FurnaceRun>& runs, const FurnaceEv
         }
         if (all && distinguishes) return m.description;
     }
-    bool normalRight = false, obliqueWrong = false, normalWrong = false;
+    // The lobe about the normal: right at normal incidence, and at oblique incidence its
+    // directions miss the BRDF's lobe about the mirror direction, so a wrong mean there is low.
+    bool normalRight = false, obliqueWrong = false, normalWrong = false, obliqueHigh = false;
     for (const FurnaceRun* r : usable) {
         const bool ok = fits(*r, r->exact);
         if (r->c->thetaR == 0.0) {
@@ -711,9 +724,11 @@ std::string diagnoseFurnace(const std::vector<FurnaceRun>& runs, const FurnaceEv
             normalWrong = normalWrong || !ok;
         } else {
             obliqueWrong = obliqueWrong || !ok;
+            obliqueHigh = obliqueHigh || (!ok && r->channel[0].mean > r->exact.x);
         }
     }
-    if (normalRight && !normalWrong && obliqueWrong && ev.pdfRight && ev.brdfRight && ev.lobeRight)
+    if (normalRight && !normalWrong && obliqueWrong && !obliqueHigh && ev.pdfRight &&
+        ev.brdfRight && ev.lobeRight)
         return kAboutNormal;
     return "";
 }
@@ -792,10 +807,11 @@ void furnaceTest(TestContext& ctx, TestResult& r) {
 void diffuseHitTest(TestContext& ctx, TestResult& r) {
     const int samples = ctx.param("samples"), reps = ctx.param("reps");
     const Vec3 exact = lab6::diffuseHitMean(), bound = lab6::diffuseHitBound();
-    const char* const sideName[2] = {"the square facing x", "the square seen from its back"};
+    const char* const sideName[2] = {"the frame facing x", "the frame seen from its back"};
     Verdicts v;
-    bool allZero[2] = {false, false}, sideFits[2] = {true, true};
-    double ratio[2] = {NAN, NAN};
+    bool allZero[2] = {false, false}, sideFits[2] = {true, true}, finite[2] = {false, false};
+    Summary summary[2][3];
+    double lowest[2][3], highest[2][3];
     for (int side = 0; side < 2; ++side) {
         const std::vector<std::string> args{
             "diffuse", arg("side", std::uint64_t(side)), arg("samples", std::uint64_t(samples)),
@@ -811,6 +827,7 @@ void diffuseHitTest(TestContext& ctx, TestResult& r) {
             sideFits[side] = false;
             continue;
         }
+        finite[side] = true;
         allZero[side] = std::all_of(e.begin(), e.end(), [](double x) { return x == 0.0; });
         for (int k = 0; k < 3; ++k) {
             std::vector<double> c;
@@ -818,10 +835,11 @@ void diffuseHitTest(TestContext& ctx, TestResult& r) {
                 c.push_back(e[j]);
             const double lo = *std::min_element(c.begin(), c.end()),
                          hi = *std::max_element(c.begin(), c.end());
+            summary[side][k] = summarize(c);
+            lowest[side][k] = lo;
+            highest[side][k] = hi;
             // A little room above the bound for rounding; a wider range keeps the test valid.
             const double range = bound[k] * (1.0 + 1e-9);
-            const Summary s = summarize(c);
-            if (k == 0) ratio[side] = s.mean / exact.x;
             if (lo < 0.0 || hi > range) {
                 v.check(false,
                         where + kChannel[k] + " an estimate of " + num(lo < 0.0 ? lo : hi) +
@@ -831,25 +849,51 @@ void diffuseHitTest(TestContext& ctx, TestResult& r) {
                 sideFits[side] = false;
                 continue;
             }
-            const Verdict t =
-                judge(empiricalBernsteinTest(s, exact[k], range, lo, hi), ctx.alpha());
+            const Verdict t = judge(
+                empiricalBernsteinTest(summary[side][k], exact[k], range, lo, hi), ctx.alpha());
             sideFits[side] = sideFits[side] && t.pass;
             v.check(t.pass, where + kChannel[k] + " " + t.text, r.details);
         }
     }
     finish(r, v,
-           "glossyReflection() is unbiased where its rays meet a diffuse surface, from either side",
-           "glossyReflection() is biased where its rays meet a diffuse surface");
+           "glossyReflection() is unbiased where its rays meet a diffuse surface from either side, "
+           "or a light from behind",
+           "glossyReflection() is biased where its rays meet a diffuse surface or a light from "
+           "behind");
     if (v.passed) return;
-    // The mistake's own prediction: with the normal as the hit gives it, D seen from its back
-    // gets no direct light at all (directLight counts no light behind its normal), so every
-    // estimate there is exactly 0, while the side facing x is right.
+    // Each mistake's own prediction. With the hit's normal facing away from the ray, the frame
+    // seen from its back gets no direct light at all (directLight counts no light behind its
+    // normal, and a point moved behind the surface has every shadow ray blocked): every estimate
+    // there is exactly 0, while the side facing x is right.
     if (sideFits[0] && allZero[1]) {
-        r.diagnosis = kHitNormalNotTurned;
+        r.diagnosis = kBackSideDark;
         return;
     }
-    r.details.push_back("diagnosis: mean / exact (R) " + num(ratio[0]) + " with " + sideName[0] +
-                        ", " + num(ratio[1]) + " with " + sideName[1]);
+    // Counting a light's back side adds its emission wherever the rays meet the hole's light:
+    // the mean backEmissionMean() on both sides, judged as the exact one is, on the range that
+    // mistake allows.
+    const Vec3 back = lab6::backEmissionMean();
+    const Vec3 backRange = bound + kDiffuseHitSpecular * kDiffuseHitRadiance *
+                                       ((kDiffuseHitExponent + 2.0) / (kDiffuseHitExponent + 1.0));
+    bool fitsBack = finite[0] && finite[1];
+    for (int side = 0; side < 2 && fitsBack; ++side)
+        for (int k = 0; k < 3 && fitsBack; ++k)
+            fitsBack =
+                lowest[side][k] >= 0.0 && highest[side][k] <= backRange[k] * (1.0 + 1e-9) &&
+                judge(empiricalBernsteinTest(summary[side][k], back[k], backRange[k] * (1.0 + 1e-9),
+                                             lowest[side][k], highest[side][k]),
+                      ctx.alpha())
+                    .pass;
+    if (fitsBack && !sideFits[0] && !sideFits[1]) {
+        r.diagnosis = kBackEmission;
+        return;
+    }
+    std::string ratios;
+    for (int side = 0; side < 2; ++side)
+        if (finite[side])
+            ratios += (ratios.empty() ? "" : ", ") + num(summary[side][0].mean / exact.x) +
+                      " with " + sideName[side];
+    if (!ratios.empty()) r.details.push_back("diagnosis: mean / exact (R) " + ratios);
 }
 
 CheckCount perExponent(int perOne) {

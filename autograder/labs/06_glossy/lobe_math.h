@@ -278,15 +278,17 @@ inline constexpr int kSingularReps = 64;
 inline constexpr double kFurnaceHalfSide = 1.0;
 
 // ---------------------------------------------------------------------------------------------
-// The diffuse-hit case: what glossyReflection() gives where its rays meet a diffuse surface.
-// x at the origin, normal +z, seen at normal incidence (wo = +z, so the lobe's axis is +z),
-// under a diffuse square D (albedo ρ, side 2·kDiffuseHalfSide, in the plane z = kDiffuseHeight)
-// which only a square light (radiance Lₑ, side 2·kHitLightHalfSide, in the plane z =
-// kHitLightHeight < 0, facing +z) lights, from below, through x's plane (which holds no
-// geometry: the glossy rays go up and never meet the light). D is built facing x (normal −z) or
-// facing away from it (normal +z); the contract turns the hit's normal toward the arriving ray,
-// so both give the same answer.
-inline constexpr double kDiffuseHalfSide = 2.0, kDiffuseHeight = 1.0;
+// The diffuse-hit case: what glossyReflection() gives where its rays meet a diffuse surface, or
+// the back of a light. x at the origin, normal +z, seen at normal incidence (wo = +z, so the
+// lobe's axis is +z), under a square frame D of diffuse quads (albedo ρ, outer half side
+// kDiffuseHalfSide, in the plane z = kDiffuseHeight) whose hole, of half side kBackLightHalfSide,
+// is a light facing up, away from x: its back side, which emits nothing, is what the rays near
+// the lobe's axis meet. D is lit only by a square light (radiance Lₑ, half side
+// kHitLightHalfSide, in the plane z = kHitLightHeight < 0, facing +z) from below, through x's
+// plane, which holds no geometry (the glossy rays go up and never meet that light). D is built
+// facing x (normal −z) or facing away from it (normal +z); the contract turns the hit's normal
+// toward the arriving ray, so both give the same answer.
+inline constexpr double kDiffuseHalfSide = 2.0, kDiffuseHeight = 1.0, kBackLightHalfSide = 0.3;
 inline constexpr double kHitLightHalfSide = 1.0, kHitLightHeight = -1.0;
 inline constexpr double kDiffuseHitExponent = 10.0;
 inline const Vec3 kDiffuseHitAlbedo{0.8, 0.6, 0.4};

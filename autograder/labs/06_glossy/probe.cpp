@@ -19,7 +19,7 @@
 //   probe furnace case=C samples=N reps=R seed=S -> "estimates": R × RGB glossyReflection()
 //                                        inside the furnace box; replicate r uses Rng(S, r)
 //   probe diffuse side=0|1 samples=N reps=R seed=S -> "estimates": R × RGB glossyReflection() at
-//                                        the diffuse-hit case, the square facing x (0) or away (1)
+//                                        the diffuse-hit case, the frame facing x (0) or away (1)
 //   probe render scene=NAME samples=N width=W spp=S seed=X -> the scene's image (image_test.h)
 //   (lobe, furnace and diffuse take "pick=i,j,...": only those inputs or replicates, for the
 //   grader's replay in a fresh process)
@@ -68,20 +68,28 @@ mc::Scene furnaceScene(const FurnaceCase& c) {
     return scene;
 }
 
-// The diffuse-hit scene (lobe_math.h): the diffuse square facing x, or facing away from it, and
-// the light below x's plane.
+// The diffuse-hit scene (lobe_math.h): the diffuse frame facing x, or facing away from it, the
+// light in its hole facing away from x, and the light below x's plane.
 mc::Scene diffuseHitScene(bool facingAway) {
     mc::Scene scene;
-    const double h = kDiffuseHalfSide, l = kHitLightHalfSide;
-    mc::Vec3 u(2.0 * h, 0.0, 0.0), v(0.0, 2.0 * h, 0.0); // u × v = +z: facing away from x
-    if (!facingAway) std::swap(u, v);
+    const double a = kDiffuseHalfSide, b = kBackLightHalfSide, z = kDiffuseHeight;
     mc::Material diffuse;
     diffuse.diffuse = kDiffuseHitAlbedo;
     scene.materials.push_back(diffuse);
-    scene.add(mc::Quad{mc::Vec3(-h, -h, kDiffuseHeight), u, v}, 0);
-    const mc::Quad light{mc::Vec3(-l, -l, kHitLightHeight), mc::Vec3(2.0 * l, 0.0, 0.0),
+    // The frame's four quads, [x0, x1] × [y0, y1] each; u × v = +z faces away from x.
+    const double pieces[4][4] = {{-a, -b, -a, a}, {b, a, -a, a}, {-b, b, -a, -b}, {-b, b, b, a}};
+    for (const auto& q : pieces) {
+        mc::Vec3 u(q[1] - q[0], 0.0, 0.0), v(0.0, q[3] - q[2], 0.0);
+        if (!facingAway) std::swap(u, v);
+        scene.add(mc::Quad{mc::Vec3(q[0], q[2], z), u, v}, 0);
+    }
+    const mc::Quad hole{mc::Vec3(-b, -b, z), mc::Vec3(2.0 * b, 0.0, 0.0),
+                        mc::Vec3(0.0, 2.0 * b, 0.0)}; // facing +z, away from x
+    scene.makeLight(scene.add(hole, mc::kNone), kDiffuseHitRadiance);
+    const double l = kHitLightHalfSide;
+    const mc::Quad below{mc::Vec3(-l, -l, kHitLightHeight), mc::Vec3(2.0 * l, 0.0, 0.0),
                          mc::Vec3(0.0, 2.0 * l, 0.0)}; // facing +z, toward D
-    scene.makeLight(scene.add(light, mc::kNone), kDiffuseHitRadiance);
+    scene.makeLight(scene.add(below, mc::kNone), kDiffuseHitRadiance);
     scene.build();
     return scene;
 }

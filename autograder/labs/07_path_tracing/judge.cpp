@@ -506,8 +506,11 @@ const std::vector<PredictedMistake>& predictedMistakes() {
          {Strategy::Bsdf, Strategy::Nee, Strategy::Mis},
          1,
          [](const PathCase& c, Strategy, int, Prediction& p) {
-             p.mean = c.scene == SceneKind::Furnace ? furnaceTo(c, c.maxDepth - 1) : Vec3(0.0);
-             return c.scene == SceneKind::Furnace || c.maxDepth == 1;
+             // Only the furnace tells it apart: at one bounce it predicts 0, as anything that
+             // loses all the light does.
+             if (c.scene != SceneKind::Furnace) return false;
+             p.mean = furnaceTo(c, c.maxDepth - 1);
+             return true;
          }},
         {"the hit's normal not turned toward the arriving ray: a surface seen from its back "
          "side then samples and lights the side away from the path (every surface reflects on "
@@ -530,9 +533,9 @@ const std::vector<PredictedMistake>& predictedMistakes() {
                  p.mean = kFurnaceRadiance * (1.0 + double(c.maxDepth) * perBounce);
                  return true;
              }
-             const Material f = floorMaterial(c);
-             if (f.isGlossy()) return false;
-             p.mean = exactDirect(c) / f.diffuse; // Lₑ·E/π: the hit without the albedo
+             // At one bounce next-event estimation never uses β (its light sample is at vertex
+             // 0, where β = 1): the mistake predicts the exact answer there.
+             p.mean = s == Strategy::Nee ? exactDirect(c) : bsdfUnweightedDirect(c);
              return true;
          }},
         // Σ ∫ (w_light + 1)·f·Lₑ·cos θ dω: each path counted 1 + w_light times.
@@ -598,7 +601,7 @@ bool fitsAll(const CaseResult& r, const Prediction& p) {
 // how closely its prediction fits.
 std::string nameMistake(Strategy strategy, const std::vector<PathCase>& cases,
                         const std::vector<Vec3>& exact, const std::vector<CaseResult>& results,
-                        std::string& evidence, std::vector<std::string>& ruledOut) {
+                        std::string& evidence, std::vector<TestResult::RuledOut>& ruledOut) {
     bool exactFits = true;
     for (std::size_t i = 0; exactFits && i < cases.size(); ++i)
         exactFits = fitsAll(results[i], {exact[i]});
@@ -646,7 +649,8 @@ std::string nameMistake(Strategy strategy, const std::vector<PathCase>& cases,
                 predictedEverywhere = predictedEverywhere || rest;
             }
         }
-        if (predictedEverywhere && !anyFits) ruledOut.push_back(m.name);
+        if (predictedEverywhere && !anyFits)
+            ruledOut.push_back({strategyFunction(strategy), m.name});
     }
     if (exactFits || named.size() != 1) return "";
     evidence = fit.front();

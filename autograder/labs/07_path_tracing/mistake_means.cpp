@@ -441,35 +441,65 @@ Vec3 integrateOverLight(const Scene& scene, const Light& light, const Vec3& x,
     }
 }
 
+namespace {
+
+// bsdf.h's mixture at the floor point seen from the case's camera: its pdf per steradian toward
+// wi (the diffuse part chosen with probability ρ̄/(ρ̄ + k̄_s)), and f = ρ/π + k_s·(n+2)/(2π)·cosⁿα.
+struct FloorBsdf {
+    Material m;
+    Vec3 n = kFloorNormal, mirror;
+    double pDiffuse = 0.0;
+
+    explicit FloorBsdf(const PathCase& c) : m(floorMaterial(c)) {
+        Rng unused;
+        const Vec3 wo = -cameraRay(c, unused).d;
+        mirror = 2.0 * glm::dot(wo, n) * n - wo;
+        const double d = meanOf(m.diffuse), s = meanOf(m.specular);
+        pDiffuse = d + s > 0.0 ? d / (d + s) : 0.0;
+    }
+    double lobe(const Vec3& wi) const {
+        return m.isGlossy() ? std::pow(std::max(0.0, glm::dot(wi, mirror)), m.exponent) : 0.0;
+    }
+    Vec3 f(const Vec3& wi) const {
+        return m.diffuse * kInvPi + m.specular * ((m.exponent + 2.0) * kInv2Pi * lobe(wi));
+    }
+    double pdf(const Vec3& wi) const {
+        const double cosI = glm::dot(n, wi);
+        if (!(cosI > 0.0)) return 0.0;
+        return pDiffuse * cosI * kInvPi +
+               (1.0 - pDiffuse) * (m.exponent + 1.0) * kInv2Pi * lobe(wi);
+    }
+};
+
+} // namespace
+
+Vec3 bsdfUnweightedDirect(const PathCase& c) {
+    const Scene scene = buildScene(c);
+    const FloorBsdf b(c);
+    Vec3 sum(0.0);
+    for (const Light& light : scene.lights)
+        sum += light.radiance *
+               integrateOverLight(scene, light, kFloorPoint,
+                                  [&](const Vec3& wi, double) { return Vec3(b.pdf(wi)); });
+    return sum;
+}
+
 Vec3 misDirect(const PathCase& c, const MisRule& rule) {
     const Scene scene = buildScene(c);
-    const Material m = floorMaterial(c);
+    const FloorBsdf b(c);
     const std::vector<double> pmf = lightPmf(scene);
-    Rng unused;
-    const Vec3 wo = -cameraRay(c, unused).d, n = kFloorNormal;
-    const Vec3 mirror = 2.0 * glm::dot(wo, n) * n - wo;
-    // bsdf.h: the mixture's diffuse probability and pdf, f = ρ/π + k_s·(n+2)/(2π)·cosⁿα.
-    const double d = meanOf(m.diffuse), s = meanOf(m.specular);
-    const double pDiffuse = d + s > 0.0 ? d / (d + s) : 0.0;
     Vec3 sum(0.0);
     for (std::size_t l = 0; l < scene.lights.size(); ++l) {
         const Light& light = scene.lights[l];
         const double choice = rule.everyLight ? 1.0 : pmf[l];
-        sum +=
-            light.radiance *
-            integrateOverLight(scene, light, kFloorPoint, [&](const Vec3& wi, double pdf) {
-                const double cosI = glm::dot(n, wi);
-                if (!(cosI > 0.0)) return Vec3(0.0);
-                const double lobe =
-                    m.isGlossy() ? std::pow(std::max(0.0, glm::dot(wi, mirror)), m.exponent) : 0.0;
-                const Vec3 f =
-                    m.diffuse * kInvPi + m.specular * ((m.exponent + 2.0) * kInv2Pi * lobe);
-                const double pBsdf = pDiffuse * cosI * kInvPi +
-                                     (1.0 - pDiffuse) * (m.exponent + 1.0) * kInv2Pi * lobe;
-                const double pLight = choice * pdf;
-                return f * (cosI * (misWeight(rule.light, pLight, pBsdf) +
-                                    misWeight(rule.bsdf, pBsdf, pLight)));
-            });
+        sum += light.radiance *
+               integrateOverLight(scene, light, kFloorPoint, [&](const Vec3& wi, double pdf) {
+                   const double cosI = glm::dot(b.n, wi);
+                   if (!(cosI > 0.0)) return Vec3(0.0);
+                   const double pBsdf = b.pdf(wi), pLight = choice * pdf;
+                   return b.f(wi) * (cosI * (misWeight(rule.light, pLight, pBsdf) +
+                                             misWeight(rule.bsdf, pBsdf, pLight)));
+               });
     }
     return sum;
 }

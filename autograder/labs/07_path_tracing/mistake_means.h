@@ -34,6 +34,11 @@ struct MisRule {
 Vec3 integrateOverLight(const Scene& scene, const Light& light, const Vec3& x,
                         const std::function<Vec3(const Vec3& wi, double pdf)>& g);
 
+/// pathTraceBsdf's mean at a direct-light case (maxDepth 1) when the throughput is never
+/// multiplied by a bounce's weight: each BSDF-sampled direction that meets a light's front side
+/// brings its Lₑ, so Σ over the lights of Lₑ·∫ p_bsdf dω over each one's front side, RGB.
+Vec3 bsdfUnweightedDirect(const PathCase& c);
+
 /// pathTraceMis's mean at a direct-light case (maxDepth 1) under `rule`: Σ over the lights of
 /// ∫ (w_light + w_bsdf)·f·Lₑ·cos θ dω over each one's front side (integrateOverLight). It is
 /// exactDirect(c) when the two weights sum to 1.
