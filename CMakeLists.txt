@@ -82,6 +82,7 @@ endif()
 set(MCLAB_TESTS_BUILT ${MCLAB_BUILD_TESTS} CACHE INTERNAL "whether this configure found Catch2 and built the tests")
 
 include(cmake/lab_manifest.cmake)
+include(cmake/demo_benchmarks.cmake)
 
 add_subdirectory(common)
 add_subdirectory(apps)

@@ -14,14 +14,9 @@ if(TARGET mclab-demo)
     endif()
   endforeach()
   # The time-against-error sections come from the benchmarks, as ./mclab demo runs them.
-  foreach(pair "02_time_against_error=mclab-bench-integrate" "03_time_against_error=mclab-bench-disc"
-               "04_time_against_error=mclab-bench-area-light")
-    string(REPLACE "=" ";" parts ${pair})
-    list(GET parts 0 section)
-    list(GET parts 1 bench)
-    if(TARGET ${bench})
-      list(APPEND demo_drivers --driver ${section}=$<TARGET_FILE:${bench}>)
-    endif()
+  mclab_demo_benchmarks(benchmarks)
+  foreach(benchmark ${benchmarks})
+    list(APPEND demo_drivers --driver ${benchmark})
   endforeach()
   set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_demo_page.sh --demo $<TARGET_FILE:mclab-demo>
             ${demo_drivers})

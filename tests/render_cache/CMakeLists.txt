@@ -9,15 +9,8 @@ if(TARGET mclab-demo)
       list(APPEND programs ${lab}=$<TARGET_FILE:lab${lab}_solution>)
     endif()
   endforeach()
-  foreach(pair "02_time_against_error=mclab-bench-integrate" "03_time_against_error=mclab-bench-disc"
-               "04_time_against_error=mclab-bench-area-light" "07_time_against_error=mclab-bench-path")
-    string(REPLACE "=" ";" parts ${pair})
-    list(GET parts 0 section)
-    list(GET parts 1 bench)
-    if(TARGET ${bench})
-      list(APPEND programs ${section}=$<TARGET_FILE:${bench}>)
-    endif()
-  endforeach()
+  mclab_demo_benchmarks(benchmarks)
+  list(APPEND programs ${benchmarks})
   add_test(NAME render_cache/demo_reuses_everything
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/demo_reuses_everything_test.sh
                    ${CMAKE_CURRENT_BINARY_DIR}/demo_twice $<TARGET_FILE:mclab-demo> ${programs})

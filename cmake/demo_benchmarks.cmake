@@ -1,0 +1,15 @@
+# The benchmarks the demo runs (bench/demo_benchmarks.txt) that this build has, as a list of
+# FOLDER=PROGRAM_PATH generator expressions in outVar.
+function(mclab_demo_benchmarks outVar)
+  set(list ${PROJECT_SOURCE_DIR}/bench/demo_benchmarks.txt)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${list})
+  file(STRINGS ${list} lines REGEX "^[^#]")
+  set(pairs)
+  foreach(line ${lines})
+    string(REGEX MATCH "^([^ ]+) +([^ ]+)" matched "${line}")
+    if(matched AND TARGET ${CMAKE_MATCH_2})
+      list(APPEND pairs ${CMAKE_MATCH_1}=$<TARGET_FILE:${CMAKE_MATCH_2}>)
+    endif()
+  endforeach()
+  set(${outVar} ${pairs} PARENT_SCOPE)
+endfunction()
