@@ -282,7 +282,8 @@ int main(int argc, char** argv) {
                              : ""),
          {{"relMSE against time" + earlier, table}},
          {{"relmse_vs_time_lab7_cornell.svg", "The Cornell box" + earlier,
-           "Lower left is better: less error for less time."},
+           "Lower left is better: less error for less time. NEE's line lies under MIS's: the "
+           "power heuristic gives the BSDF-sampled hits of this large light a weight near 0."},
           {"relmse_vs_time_lab7_veach.svg", "Veach's plates" + earlier,
            "Lower left is better: less error for less time."}}});
     return 0;
