@@ -771,8 +771,10 @@ EfficiencyRun runEfficiency(TestContext& ctx, bool veach, std::size_t points, st
 
 // The two-sample Kolmogorov–Smirnov test: D = sup |F_a − F_b| of the two empirical
 // distributions, and its p-value by Kolmogorov's limiting law with Stephens' small-sample
-// correction. Valid for any law; conservative where the laws have atoms (ties are stepped over
-// together, as the distributions themselves jump).
+// correction. Valid for any law; where the laws have atoms (ties are stepped over together, as
+// the distributions themselves jump) its p-value is too large, which rejects less often, and, as
+// the constant-weights name is given on a failure to reject, leans toward giving that name (the
+// laws it tells apart are far apart: docs/autograder.md).
 struct KsResult {
     double d = 0.0, p = 1.0;
 };
@@ -794,7 +796,7 @@ KsResult twoSampleKs(std::vector<double> a, std::vector<double> b) {
     const double lambda = (std::sqrt(ne) + 0.12 + 0.11 / std::sqrt(ne)) * r.d;
     if (lambda < 1.18) {
         // Q(λ) = 1 − √(2π)/λ·Σ exp(−(2j − 1)²π²/(8λ²)), which converges fast for small λ.
-        if (lambda < 0.2) return r; // Q > 1 − 1e-25
+        if (lambda < 0.2) return r; // Q > 1 − 1e-12
         double sum = 0.0;
         for (int j = 1; j <= 8; ++j)
             sum +=

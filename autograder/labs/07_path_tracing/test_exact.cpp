@@ -299,7 +299,7 @@ TEST_CASE("lab 7 furnace chain: mass kept, its camera law, its stationary law, i
         // Vertex 11: the chain has forgotten where it began; the uniform law by area (the
         // bounce's kernel is symmetric) gives (2·1 + 4·1/3)/6 for x², 0 for the rest.
         CHECK(furnaceVertexMeans(c, 12, g).back() == Approx(5.0 / 9.0).epsilon(1e-3));
-        // 4 × 4 cells a face against 8 × 8: within 2e-3 of g's spread (about 1.5) at every
+        // 4 × 4 cells a face against 8 × 8: within 3e-3 of g's spread (about 1.5) at every
         // vertex.
         const std::vector<double> coarse = furnaceVertexMeans(c, 6, g, 4),
                                   fine = furnaceVertexMeans(c, 6, g, 8);
