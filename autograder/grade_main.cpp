@@ -240,6 +240,10 @@ Options parse(int argc, char** argv, const std::vector<std::string>& labs) {
         } catch (const std::exception& e) {
             usage(std::string("--run-as: ") + e.what());
         }
+        if (o.grade.probeUser->uid == 0)
+            usage("--run-as " + o.runAs +
+                  " would run student code as root; name a user of the "
+                  "grader's own, who owns nothing (docs/gradescope.md, \"Isolation\")");
         // Switching users protects only what the user cannot read.
         for (const char* secret : {"solutions", "autograder"}) {
             const fs::path dir = fs::path(suiteRoot()) / secret;

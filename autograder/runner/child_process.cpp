@@ -255,6 +255,7 @@ void closeRange(unsigned first, unsigned last, int maxFd) {
 // signal nothing else, and kill(-1) passes over the caller itself). Twice: a process that forked
 // as the first pass ran is caught by the second. Async-signal-safe calls only, as in execChild.
 void killEveryProcessOf(const UserId& user) {
+    if (user.uid == 0 || user.uid == geteuid()) return; // never root's or the grader's own
     const pid_t killer = fork();
     if (killer < 0) return;
     if (killer == 0) {
