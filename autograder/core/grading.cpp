@@ -138,6 +138,7 @@ TestResult Grader::runTest(Lab& lab, const TestSpec& t, std::uint64_t seed) {
         ctx.setProbeUser(options_.probeUser);
         if (options_.sandbox) ctx.setSandbox(probeSandbox(spec));
         ctx.setParallelRuns(def.timed ? 1 : testWorkers());
+        ctx.setTimed(def.timed);
         try {
             def.body(ctx, r);
         } catch (const ProbeFailure& f) {

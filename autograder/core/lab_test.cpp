@@ -47,6 +47,9 @@ const ChannelData& TestContext::runWith(const std::string& probe,
     limits.wallSeconds = lab_.seconds;
     limits.memoryBytes = std::size_t(lab_.memoryMiB * 1024.0 * 1024.0);
     limits.runAs = probeUser_;
+    // Without a sandbox (ChildLimits::userProcesses): a timed probe alone, others with a few
+    // threads of their own (a render's worker), never enough to fill the process table.
+    limits.userProcesses = timed_ ? 1 : 16;
     limits.channelNonce = freshNonce();
     if (sandbox_) {
         limits.sandbox = sandbox_;

@@ -107,6 +107,9 @@ public:
     /// Probe runs forEachCase may have in flight at once: the grader's share of the cores (1 for
     /// a test that times the student's code, or where runs must hold one memory limit at a time).
     void setParallelRuns(unsigned n) { parallelRuns_ = n ? n : 1; }
+    /// Whether the test times the student's code (TestDefinition::timed): without a sandbox its
+    /// probe may then start no process or thread, whose CPU time the grader could not see.
+    void setTimed(bool timed) { timed_ = timed; }
     unsigned parallelRuns() const { return parallelRuns_; }
 
     /// What the student's code printed over all runs of this test (truncated).
@@ -127,6 +130,7 @@ private:
     std::optional<UserId> probeUser_;
     std::optional<SandboxSpec> sandbox_;
     unsigned parallelRuns_ = 1;
+    bool timed_ = false;
     void addOutput(const std::string& text);
 };
 

@@ -72,6 +72,7 @@ bool compile(const std::vector<std::string>& argv, const std::string& output,
     limits.memoryBytes = sandbox ? 0 : kCompileMemoryBytes;
     limits.keepOutputBytes = 64 << 10;
     limits.runAs = as;
+    limits.userProcesses = 64; // without a sandbox: the compiler's own processes
     limits.sandbox = sandbox;
     const ChildResult r = runChild(argv, limits);
     log += r.output;

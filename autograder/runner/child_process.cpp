@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <dirent.h>
 #include <fcntl.h>
 #include <grp.h>
 #include <memory>
@@ -18,6 +19,7 @@
 #include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <system_error>
@@ -251,13 +253,35 @@ void closeRange(unsigned first, unsigned last, int maxFd) {
     failInChild(plan, kStepExec);
 }
 
+// How many processes /proc lists as `uid`'s (each /proc/PID is owned by its process's user).
+int processesOf(unsigned uid) {
+    int count = 0;
+    DIR* proc = opendir("/proc");
+    if (!proc) return 0;
+    while (const dirent* e = readdir(proc)) {
+        if (e->d_name[0] < '1' || e->d_name[0] > '9') continue;
+        struct stat st;
+        if (fstatat(dirfd(proc), e->d_name, &st, 0) == 0 && st.st_uid == uid) ++count;
+    }
+    closedir(proc);
+    return count;
+}
+
 // Sends SIGKILL to every process of `user`, from a child that takes that user's ids (so it can
 // signal nothing else, and kill(-1) passes over the caller itself). Twice: a process that forked
 // as the first pass ran is caught by the second. Async-signal-safe calls only, as in execChild.
 void killEveryProcessOf(const UserId& user) {
     if (user.uid == 0 || user.uid == geteuid()) return; // never root's or the grader's own
-    const pid_t killer = fork();
-    if (killer < 0) return;
+    pid_t killer = fork();
+    for (int attempt = 0; killer < 0 && attempt < 50; ++attempt) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20)); // a full process table
+        killer = fork();
+    }
+    if (killer < 0) {
+        std::fprintf(stderr, "mclab grade: cannot fork to end %s's processes: %s\n",
+                     user.name.c_str(), std::strerror(errno));
+        return;
+    }
     if (killer == 0) {
         if (setgroups(0, nullptr) != 0 || setgid(static_cast<gid_t>(user.gid)) != 0 ||
             setuid(static_cast<uid_t>(user.uid)) != 0)
@@ -269,6 +293,10 @@ void killEveryProcessOf(const UserId& user) {
     int status = 0;
     while (waitpid(killer, &status, 0) < 0 && errno == EINTR) {
     }
+    // Then until the kernel has let them go (the next run may start no process beside its own,
+    // ChildLimits::userProcesses): no /proc entry of that user left, for at most 2 s.
+    for (int wait = 0; wait < 400 && processesOf(user.uid) > 0; ++wait)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -708,8 +736,8 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildLimits& li
         limits.sandbox ? clampToHardLimit(RLIMIT_FSIZE, double(limits.sandbox->maxFileBytes)) : 0;
     // Without a cgroup, the process count of the user it runs as stands in (bubblewrap's two
     // included); never for the grader's own user, whose other programs count too.
-    plan.limitProcesses = limits.sandbox && !cgroup && limits.runAs;
-    plan.processes = limits.sandbox ? limits.sandbox->maxProcesses + 2 : 0;
+    plan.limitProcesses = limits.runAs && (limits.sandbox ? !cgroup : limits.userProcesses > 0);
+    plan.processes = limits.sandbox ? limits.sandbox->maxProcesses + 2 : limits.userProcesses;
 
     const Clock::time_point start = Clock::now();
     const pid_t pid = fork();

@@ -63,6 +63,12 @@ struct ChildLimits {
     /// user is killed, so nothing it started outlives it: the grader makes one such run at a
     /// time, as a user of its own.
     std::optional<UserId> runAs;
+    /// Without a sandbox, as runAs: how many processes (threads included) that user may have at
+    /// once (RLIMIT_NPROC; 0: no limit), so that it cannot fill the process table against the
+    /// kill that ends the run; 1 for a timed probe, which then can start none, since a process
+    /// of its own could work unseen by the CPU time the grader measures (only a cgroup counts an
+    /// unreaped descendant).
+    unsigned userProcesses = 0;
     /// When set, the program runs inside a sandbox made to this spec (sandbox.h), with a clean
     /// environment (PATH, HOME=/tmp, TMPDIR=/tmp, LANG=C.UTF-8 and nothing else), a file-size
     /// limit, at most 256 open descriptors, and its processes limited together by a cgroup where

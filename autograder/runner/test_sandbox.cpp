@@ -116,6 +116,19 @@ TEST_CASE("without a sandbox, nothing a run as another user started outlives it"
     asGrader.wallSeconds = 20;
     CHECK(survivorWrites(asGrader, run.writable + "/control-wrote-this"));
 
+    // It starts no more processes than its limit allows: none beside itself at 1 (a timed
+    // probe's), some at 4.
+    ChildLimits alone = plain;
+    alone.userProcesses = 1;
+    const ChildResult none = runChild({kEscape, "fork", "3"}, alone);
+    INFO(none.output);
+    CHECK(std::atoi(none.output.c_str()) == 0);
+    alone.userProcesses = 4;
+    const ChildResult some = runChild({kEscape, "fork", "8"}, alone);
+    INFO(some.output);
+    CHECK(std::atoi(some.output.c_str()) > 0);
+    CHECK(std::atoi(some.output.c_str()) < 4);
+
     // It sees none of the grader's environment, and writes its temporary files in its own
     // folder.
     setenv("MCGRADE_TEST_SECRET", "forty-two", 1);
