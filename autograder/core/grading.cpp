@@ -74,13 +74,14 @@ Grader::Grader(const GradeOptions& options) : options_(options) {
                                options.probeUser, options.sandbox, options.compileSeconds);
     }
     // The reference probes the timed tests compare with are built now, before any student code
-    // has run: nothing of the student's is alive while the grader compiles its own files.
+    // has run: nothing of the student's is alive while the grader compiles its own files. (A lab
+    // whose own probe did not build runs no test, so it needs none.)
     for (Lab& lab : labs_)
         for (const TestSpec& t : lab.spec.tests)
-            if (definition(lab.spec.lab, t.id).timed && !lab.referenceTried) referenceProbe(lab);
+            if (lab.build.ok && definition(lab.spec.lab, t.id).timed) buildReference(lab);
 }
 
-std::string Grader::referenceProbe(Lab& lab) {
+void Grader::buildReference(Lab& lab) {
     if (!lab.referenceTried) {
         lab.referenceTried = true;
         const fs::path solutions = fs::path(suiteRoot()) / "solutions";
@@ -98,6 +99,10 @@ std::string Grader::referenceProbe(Lab& lab) {
                                        ref.log;
         }
     }
+}
+
+std::string Grader::referenceProbe(Lab& lab) {
+    buildReference(lab);
     // A release without solutions/ has no reference (the caller skips); a reference that is
     // there and did not build is the grader's error, never a pass.
     if (!lab.referenceProblem.empty()) throw std::runtime_error(lab.referenceProblem);

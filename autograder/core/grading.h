@@ -68,6 +68,10 @@ private:
         std::string referenceBinary;  ///< built from solutions/ on first use; "" if none
         std::string referenceProblem; ///< why solutions/'s build failed; "" if it did not
     };
+    /// Builds lab's reference probe from solutions/ once (a failure is kept, not thrown).
+    void buildReference(Lab& lab);
+    /// The reference probe's path, "" when the suite has no solutions/; throws when it failed
+    /// to build.
     std::string referenceProbe(Lab& lab);
     /// One test of `lab`, judged.
     TestResult runTest(Lab& lab, const TestSpec& t, std::uint64_t seed);
