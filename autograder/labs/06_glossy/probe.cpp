@@ -94,43 +94,15 @@ mc::Scene diffuseHitScene(bool facingAway) {
     return scene;
 }
 
-void diffuseHit(const ProbeArgs& args, ChannelWriter& out) {
-    const std::uint64_t side = probeArg(args, "side");
-    if (side > 1) throw std::runtime_error("probe: side is 0 (facing x) or 1 (facing away)");
-    const mc::Scene scene = diffuseHitScene(side == 1);
+// "estimates": reps × RGB glossyReflection() at x toward wo in `scene`, for a purely glossy
+// material; replicate r uses Rng(seed, r).
+void glossyEstimates(const ProbeArgs& args, ChannelWriter& out, const mc::Scene& scene,
+                     const mc::SurfacePoint& x, const mc::Vec3& wo, const mc::Vec3& specular,
+                     double exponent) {
     mc::Material m;
     m.diffuse = mc::Vec3(0.0);
-    m.specular = kDiffuseHitSpecular;
-    m.exponent = kDiffuseHitExponent;
-    const mc::Vec3 up(0.0, 0.0, 1.0);
-    const mc::SurfacePoint x{mc::Vec3(0.0), mc::Vec3(0.0), up};
-    const int samples = int(probeArg(args, "samples"));
-    const std::uint64_t reps = probeArg(args, "reps"), seed = probeArg(args, "seed");
-    mc::Tracer tracer(scene);
-    std::vector<double> estimates;
-    estimates.reserve(3 * reps);
-    for (std::uint64_t r : probePicks(args, reps)) {
-        mc::Rng rng(seed, r);
-        append(estimates, ::lab6::glossyReflection(x, up, m, samples, 1, tracer, rng));
-    }
-    out.put("estimates", estimates);
-}
-
-void render(const ProbeArgs& args, ChannelWriter& out) {
-    renderSceneForGrading(args, out, ::lab6::makeIntegrator(int(probeArg(args, "samples"))));
-}
-
-void furnace(const ProbeArgs& args, ChannelWriter& out) {
-    const std::uint64_t index = probeArg(args, "case");
-    if (index >= furnaceCases().size()) throw std::runtime_error("probe: no such furnace case");
-    const FurnaceCase& c = furnaceCases()[index];
-    const mc::Scene scene = furnaceScene(c);
-    mc::Material m;
-    m.diffuse = mc::Vec3(0.0);
-    m.specular = c.specular;
-    m.exponent = c.exponent;
-    const mc::SurfacePoint x{mc::Vec3(0.0), mc::Vec3(0.0), c.normal};
-    const mc::Vec3 wo = c.wo();
+    m.specular = specular;
+    m.exponent = exponent;
     const int samples = int(probeArg(args, "samples"));
     const std::uint64_t reps = probeArg(args, "reps"), seed = probeArg(args, "seed");
     mc::Tracer tracer(scene);
@@ -141,6 +113,26 @@ void furnace(const ProbeArgs& args, ChannelWriter& out) {
         append(estimates, ::lab6::glossyReflection(x, wo, m, samples, 1, tracer, rng));
     }
     out.put("estimates", estimates);
+}
+
+void diffuseHit(const ProbeArgs& args, ChannelWriter& out) {
+    const std::uint64_t side = probeArg(args, "side");
+    if (side > 1) throw std::runtime_error("probe: side is 0 (facing x) or 1 (facing away)");
+    const mc::Vec3 up(0.0, 0.0, 1.0);
+    glossyEstimates(args, out, diffuseHitScene(side == 1), {mc::Vec3(0.0), mc::Vec3(0.0), up}, up,
+                    kDiffuseHitSpecular, kDiffuseHitExponent);
+}
+
+void render(const ProbeArgs& args, ChannelWriter& out) {
+    renderSceneForGrading(args, out, ::lab6::makeIntegrator(int(probeArg(args, "samples"))));
+}
+
+void furnace(const ProbeArgs& args, ChannelWriter& out) {
+    const std::uint64_t index = probeArg(args, "case");
+    if (index >= furnaceCases().size()) throw std::runtime_error("probe: no such furnace case");
+    const FurnaceCase& c = furnaceCases()[index];
+    glossyEstimates(args, out, furnaceScene(c), {mc::Vec3(0.0), mc::Vec3(0.0), c.normal}, c.wo(),
+                    c.specular, c.exponent);
 }
 
 } // namespace
