@@ -51,10 +51,9 @@ Vec3 diffuseHitMean(int pieces) {
     return lobeFactor() * (kDiffuseHitAlbedo / kPi) * frame;
 }
 
-Vec3 backEmissionMean(int pieces) {
-    const double hole =
-        planeIntegral([](double, double) { return 1.0; }, kBackLightHalfSide, pieces);
-    return diffuseHitMean(pieces) + lobeFactor() * hole;
+Vec3 backEmissionExcess(int pieces) {
+    return lobeFactor() *
+           planeIntegral([](double, double) { return 1.0; }, kBackLightHalfSide, pieces);
 }
 
 Vec3 diffuseHitBound() {

@@ -19,9 +19,9 @@ namespace mc::grade::lab6 {
 /// smooth; 16 resolve its peak, of width about 1/√n, to about 12 digits).
 Vec3 diffuseHitMean(int pieces = 16);
 
-/// The mean of a glossyReflection() that also counts the emission of a light's back side: the
-/// exact mean plus k_s·(n+2)/(2π)·Lₑ·∫_hole (h/r)^(n+2)/r² dA.
-Vec3 backEmissionMean(int pieces = 16);
+/// What a glossyReflection() that also counts the emission of a light's back side adds to the
+/// exact mean: k_s·(n+2)/(2π)·Lₑ·∫_hole (h/r)^(n+2)/r² dA, RGB.
+Vec3 backEmissionExcess(int pieces = 16);
 
 /// What every call's estimate lies within, RGB, for any glossyReflection() that keeps the
 /// contract: each sample's weight f·cos θᵢ/pdf is k_s·(n+2)/(n+1)·cos θᵢ ≤ k_s·(n+2)/(n+1), and

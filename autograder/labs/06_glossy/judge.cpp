@@ -870,16 +870,16 @@ void diffuseHitTest(TestContext& ctx, TestResult& r) {
         return;
     }
     // Counting a light's back side adds its emission wherever the rays meet the hole's light:
-    // the mean backEmissionMean() on both sides, judged as the exact one is, on the range that
-    // mistake allows.
-    const Vec3 back = lab6::backEmissionMean();
+    // the mean exact + backEmissionExcess() on both sides, judged as the exact one is, on the range
+    // that mistake allows.
+    const Vec3 back = exact + lab6::backEmissionExcess();
     const Vec3 backRange = bound + kDiffuseHitSpecular * kDiffuseHitRadiance *
                                        ((kDiffuseHitExponent + 2.0) / (kDiffuseHitExponent + 1.0));
     bool fitsBack = finite[0] && finite[1];
     for (int side = 0; side < 2 && fitsBack; ++side)
         for (int k = 0; k < 3 && fitsBack; ++k)
+            // A value outside the range makes the test invalid, which does not pass.
             fitsBack =
-                lowest[side][k] >= 0.0 && highest[side][k] <= backRange[k] * (1.0 + 1e-9) &&
                 judge(empiricalBernsteinTest(summary[side][k], back[k], backRange[k] * (1.0 + 1e-9),
                                              lowest[side][k], highest[side][k]),
                       ctx.alpha())

@@ -14,7 +14,8 @@ using namespace mc::grade::lab6;
 
 TEST_CASE("the diffuse-hit mean has converged in its quadrature", "[lab6]") {
     const Vec3 coarse = diffuseHitMean(16), fine = diffuseHitMean(32);
-    const Vec3 backCoarse = backEmissionMean(16), backFine = backEmissionMean(32);
+    const Vec3 backCoarse = coarse + backEmissionExcess(16),
+               backFine = fine + backEmissionExcess(32);
     for (int k = 0; k < 3; ++k) {
         CHECK(coarse[k] == Approx(fine[k]).epsilon(1e-11));
         CHECK(backCoarse[k] == Approx(backFine[k]).epsilon(1e-11));
@@ -61,7 +62,7 @@ TEST_CASE("the diffuse-hit means agree with a Monte Carlo estimate from the case
         return std::sqrt((s2 / count - mean * mean) / (count - 1));
     };
     CHECK(std::fabs(sum / count - diffuseHitMean().x) < 5.0 * standardError(sum, sum2));
-    CHECK(std::fabs(backSum / count - backEmissionMean().x) <
+    CHECK(std::fabs(backSum / count - diffuseHitMean().x - backEmissionExcess().x) <
           5.0 * standardError(backSum, backSum2));
     CHECK(largest <= bound.x);
     CHECK(sum / count > 0.2 * bound.x); // the bound is not loose by orders of magnitude
